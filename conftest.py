@@ -1,0 +1,1 @@
+"""pytest: make the repository root importable (translator, hapx, tests)."""

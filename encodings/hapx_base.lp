@@ -1,0 +1,231 @@
+%*
+Purpose: the h-approximation (HPX) of Eppe, Bhatt & Dylla (LPNMR 2013) as used by
+         Eppe & Bhatt, "Narrative based Postdictive Reasoning for Cognitive Robotics":
+         conditional plans with sensing, knowledge about past and present, and
+         postdiction.  A stable model is a conditional plan (a tree of branches).
+Input predicates:  fl/1, a/1, ea/1, hasEP/2, hasCond/2, hasEff/2, hasPre/2, hasKP/2,
+                   init/1, oneof/2, orClause/2, goal/1, sGoal/1   (translator, SPEC §2)
+Used predicates:   exec/3, sensed/2, brInvalid/2  (the narrative, defined by online.lp)
+Output predicates: occ/3, apply/3, sRes/3, knows/4, kw/4, nextBr/3, uBr/2, wGoal/2,
+                   notGoal/2
+Call (one shot):   clingo encodings/hapx_base.lp FACTS -c horizon=N
+
+Time.  Horizon N: actions at steps 0..N-1, goals checked at step N.
+       knows(L,T,T1,B): at step T1 in branch B it is known that L held at step T, T <= T1.
+
+Incremental grounding.  Every rule that depends on time carries exactly one atom
+time(K), where K is the step of its head (for knows/4 the step T1 at which something
+is known).  Rules never look at atoms of a later step than K, so the runner can
+ground the rules of step K when it extends the horizon to K (it rewrites time(K) to
+K = t inside `#program step(t)`); rules that mention `horizon` are the goal checks
+of `#program check(t)`.  One shot, time/1 simply ranges over 0..horizon.
+*%
+
+%*! horizon
+The last step; the goal is checked there.
+*%
+#const horizon = 2.
+
+%*! max_branch
+Branch ids are 0..max_branch (0 is the root); a plan has at most max_branch sensing
+splits.  Raise it for problems with many contingencies (the runner does so).
+*%
+#const max_branch = 7.
+
+%*! strong_goals
+1: sGoal/1 literals must be known in every leaf (strong plan);
+0: treat them as weak goals, known in at least one leaf (online weak planning).
+*%
+#const strong_goals = 1.
+
+#defined ea/1.      #defined hasPre/2.  #defined hasKP/2.   #defined hasCond/2.
+#defined init/1.    #defined oneof/2.   #defined orClause/2.
+#defined goal/1.    #defined sGoal/1.   #defined exec/3.    #defined sensed/2.
+#defined brInvalid/2.
+
+time(0..horizon).
+br(0..max_branch).
+
+%# Literals ----------------------------------------------------------------------
+%*! compl(L,LC)
+LC is the complement of literal L.
+*%
+compl(F,neg(F)) :- fl(F).
+compl(neg(F),F) :- fl(F).
+
+%# Branches: the nodes of the plan tree (seed rules 9a/9b) --------------------------
+%*! uBr(T,B)
+Node (T,B) is valid: branch B exists at step T.  A branch persists unless the
+narrative invalidates it (9a); a child exists from the step after its creation
+unless the narrative invalidates it (9b).
+*%
+uBr(0,0).
+uBr(T,B)  :- uBr(T-1,B), not brInvalid(T-1,B), time(T), T > 0.
+uBr(T,B1) :- nextBr(T-1,B,B1), not brInvalid(T-1,B1), time(T), T > 0.
+
+%# Plan generation (seed rule 6) -----------------------------------------------------
+%*! occ(A,T,B)
+Action A occurs at step T in branch B.  Only endogenous actions are planned, only
+where the goal is not reached yet, only where nothing was physically executed
+(the narrative decides there), and only when the executability conditions are known.
+*%
+executed(T,B) :- exec(_,T,B), time(T).
+possible(A,T,B) :- a(A), not ea(A), uBr(T,B), time(T), knows(L,T,T,B) : hasPre(A,L).
+{ occ(A,T,B) : possible(A,T,B) } :- uBr(T,B), notGoal(T,B), not executed(T,B), time(T).
+:- occ(_,horizon,_).
+
+%*! apply(E,T,B)
+Effect proposition E is applied at step T in branch B: its action occurs there.
+*%
+apply(E,T,B) :- occ(A,T,B), hasEP(A,E), time(T).
+
+%*! app(E,T,T1,B)
+At step T1 in branch B it is known that E was applied at step T < T1 on B's path:
+the branch's own actions, and, for a child, those of its ancestors up to the split
+(the child shares its parent's history, SPEC §4).
+*%
+app(E,T,T1,B)  :- apply(E,T,B), T1 = T+1, uBr(T1,B), time(T1).
+app(E,T,T1,B)  :- app(E,T,T1-1,B), uBr(T1,B), time(T1), T1 > 0.
+app(E,T,T1,B1) :- app(E,T,T1-1,B), nextBr(T1-1,B,B1), uBr(T1,B1), time(T1), T1 > 0.
+app(E,T,T1,B1) :- apply(E,T,B), T1 = T+1, nextBr(T,B,B1), uBr(T1,B1), time(T1).
+
+%# Executability and concurrency ------------------------------------------------------
+% An action occurs only where all its executability conditions are known (also when
+% the narrative says it was executed).
+:- occ(A,T,B), hasPre(A,L), not knows(L,T,T,B), time(T).
+% No two EPs with the same effect literal, and no two EPs with complementary effect
+% literals, are applied at the same node: postdiction would be unsound (SPEC §4).
+:- apply(E1,T,B), apply(E2,T,B), E1 < E2, hasEff(E1,L), hasEff(E2,L), time(T).
+:- apply(E1,T,B), apply(E2,T,B), hasEff(E1,L), hasEff(E2,LC), compl(L,LC), time(T).
+
+%# Sensing and branching (seed rule 7, T7-T9 of HPX) --------------------------------
+%*! split(T,B,F)
+A sensing action for F occurs at node (T,B) and F is not known-whether there: the
+positive result stays in B, the negative one goes to a new child branch.  At most one
+split per node.
+*%
+split(T,B,F) :- occ(A,T,B), hasKP(A,F), not kw(F,T,T,B), time(T).
+splitAt(T,B) :- split(T,B,_), time(T).
+:- split(T,B,F1), split(T,B,F2), F1 < F2, time(T).
+
+%*! idsUsed(T,B,N)
+Stable child ids: ids are handed out in the order of the splitting nodes, by step
+and then by parent id; N ids (1..N) are taken before node (T,B).  The same tree
+gives the same ids in every solve, and the nodes already executed online keep
+their ids, because before the current step only the executed path is valid.
+*%
+idsUsed(0,0,0).
+idsUsed(T,B+1,N+1) :- idsUsed(T,B,N), splitAt(T,B), br(B+1), N < max_branch, time(T).
+idsUsed(T,B+1,N)   :- idsUsed(T,B,N), not splitAt(T,B), br(B+1), time(T).
+idsUsed(T,0,N+1)   :- idsUsed(T-1,max_branch,N), splitAt(T-1,max_branch), N < max_branch, time(T), T > 0.
+idsUsed(T,0,N)     :- idsUsed(T-1,max_branch,N), not splitAt(T-1,max_branch), time(T), T > 0.
+% Out of branch ids: no plan with this many splits (raise max_branch).
+:- splitAt(T,B), idsUsed(T,B,max_branch), time(T).
+
+%*! nextBr(T,B,B1)
+Sensing at step T in branch B created the child branch B1.
+*%
+nextBr(T,B,N+1) :- splitAt(T,B), idsUsed(T,B,N), N < max_branch, time(T).
+
+%*! sRes(L,T,B)
+L is the (projected) result of sensing at step T in branch B; a real sensing result
+(sensed/2) disables the projection that contradicts it (seed rule 7).
+*%
+sRes(F,T,B)       :- split(T,B,F), not sensed(neg(F),T), time(T).
+sRes(neg(F),T,B1) :- split(T,B,F), nextBr(T,B,B1), not sensed(F,T), time(T).
+
+%# Knowledge ---------------------------------------------------------------------------
+% All knowledge rules are positive in knows/4: for a fixed plan, knowledge is the
+% least fixpoint of these rules (the first trap of SPEC §4 does not arise).
+
+% - initial knowledge (T1 of HPX) ----
+knows(L,0,0,0) :- init(L).
+
+% - oneof and or-clauses about the initial state, at every step T1 (T2 of HPX) ----
+% Exactly one literal of a oneof group: a known member excludes the others ...
+knows(LC,0,T1,B) :- oneof(G,L), knows(L,0,T1,B), oneof(G,L2), L2 != L, compl(L2,LC),
+                    time(T1).
+% ... and when all other members are known false, the remaining one holds (oneof, or).
+knows(L,0,T1,B) :- oneof(G,L), uBr(T1,B), time(T1),
+                   knows(LC,0,T1,B) : oneof(G,L2), L2 != L, compl(L2,LC).
+knows(L,0,T1,B) :- orClause(G,L), uBr(T1,B), time(T1),
+                   knows(LC,0,T1,B) : orClause(G,L2), L2 != L, compl(L2,LC).
+
+% - knowledge is never forgotten (persistence, T3) ----
+knows(L,T,T1,B) :- knows(L,T,T1-1,B), uBr(T1,B), time(T1), T1 > 0.
+
+% - a child branch inherits its parent's knowledge at the split (T9) ----
+knows(L,T,T1,B1) :- knows(L,T,T1-1,B), nextBr(T1-1,B,B1), uBr(T1,B1), time(T1), T1 > 0.
+
+% - sensing results are known one step after sensing (T8) ----
+knows(L,T,T1,B) :- sRes(L,T,B), T1 = T+1, uBr(T1,B), time(T1).
+
+%*! kNotFire(E,T,T1,B)
+At step T1 in branch B it is known that EP E, applied at step T, did not fire: one
+of its conditions is known to have been false at T.
+*%
+kNotFire(E,T,T1,B) :- app(E,T,T1,B), hasCond(E,C), compl(C,CC), knows(CC,T,T1,B), time(T1).
+
+% - forward inertia (T4): L persists from T to T+1 when every applied EP with the
+%   complementary effect is known not to fire ----
+knows(L,T+1,T1,B) :- knows(L,T,T1,B), T < T1, time(T1),
+                     kNotFire(E,T,T1,B) : app(E,T,T1,B), hasEff(E,LC), compl(L,LC).
+
+% - backward inertia (T5): L held at T if it holds at T+1 and every applied EP with
+%   effect L is known not to fire at T ----
+knows(L,T,T1,B) :- knows(L,T2,T1,B), T = T2-1, T >= 0, time(T1),
+                   kNotFire(E,T,T1,B) : app(E,T,T1,B), hasEff(E,L).
+
+% - causation (T6a): an applied EP whose conditions are all known makes its effect
+%   known after the step ----
+knows(L,T+1,T1,B) :- app(E,T,T1,B), hasEff(E,L), time(T1),
+                     knows(C,T,T1,B) : hasCond(E,C).
+
+% - positive postdiction (T6b): the effect changed from false to true, so the (only)
+%   EP with that effect fired and all its conditions held ----
+knows(C,T,T1,B) :- app(E,T,T1,B), hasEff(E,L), compl(L,LC), hasCond(E,C),
+                   knows(LC,T,T1,B), knows(L,T+1,T1,B), time(T1).
+
+% - negative postdiction (T6c): the effect is false after the step and all conditions
+%   but one held, so the remaining condition was false ----
+knows(CC,T,T1,B) :- app(E,T,T1,B), hasEff(E,L), compl(L,LC), knows(LC,T+1,T1,B),
+                    hasCond(E,C), compl(C,CC), time(T1),
+                    knows(C2,T,T1,B) : hasCond(E,C2), C2 != C.
+
+%*! kw(F,T,T1,B)
+At step T1 in branch B it is known whether F held at step T.
+*%
+kw(F,T,T1,B) :- knows(F,T,T1,B), fl(F), time(T1).
+kw(F,T,T1,B) :- knows(neg(F),T,T1,B), time(T1).
+
+% - consistency: no valid node knows a literal and its complement ----
+:- knows(F,T,T1,B), knows(neg(F),T,T1,B), uBr(T1,B), time(T1).
+
+%# Goals --------------------------------------------------------------------------------
+%*! wGoal(T,B)
+Every goal literal (weak goal/1 and strong sGoal/1) is known at step T in branch B.
+*%
+goalLit(L) :- goal(L).
+goalLit(L) :- sGoal(L).
+wGoal(T,B) :- uBr(T,B), time(T), knows(L,T,T,B) : goalLit(L).
+
+%*! notGoal(T,B)
+Node (T,B) is valid and the goal is not reached there.
+*%
+notGoal(T,B) :- uBr(T,B), not wGoal(T,B), time(T).
+
+sGoalAt(T,B) :- uBr(T,B), time(T), knows(L,T,T,B) : sGoal(L).
+goalSomewhere(T) :- wGoal(T,_), time(T).
+
+% Weak goal: some leaf (valid node at the horizon) reaches the goal.
+:- not goalSomewhere(horizon).
+% Strong goal: every leaf knows the strong goal literals.
+:- uBr(horizon,B), not sGoalAt(horizon,B), strong_goals = 1.
+
+%# Display ------------------------------------------------------------------------------
+#show occ/3.
+#show nextBr/3.
+#show sRes/3.
+#show uBr/2.
+#show wGoal/2.
+#show knows/4.

@@ -1,0 +1,200 @@
+"""Derive the multi-shot (incremental) form of an encoding from its one-shot form.
+
+The encodings are written once, as one-shot programs over ``time(0..horizon)``
+(see the header of ``encodings/hapx_base.lp``).  Every rule that depends on time
+has exactly one body atom ``time(K)``, K being the step of its head; rules never
+look at a later step than K.  That makes the incremental form mechanical:
+
+* ``time(K)`` in a rule body  ->  the rule goes to ``#program step(t).`` with
+  ``K = t`` in place of the atom, and once more to ``#program base.`` with
+  ``K = 0`` (the first slice; clingo's ``incmode`` grounds ``step(t)`` for
+  ``t >= 1`` only);
+* a rule that mentions the constant ``horizon``  ->  ``#program check(t).``,
+  with ``horizon`` replaced by ``t`` and the body extended by the external
+  ``query(t)``, exactly like clingo's ``examples/clingo/multishot/tohE.lp``;
+* the fact ``time(0..horizon)`` and ``#const horizon`` are dropped;
+* everything else stays in ``#program base.``.
+
+The result is ordinary ASP text: ``incremental_program(files)`` feeds the runner,
+and ``tools/run.py incremental`` prints it with ``#include <incmode>.`` so that
+plain ``clingo`` runs it too.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from clingo import ast
+from clingo.symbol import Number, SymbolType
+
+TIME = "time"
+HORIZON = "horizon"
+QUERY = "query"
+
+
+class EncodingError(Exception):
+    """An encoding breaks the one-time-atom convention."""
+
+
+def _is_time_atom(lit: ast.AST) -> bool:
+    return (
+        lit.ast_type == ast.ASTType.Literal
+        and lit.sign == ast.Sign.NoSign
+        and lit.atom.ast_type == ast.ASTType.SymbolicAtom
+        and lit.atom.symbol.ast_type == ast.ASTType.Function
+        and lit.atom.symbol.name == TIME
+        and len(lit.atom.symbol.arguments) == 1
+    )
+
+
+class _Replace(ast.Transformer):
+    """Replace the constant ``horizon`` by a given term."""
+
+    def __init__(self, term: ast.AST) -> None:
+        self.term = term
+
+    def visit_SymbolicTerm(self, node: ast.AST) -> ast.AST:  # noqa: N802
+        if _is_horizon(node):
+            return self.term
+        return node
+
+
+def _is_horizon(node: ast.AST) -> bool:
+    sym = node.symbol
+    return sym.type == SymbolType.Function and sym.name == HORIZON and not sym.arguments
+
+
+class _Finder(ast.Transformer):
+    def __init__(self) -> None:
+        self.found = False
+
+    def visit_SymbolicTerm(self, node: ast.AST) -> ast.AST:  # noqa: N802
+        self.found = self.found or _is_horizon(node)
+        return node
+
+
+def _mentions_horizon(stm: ast.AST) -> bool:
+    finder = _Finder()
+    finder(stm)
+    return finder.found
+
+
+def split_parts(files: Sequence[str]) -> tuple[list[str], list[str], list[str]]:
+    """Return the statements of base, step(t) and check(t), as ASP text."""
+    base: list[str] = []
+    step: list[str] = []
+    check: list[str] = []
+    base_rules: list[ast.AST] = []
+    step_heads: set[tuple[str, int]] = set()
+    loc = None
+
+    def param(name: str) -> ast.AST:
+        return ast.Function(loc, name, [], False)
+
+    def on_statement(stm: ast.AST) -> None:
+        nonlocal loc
+        loc = stm.location
+        kind = stm.ast_type
+        if kind == ast.ASTType.Program:
+            if stm.name != "base":
+                raise EncodingError(f"{loc.begin.filename}: unexpected #program {stm.name}")
+            return
+        if kind == ast.ASTType.Definition and stm.name == HORIZON:
+            return
+        if kind == ast.ASTType.Comment:
+            return
+        if kind != ast.ASTType.Rule:
+            base.append(str(stm))
+            return
+        head = stm.head
+        if (
+            head.ast_type == ast.ASTType.Literal
+            and head.atom.ast_type == ast.ASTType.SymbolicAtom
+            and head.atom.symbol.ast_type == ast.ASTType.Function
+            and head.atom.symbol.name == TIME
+        ):
+            return  # the one-shot time domain
+        body = list(stm.body)
+        times = [i for i, lit in enumerate(body) if _is_time_atom(lit)]
+        if len(times) > 1:
+            raise EncodingError(f"{loc.begin.filename}:{loc.begin.line}: more than one time/1 atom")
+        if _mentions_horizon(stm):
+            if times:
+                raise EncodingError(
+                    f"{loc.begin.filename}:{loc.begin.line}: rule uses both time/1 and horizon"
+                )
+            new = _Replace(param("t"))(stm)
+            query = ast.Literal(
+                loc,
+                ast.Sign.NoSign,
+                ast.SymbolicAtom(ast.Function(loc, QUERY, [param("t")], False)),
+            )
+            check.append(str(new.update(body=list(new.body) + [query])))
+            return
+        if not times:
+            base.append(str(stm))
+            base_rules.append(stm)
+            return
+        _signatures(stm.head, step_heads)
+        key = body[times[0]].atom.symbol.arguments[0]
+
+        def keyed(value: ast.AST) -> str:
+            cmp = ast.Literal(
+                loc,
+                ast.Sign.NoSign,
+                ast.Comparison(key, [ast.Guard(ast.ComparisonOperator.Equal, value)]),
+            )
+            return str(stm.update(body=body[: times[0]] + [cmp] + body[times[0] + 1 :]))
+
+        base.append(keyed(ast.SymbolicTerm(loc, Number(0))))
+        step.append(keyed(param("t")))
+
+    ast.parse_files(list(files), on_statement)
+    _check_keys(base_rules, step_heads)
+    return base, step, check
+
+
+def _signatures(node: ast.AST, out: set[tuple[str, int]]) -> None:
+    """Collect the predicate signatures of the atoms in ``node``."""
+
+    class Collect(ast.Transformer):
+        def visit_SymbolicAtom(self, atom: ast.AST) -> ast.AST:  # noqa: N802
+            sym = atom.symbol
+            if sym.ast_type == ast.ASTType.Function:
+                out.add((sym.name, len(sym.arguments)))
+            elif sym.ast_type == ast.ASTType.SymbolicTerm:
+                out.add((str(sym), 0))
+            return atom
+
+    Collect()(node)
+
+
+def _check_keys(base_rules: list[ast.AST], step_heads: set[tuple[str, int]]) -> None:
+    """A rule without time/1 must not read an atom that a time slice defines."""
+    for stm in base_rules:
+        used: set[tuple[str, int]] = set()
+        for lit in stm.body:
+            _signatures(lit, used)
+        bad = sorted(used & step_heads)
+        if bad:
+            loc = stm.location.begin
+            names = ", ".join(f"{n}/{a}" for n, a in bad)
+            raise EncodingError(
+                f"{loc.filename}:{loc.line}: rule reads the time-indexed {names} but has no time/1 atom"
+            )
+
+
+def incremental_program(files: Sequence[str], incmode: bool = False) -> str:
+    """The multi-shot program: parts base, step(t) (t >= 1) and check(t)."""
+    base, step, check = split_parts(files)
+    out = []
+    if incmode:
+        out.append("#include <incmode>.")
+    out.append("#program base.")
+    out += base
+    out.append("#program step(t).")
+    out += step
+    out.append("#program check(t).")
+    out.append(f"#external {QUERY}(t).")
+    out += check
+    return "\n".join(out) + "\n"

@@ -1,0 +1,234 @@
+"""Offline planning: run clingo on the encodings and read conditional plans.
+
+Two ways to solve, giving the same plans:
+
+* ``solve_models(facts, horizon)``: the encodings one-shot at a fixed horizon,
+  exactly what ``clingo encodings/hapx_base.lp FACTS -c horizon=N`` does;
+* ``Planner`` / ``plan(facts, max_horizon=N)``: one multi-shot clingo solver that
+  grounds one time slice per step (``hapx.incremental``) and searches horizons
+  0, 1, 2, ... (iterative deepening), as the seed's online planner does.
+
+A plan is returned as the dictionary of SPEC §3 (``plan --json``).
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import clingo
+
+ROOT = Path(__file__).resolve().parents[1]
+ENCODINGS = ROOT / "encodings"
+BASE = ENCODINGS / "hapx_base.lp"
+
+
+def encoding_files(names: Iterable[str] = ("hapx_base",)) -> list[str]:
+    return [str(ENCODINGS / f"{name}.lp") for name in names]
+
+
+def _sym(term: clingo.Symbol) -> str:
+    return str(term)
+
+
+def plan_from_atoms(atoms: Iterable[clingo.Symbol], horizon: int, status: str = "plan") -> dict:
+    """The SPEC §3 plan object of one answer set (all its atoms)."""
+    occ, nextbr, splits, leaves, wgoal, knowledge = [], [], {}, [], set(), []
+    exo_actions: set[str] = set()
+    exo_happened = 0
+    for atom in atoms:
+        name, args = atom.name, atom.arguments
+        if name == "occ" and len(args) == 3:
+            occ.append((args[1].number, args[2].number, _sym(args[0])))
+        elif name == "nextBr" and len(args) == 3:
+            nextbr.append((args[0].number, args[1].number, args[2].number))
+        elif name == "split" and len(args) == 3:
+            splits[(args[0].number, args[1].number)] = args[2]
+        elif name == "uBr" and len(args) == 2 and args[0].number == horizon:
+            leaves.append(args[1].number)
+        elif name == "wGoal" and len(args) == 2 and args[0].number == horizon:
+            wgoal.add(args[1].number)
+        elif name == "knows" and len(args) == 4:
+            knowledge.append((args[3].number, args[2].number, args[1].number, _sym(args[0])))
+        elif name == "ea" and len(args) == 1:
+            exo_actions.add(_sym(args[0]))
+        elif name == "exoHappened":
+            exo_happened += 1
+    occ.sort()
+    nextbr.sort()
+    knowledge.sort()
+    own = [o for o in occ if o[2] not in exo_actions]
+    strength = 100 * len(wgoal & set(leaves)) // len(leaves) if leaves else 0
+    return {
+        "status": status,
+        "horizon": horizon,
+        "strength": strength,
+        "m_value": 0,
+        "exogenous": sum(1 for o in occ if o[2] in exo_actions),
+        "actions": len(own),
+        "occurrences": [{"action": a, "step": t, "branch": b} for t, b, a in occ],
+        "branches": [
+            {
+                "step": t,
+                "parent": b,
+                "child": c,
+                "literal": f"neg({splits[(t, b)]})" if (t, b) in splits else None,
+            }
+            for t, b, c in nextbr
+        ],
+        "leaves": [{"branch": b, "goal": b in wgoal} for b in sorted(leaves)],
+        "knowledge": [
+            {"literal": lit, "step": t, "at": t1, "branch": b} for b, t1, t, lit in knowledge
+        ],
+    }
+
+
+def no_plan(status: str, horizon: int | None) -> dict:
+    return {"status": status, "horizon": horizon}
+
+
+def _consts(consts: dict[str, object]) -> list[str]:
+    out = []
+    for key, value in sorted(consts.items()):
+        out += ["-c", f"{key}={value}"]
+    return out
+
+
+def solve_models(
+    facts: str,
+    horizon: int,
+    limit: int = 0,
+    encodings: Sequence[str] | None = None,
+    consts: dict[str, object] | None = None,
+    options: Sequence[str] = (),
+) -> list[dict]:
+    """Every answer set (up to ``limit``; 0 = all) of the one-shot program."""
+    ctl = clingo.Control(
+        [str(limit), *_consts({"horizon": horizon, **(consts or {})}), *options],
+        logger=lambda code, msg: None,
+    )
+    for path in encodings or encoding_files():
+        ctl.load(path)
+    ctl.add("base", [], facts)
+    ctl.ground([("base", [])])
+    plans: list[dict] = []
+    with ctl.solve(yield_=True) as handle:
+        for model in handle:
+            plans.append(plan_from_atoms(model.symbols(atoms=True), horizon))
+    return plans
+
+
+@dataclass
+class SolveResult:
+    status: str  # "plan" | "no-plan" | "timeout"
+    horizon: int | None
+    plan: dict = field(default_factory=dict)
+    ms: float = 0.0
+
+
+class Planner:
+    """One multi-shot clingo solver, extended one time slice at a time."""
+
+    def __init__(
+        self,
+        facts: str,
+        encodings: Sequence[str] | None = None,
+        consts: dict[str, object] | None = None,
+        options: Sequence[str] = (),
+        extra_program: str = "",
+    ) -> None:
+        from hapx.incremental import incremental_program
+
+        self.ctl = clingo.Control([*_consts(consts or {}), *options], logger=lambda c, m: None)
+        self.ctl.add("base", [], incremental_program(list(encodings or encoding_files())))
+        self.ctl.add("base", [], facts)
+        if extra_program:
+            self.ctl.add("base", [], extra_program)
+        self.grounded = -1  # last step whose slice is ground
+        self.query: int | None = None
+
+    def extend(self, horizon: int) -> None:
+        """Ground the slices up to ``horizon``."""
+        while self.grounded < horizon:
+            t = self.grounded + 1
+            parts = [("base", [])] if t == 0 else [("step", [clingo.Number(t)])]
+            parts.append(("check", [clingo.Number(t)]))
+            self.ctl.ground(parts)
+            self.grounded = t
+
+    def set_horizon(self, horizon: int) -> None:
+        self.extend(horizon)
+        if self.query is not None:
+            self.ctl.assign_external(clingo.Function("query", [clingo.Number(self.query)]), False)
+        self.ctl.assign_external(clingo.Function("query", [clingo.Number(horizon)]), True)
+        self.query = horizon
+
+    def solve(
+        self,
+        horizon: int,
+        timeout: float | None = None,
+        on_model: Callable[[clingo.Model], None] | None = None,
+        assumptions: Sequence[tuple[clingo.Symbol, bool]] = (),
+    ) -> SolveResult:
+        """Solve at ``horizon``; the last (for optimisation: best) model is the plan."""
+        start = time.perf_counter()
+        self.set_horizon(horizon)
+        found: list[list[clingo.Symbol]] = []
+
+        def keep(model: clingo.Model) -> None:
+            found[:] = [model.symbols(atoms=True)]
+            if on_model:
+                on_model(model)
+
+        with self.ctl.solve(on_model=keep, async_=True, assumptions=list(assumptions)) as handle:
+            finished = handle.wait(timeout) if timeout is not None else handle.wait()
+            if not finished:
+                handle.cancel()
+            result = handle.get()
+        ms = (time.perf_counter() - start) * 1000
+        if found:
+            return SolveResult("plan", horizon, plan_from_atoms(found[0], horizon), ms)
+        if not finished or result.interrupted:
+            return SolveResult("timeout", horizon, {}, ms)
+        return SolveResult("no-plan", horizon, {}, ms)
+
+
+def plan(
+    facts: str,
+    horizon: int | None = None,
+    max_horizon: int = 12,
+    min_horizon: int = 0,
+    encodings: Sequence[str] | None = None,
+    consts: dict[str, object] | None = None,
+    options: Sequence[str] = (),
+    time_limit: float | None = None,
+    progress: Callable[[str], None] | None = None,
+) -> dict:
+    """Iterative deepening: the plan of the shortest horizon (or of ``horizon``)."""
+    start = time.perf_counter()
+    planner = Planner(facts, encodings, consts, options)
+    horizons = [horizon] if horizon is not None else range(min_horizon, max_horizon + 1)
+    last = None
+    for h in horizons:
+        remaining = None
+        if time_limit is not None:
+            remaining = time_limit - (time.perf_counter() - start)
+            if remaining <= 0:
+                return no_plan("timeout", h)
+        res = planner.solve(h, timeout=remaining)
+        elapsed = time.perf_counter() - start
+        if progress:
+            progress(f"horizon {h}: {res.status} ({elapsed:.2f} s)")
+        if res.status == "plan":
+            return res.plan
+        if res.status == "timeout":
+            return no_plan("timeout", h)
+        last = h
+    return no_plan("no-plan", last)
+
+
+def stderr_progress(message: str) -> None:
+    print(f"hapx: {message}", file=sys.stderr, flush=True)

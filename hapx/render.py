@@ -1,0 +1,312 @@
+"""Show a conditional plan: an indented text tree and a Graphviz picture.
+
+Input is the plan dictionary of SPEC §3 (``plan --json``): ``occurrences``
+(action, step, branch), ``branches`` (a sensing split at ``step`` from
+``parent`` into ``child``, the child taking ``literal``), ``leaves`` (branch,
+goal) and ``knowledge``.
+
+A plan node is a pair (step, branch).  Branch 0 starts at step 0; a child
+branch created by a split at step T starts at step T+1 and shares its
+parent's path up to T.  At a split the sensing outcome ``neg(F)`` goes to the
+child branch and ``F`` stays in the parent.  Each branch ends in a leaf at
+the horizon, marked GOAL or "no goal"; steps after a branch's last action
+are not drawn.
+
+The door plan, as text::
+
+    plan: horizon 2, 2 actions, 2 branches, strength 100
+    step 0 [b0]  doopen(d1)
+    step 1 [b0]  senseopen(d1)
+      if open(d1):
+        step 2 [b0]  GOAL  postdicted: neg(ab_doopen(d1))@0
+      if neg(open(d1)):
+        step 2 [b1]  no goal  postdicted: ab_doopen(d1)@0
+"""
+
+from __future__ import annotations
+
+import itertools
+import shutil
+from collections import defaultdict
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, NamedTuple
+
+import graphviz
+
+#: Suffixes that ``write_dot`` renders with Graphviz's ``dot`` when it is installed.
+RENDERED_FORMATS = ("png", "svg", "pdf")
+
+#: Fluent names whose postdiction the text tree mentions (abnormality fluents).
+POSTDICTED_PREFIX = "ab_"
+
+
+@dataclass
+class Node:
+    """One node (step, branch) of the plan tree.
+
+    ``outcomes`` lists the sensing outcomes at a split, each leading to the
+    sub-tree of one branch; ``goal`` is None for an inner node and True or
+    False for a leaf.
+    """
+
+    step: int
+    branch: int
+    actions: list[str] = field(default_factory=list)
+    next: Node | None = None
+    outcomes: list[tuple[str, Node]] = field(default_factory=list)
+    goal: bool | None = None
+
+    @property
+    def is_leaf(self) -> bool:
+        return self.goal is not None
+
+
+def complement(literal: str) -> str:
+    """``neg(F)`` for ``F`` and ``F`` for ``neg(F)``."""
+    if literal.startswith("neg(") and literal.endswith(")"):
+        return literal[4:-1]
+    return f"neg({literal})"
+
+
+def plan_tree(plan: dict[str, Any]) -> Node | None:
+    """The plan as a tree of ``Node``s rooted at (0, 0); None when there is no plan."""
+    if plan.get("status") != "plan":
+        return None
+    actions: dict[tuple[int, int], list[str]] = defaultdict(list)
+    for occ in plan.get("occurrences", []):
+        actions[(occ["step"], occ["branch"])].append(occ["action"])
+    splits: dict[tuple[int, int], list[tuple[int, str]]] = defaultdict(list)
+    for split in plan.get("branches", []):
+        splits[(split["step"], split["parent"])].append(
+            (split["child"], split["literal"])
+        )
+    goals = {leaf["branch"]: bool(leaf["goal"]) for leaf in plan.get("leaves", [])}
+    horizon = plan.get("horizon")
+    if horizon is None:
+        horizon = 1 + max((step for step, _ in [*actions, *splits]), default=-1)
+
+    def branch_from(branch: int, start: int, on_path: frozenset[int]) -> Node:
+        """The path of ``branch`` from step ``start`` on, down to its leaves."""
+        own = [s for (s, b) in [*actions, *splits] if b == branch and s >= start]
+        path = [
+            Node(step, branch, sorted(actions.get((step, branch), [])))
+            for step in range(start, max(own, default=start - 1) + 1)
+        ]
+        for i, node in enumerate(path):
+            children = [
+                (c, lit)
+                for c, lit in sorted(splits.get((node.step, branch), []))
+                if c not in on_path
+            ]
+            if children:
+                below = on_path | {c for c, _ in children}
+                stay = " & ".join(complement(lit) for _, lit in children)
+                node.outcomes.append((stay, branch_from(branch, node.step + 1, below)))
+                for child, literal in children:
+                    node.outcomes.append(
+                        (literal, branch_from(child, node.step + 1, below))
+                    )
+                del path[i + 1 :]
+                break
+        else:
+            path.append(
+                Node(max(horizon, start), branch, goal=goals.get(branch, False))
+            )
+        for node, successor in itertools.pairwise(path):
+            node.next = successor
+        return path[0]
+
+    return branch_from(0, 0, frozenset({0}))
+
+
+def _chain(node: Node | None):
+    while node is not None:
+        yield node
+        node = node.next
+
+
+def postdictions(plan: dict[str, Any], branch: int) -> list[tuple[str, int, int]]:
+    """(literal, step, known at) of ``ab_`` literals learnt later in ``branch``.
+
+    A literal about step T counts when it is first known at some step T1 > T:
+    it was postdicted, not observed.  Only fluents named ``ab_...`` are listed.
+    """
+    first_known: dict[tuple[str, int], int] = {}
+    for k in plan.get("knowledge", []):
+        if k["branch"] != branch:
+            continue
+        fluent = (
+            complement(k["literal"])
+            if k["literal"].startswith("neg(")
+            else k["literal"]
+        )
+        if not fluent.startswith(POSTDICTED_PREFIX):
+            continue
+        key = (k["literal"], k["step"])
+        first_known[key] = min(first_known.get(key, k["at"]), k["at"])
+    return sorted(
+        (literal, step, at) for (literal, step), at in first_known.items() if at > step
+    )
+
+
+def _summary(plan: dict[str, Any]) -> str:
+    parts = [f"horizon {plan.get('horizon', '?')}"]
+    n_actions = plan.get("actions", len(plan.get("occurrences", [])))
+    parts.append(f"{n_actions} action{'s' if n_actions != 1 else ''}")
+    n_branches = 1 + len(plan.get("branches", []))
+    parts.append(f"{n_branches} branch{'es' if n_branches != 1 else ''}")
+    if plan.get("strength") is not None:
+        parts.append(f"strength {plan['strength']}")
+    for key, label in (("m_value", "m-value"), ("exogenous", "exogenous actions")):
+        if plan.get(key):
+            parts.append(f"{label} {plan[key]}")
+    return ", ".join(parts)
+
+
+def _unreached(plan: dict[str, Any], root: Node) -> list[int]:
+    reached: set[int] = set()
+
+    def visit(node: Node) -> None:
+        for n in _chain(node):
+            reached.add(n.branch)
+            for _, sub in n.outcomes:
+                visit(sub)
+
+    visit(root)
+    mentioned = {o["branch"] for o in plan.get("occurrences", [])}
+    mentioned |= {b["child"] for b in plan.get("branches", [])}
+    return sorted(mentioned - reached)
+
+
+def plan_tree_text(plan: dict[str, Any]) -> str:
+    """The plan as an indented tree, one line per step and branch (module docstring)."""
+    root = plan_tree(plan)
+    if root is None:
+        status = plan.get("status", "no-plan")
+        horizon = plan.get("horizon")
+        return f"no plan ({status}" + (
+            f", horizon {horizon})" if horizon is not None else ")"
+        )
+    lines = [f"plan: {_summary(plan)}"]
+    width = len(str(plan.get("horizon", 0)))
+
+    def emit(node: Node, indent: str) -> None:
+        for n in _chain(node):
+            head = f"{indent}step {n.step:>{width}} [b{n.branch}]  "
+            if n.is_leaf:
+                text = "GOAL" if n.goal else "no goal"
+                found = postdictions(plan, n.branch)
+                if found:
+                    text += "  postdicted: " + ", ".join(
+                        f"{lit}@{t}" for lit, t, _ in found
+                    )
+                lines.append(head + text)
+            else:
+                lines.append(
+                    head + (", ".join(n.actions) if n.actions else "(no action)")
+                )
+            for literal, sub in n.outcomes:
+                lines.append(f"{indent}  if {literal}:")
+                emit(sub, indent + "    ")
+
+    emit(root, "")
+    unreached = _unreached(plan, root)
+    if unreached:
+        lines.append(
+            "not reached from branch 0: " + ", ".join(f"b{b}" for b in unreached)
+        )
+    return "\n".join(lines) + "\n"
+
+
+def _node_id(node: Node) -> str:
+    return f"s{node.step}b{node.branch}" + ("_leaf" if node.is_leaf else "")
+
+
+def plan_graph(plan: dict[str, Any]) -> graphviz.Digraph:
+    """The plan as a ``graphviz.Digraph``: nodes (step, branch), labelled splits."""
+    dot = graphviz.Digraph(
+        "plan",
+        graph_attr={"rankdir": "TB"},
+        node_attr={"shape": "box", "style": "rounded", "fontsize": "11"},
+        edge_attr={"fontsize": "10"},
+    )
+    root = plan_tree(plan)
+    if root is None:
+        dot.node("none", plan_tree_text(plan).strip(), shape="plaintext")
+        return dot
+    dot.attr(label=f"plan: {_summary(plan)}", labelloc="t")
+
+    def add(node: Node) -> None:
+        for n in _chain(node):
+            label = f"step {n.step}, b{n.branch}"
+            if n.is_leaf:
+                if n.goal:
+                    dot.node(
+                        _node_id(n),
+                        f"{label}\\nGOAL",
+                        shape="doublecircle",
+                        style="filled",
+                        fillcolor="palegreen",
+                        color="darkgreen",
+                    )
+                else:
+                    dot.node(
+                        _node_id(n),
+                        f"{label}\\nno goal",
+                        shape="box",
+                        style="filled,dashed",
+                        fillcolor="mistyrose",
+                        color="red3",
+                    )
+            else:
+                dot.node(
+                    _node_id(n), "\\n".join([label, *(n.actions or ["(no action)"])])
+                )
+            if n.next is not None:
+                dot.edge(_node_id(n), _node_id(n.next))
+            for literal, sub in n.outcomes:
+                dot.edge(_node_id(n), _node_id(sub), label=literal)
+                add(sub)
+
+    add(root)
+    return dot
+
+
+def plan_dot(plan: dict[str, Any]) -> str:
+    """Graphviz DOT source of the plan (see ``plan_graph``)."""
+    return plan_graph(plan).source
+
+
+class Written(NamedTuple):
+    """What ``write_dot`` wrote: the file, its format, and a line to tell the user."""
+
+    path: Path
+    format: str
+    message: str
+
+
+def write_dot(plan: dict[str, Any], path: str | Path) -> Written:
+    """Write the plan picture to ``path``.
+
+    A ``.png``, ``.svg`` or ``.pdf`` path is rendered in that format when
+    Graphviz's ``dot`` is on PATH; without ``dot`` the DOT source goes to the
+    same name with ``.dot`` instead, and the message says so.  Any other path
+    gets the DOT source as it is.
+    """
+    path = Path(path)
+    fmt = path.suffix.lower().lstrip(".")
+    if fmt in RENDERED_FORMATS:
+        if shutil.which("dot") is not None:
+            path.write_bytes(plan_graph(plan).pipe(format=fmt))
+            return Written(path, fmt, f"wrote {path}")
+        fallback = path.with_suffix(".dot")
+        fallback.write_text(plan_dot(plan), encoding="utf-8")
+        return Written(
+            fallback,
+            "dot",
+            f"Graphviz 'dot' is not installed: wrote DOT source to {fallback}"
+            f" instead of {path}",
+        )
+    path.write_text(plan_dot(plan), encoding="utf-8")
+    return Written(path, "dot", f"wrote DOT source to {path}")

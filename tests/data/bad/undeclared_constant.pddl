@@ -1,0 +1,3 @@
+(define (domain door)
+  (:predicates (open ?d))
+  (:action look :effect (open x)))

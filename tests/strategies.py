@@ -1,0 +1,116 @@
+"""Hypothesis generators of small planning problems as SPEC §2 facts.
+
+A generated problem has 2-5 fluents, some of them abnormalities (``ab_*``:
+unknown initially, never changed, used only as negative conditions), 2-5
+actions with 0-2 effect propositions each (0-2 condition literals, one effect
+literal), 0-2 executability conditions, optionally one sensed fluent; the
+initial state is a consistent set of known literals, sometimes with a
+``oneof`` group and an ``orClause``; the goal is 1-2 weak goal literals, or
+strong ones.  The draws are biased towards the door pattern (an action whose
+effect needs ``neg(ab_*)`` and a sensor for that effect), so that plans with
+branches and postdiction are common.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from hypothesis import strategies as st
+
+NORMAL = ["open(d1)", "lit", "at(r1,k)", "has(k)", "on(b,c)"]
+ABNORMAL = ["ab_a0", "ab_a1(d1)"]
+ACTIONS = ["act0", "act1(d1)", "act2", "act3(r1,k)", "act4"]
+
+
+def neg(lit: str) -> str:
+    return lit[4:-1] if lit.startswith("neg(") else f"neg({lit})"
+
+
+def fluent(lit: str) -> str:
+    return lit[4:-1] if lit.startswith("neg(") else lit
+
+
+@dataclass(frozen=True)
+class GenProblem:
+    facts: str
+    fluents: tuple[str, ...]
+    actions: tuple[str, ...]
+
+    def __repr__(self) -> str:  # hypothesis prints this for a falsifying example
+        return "GenProblem(facts=\n" + self.facts + ")"
+
+
+def _lit(draw, fluents: list[str]) -> str:
+    f = draw(st.sampled_from(fluents))
+    return draw(st.sampled_from([f, neg(f)]))
+
+
+@st.composite
+def problems(draw) -> GenProblem:
+    n_fl = draw(st.integers(2, 5))
+    n_ab = draw(st.integers(0, min(2, n_fl - 1)))
+    normal = NORMAL[: n_fl - n_ab]
+    ab = ABNORMAL[:n_ab]
+    facts: set[str] = {f"fl({f})." for f in normal + ab}
+
+    # -- initial state -------------------------------------------------------
+    free = list(normal)  # fluents still unconstrained
+    if len(normal) >= 2 and draw(st.integers(0, 9)) < 3:
+        size = draw(st.integers(2, min(3, len(normal))))
+        group = draw(st.permutations(normal))[:size]
+        for f in group:
+            facts.add(f"oneof(0,{f}).")
+            free.remove(f)
+    init_cands = list(free)
+    if len(normal) >= 2 and draw(st.integers(0, 9)) < 3:
+        pair = draw(st.permutations(normal))[:2]
+        for f in pair:
+            facts.add(f"orClause(0,{draw(st.sampled_from([f, neg(f)]))}).")
+            if f in init_cands:
+                init_cands.remove(f)
+    for f in init_cands:
+        state = draw(st.sampled_from(["true", "false", "unknown"]))
+        if state == "true":
+            facts.add(f"init({f}).")
+        elif state == "false":
+            facts.add(f"init(neg({f})).")
+
+    # -- actions -------------------------------------------------------------
+    n_act = draw(st.integers(2, 5))
+    actions = ACTIONS[:n_act]
+    effects: list[str] = []
+    effect_lits: list[str] = []
+    for a in actions:
+        facts.add(f"a({a}).")
+        for i in range(draw(st.integers(0, 2))):
+            e = f"ep({a},{i})"
+            facts.add(f"hasEP({a},{e}).")
+            eff = _lit(draw, normal)
+            effects.append(fluent(eff))
+            effect_lits.append(eff)
+            facts.add(f"hasEff({e},{eff}).")
+            conds: set[str] = set()
+            if ab and draw(st.booleans()):
+                conds.add(f"neg({draw(st.sampled_from(ab))})")
+            for _ in range(draw(st.integers(0, 2 - len(conds)))):
+                conds.add(_lit(draw, normal))
+            for c in sorted(conds):
+                facts.add(f"hasCond({e},{c}).")
+        for _ in range(draw(st.sampled_from([0, 0, 0, 1, 2]))):
+            facts.add(f"hasPre({a},{_lit(draw, normal)}).")
+    for a in actions:
+        if draw(st.integers(0, 9)) < 4:
+            pool = effects if effects and draw(st.booleans()) else normal
+            facts.add(f"hasKP({a},{draw(st.sampled_from(pool))}).")
+
+    # -- goal ----------------------------------------------------------------
+    n_goal = draw(st.integers(1, min(2, len(normal))))
+    goal_fluents = draw(st.permutations(normal))[:n_goal]
+    kind = "sGoal" if draw(st.integers(0, 3)) == 0 else "goal"
+    for f in goal_fluents:
+        # mostly a value that some effect can bring about
+        made = [lt for lt in effect_lits if fluent(lt) == f]
+        pool = made if made and draw(st.integers(0, 3)) else [f, neg(f)]
+        facts.add(f"{kind}({draw(st.sampled_from(pool))}).")
+
+    return GenProblem("\n".join(sorted(facts)) + "\n", tuple(normal + ab), tuple(actions))

@@ -1,0 +1,152 @@
+#!/usr/bin/env python3
+"""hapx command line: translate, plan, explain, online (SPEC §3).
+
+Everything after ``--`` goes to clingo unchanged (``-- --parallel-mode=2``);
+``--time-limit=N`` there bounds the whole search (wall clock, seconds).
+
+Exit status: 0 plan found / goal reached, 1 no plan / failed, 2 bad input or usage,
+3 solver time-out.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+EXIT_OK, EXIT_NO_PLAN, EXIT_INPUT, EXIT_TIMEOUT = 0, 1, 2, 3
+
+
+class UsageError(Exception):
+    pass
+
+
+class Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # argparse would exit with status 2 too
+        raise UsageError(f"{self.prog}: error: {message}")
+
+
+def build_parser() -> Parser:
+    p = Parser(prog="run.py", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = p.add_subparsers(dest="command", required=True, parser_class=Parser)
+
+    def problem_args(q: argparse.ArgumentParser) -> None:
+        q.add_argument("domain")
+        q.add_argument("problem")
+        q.add_argument("--closed-init", action="store_true", default=None,
+                       help="unlisted fluents are known false (contingent PDDL)")
+
+    t = sub.add_parser("translate", help="print the ASP facts of a problem")
+    problem_args(t)
+    t.add_argument("-o", "--output", help="write the facts to this file")
+
+    pl = sub.add_parser("plan", help="find a conditional plan")
+    problem_args(pl)
+    g = pl.add_mutually_exclusive_group()
+    g.add_argument("--horizon", type=int, help="plan at exactly this horizon")
+    g.add_argument("--max-horizon", type=int, default=12, help="iterative deepening bound")
+    pl.add_argument("--branches", type=int, default=7, help="branch ids 0..N (max splits)")
+    pl.add_argument("--weak", action="store_true", help="treat strong goals as weak")
+    pl.add_argument("--optimize", action="store_true", help="optimise plan quality (quality.lp)")
+    pl.add_argument("--json", action="store_true", help="print the SPEC §3 JSON object")
+    pl.add_argument("--dot", metavar="FILE", help="write the plan tree as Graphviz (.dot/.png/.svg)")
+    pl.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
+
+    inc = sub.add_parser("incremental", help="print the multi-shot form of the encodings")
+    inc.add_argument("files", nargs="*", help="encodings (default: encodings/hapx_base.lp)")
+    return p
+
+
+def split_clingo_args(argv: list[str]) -> tuple[list[str], list[str], float | None]:
+    if "--" not in argv:
+        return argv, [], None
+    i = argv.index("--")
+    ours, theirs = argv[:i], argv[i + 1:]
+    limit = None
+    rest = []
+    for opt in theirs:
+        if opt.startswith("--time-limit="):
+            limit = float(opt.split("=", 1)[1])
+        else:
+            rest.append(opt)
+    return ours, rest, limit
+
+
+def cmd_translate(args: argparse.Namespace) -> int:
+    from hapx.api import translate
+
+    facts = translate(args.domain, args.problem, args.closed_init)
+    if args.output:
+        Path(args.output).write_text(facts)
+    else:
+        sys.stdout.write(facts)
+    return EXIT_OK
+
+
+def cmd_plan(args: argparse.Namespace, clingo_args: list[str], limit: float | None) -> int:
+    from hapx.api import plan_problem
+    from hapx.planner import stderr_progress
+
+    result = plan_problem(
+        args.domain,
+        args.problem,
+        closed_init=args.closed_init,
+        horizon=args.horizon,
+        max_horizon=args.max_horizon,
+        max_branch=args.branches,
+        weak=args.weak,
+        optimize=args.optimize,
+        options=clingo_args,
+        time_limit=limit,
+        progress=None if args.quiet else stderr_progress,
+    )
+    if args.json:
+        print(json.dumps(result))
+    else:
+        from hapx.render import plan_tree_text
+
+        print(plan_tree_text(result))
+    if args.dot and result.get("status") == "plan":
+        from hapx.render import write_dot
+
+        write_dot(result, args.dot)
+    return {"plan": EXIT_OK, "timeout": EXIT_TIMEOUT}.get(result["status"], EXIT_NO_PLAN)
+
+
+def cmd_incremental(args: argparse.Namespace) -> int:
+    from hapx.incremental import incremental_program
+    from hapx.planner import encoding_files
+
+    sys.stdout.write(incremental_program(args.files or encoding_files(), incmode=True))
+    return EXIT_OK
+
+
+def main(argv: list[str] | None = None) -> int:
+    ours, clingo_args, limit = split_clingo_args(list(sys.argv[1:] if argv is None else argv))
+    from translator import InputError
+
+    try:
+        args = build_parser().parse_args(ours)
+        if args.command == "translate":
+            return cmd_translate(args)
+        if args.command == "plan":
+            return cmd_plan(args, clingo_args, limit)
+        if args.command == "incremental":
+            return cmd_incremental(args)
+    except UsageError as err:
+        print(err, file=sys.stderr)
+        return EXIT_INPUT
+    except InputError as err:
+        print(err, file=sys.stderr)
+        return EXIT_INPUT
+    except RuntimeError as err:  # clingo reports bad options and programs this way
+        print(f"run.py: error: {err}", file=sys.stderr)
+        return EXIT_INPUT
+    return EXIT_INPUT
+
+
+if __name__ == "__main__":
+    sys.exit(main())
