@@ -377,7 +377,8 @@ class Reader:
         if len(args) != len(types):
             raise self.error(node, f"wrong arity: {sym.name} takes {len(types)} "
                              f"argument(s), found {len(args)}")
-        return Atom(sym.name, tuple(self._term(a, scope, t) for a, t in zip(args, types)))
+        terms = (self._term(a, scope, t) for a, t in zip(args, types, strict=True))
+        return Atom(sym.name, tuple(terms))
 
     def _term(self, node: Node, scope: dict[str, str] | None, typ: str) -> str:
         name = self._symbol(node, "a variable or an object name").name

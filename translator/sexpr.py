@@ -63,7 +63,7 @@ class SList:
 Node = Symbol | SList
 
 
-class _TooDeep(Exception):
+class _TooDeepError(Exception):
     def __init__(self, line: int, column: int) -> None:
         self.line, self.column = line, column
 
@@ -80,7 +80,7 @@ class _Build(Transformer):
         items = tuple(_node(c) for c in children[1:-1])
         depth = 1 + max((i.depth for i in items if isinstance(i, SList)), default=0)
         if depth > MAX_DEPTH:
-            raise _TooDeep(lpar.line, lpar.column)
+            raise _TooDeepError(lpar.line, lpar.column)
         return SList(items, lpar.line, lpar.column, depth)
 
     def start(self, children: list) -> list[Node]:
@@ -112,13 +112,14 @@ def read_source(path: str | Path) -> str:
 
 def parse(text: str, file: str) -> list[Node]:
     """The top-level S-expressions of ``text``."""
+    text = text.removeprefix("\ufeff")  # a byte-order mark is no content
     bad = _BINARY.search(text)
     if bad:
         raise InputError(file, *_line_col(text, bad.start()),
                          f"binary data: control character U+{ord(bad.group()):04X}")
     try:
         return _PARSER.parse(text)
-    except _TooDeep as e:
+    except _TooDeepError as e:
         raise InputError(file, e.line, e.column,
                          f"parentheses nested deeper than {MAX_DEPTH} levels") from None
     except UnexpectedToken as e:
