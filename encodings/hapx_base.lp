@@ -38,6 +38,11 @@ splits.  Raise it for problems with many contingencies (the runner does so).
 *%
 #const strong_goals = 1.
 
+%*! max_actions
+Concurrency limit: at most max_actions of the agent's own actions per node; 0: no limit.
+*%
+#const max_actions = 0.
+
 #defined ea/1.      #defined hasPre/2.  #defined hasKP/2.   #defined hasCond/2.
 #defined init/1.    #defined oneof/2.   #defined orClause/2.
 #defined goal/1.    #defined sGoal/1.   #defined exec/3.    #defined sensed/2.
@@ -97,6 +102,9 @@ app(E,T,T1,B1) :- apply(E,T,B), T1 = T+1, nextBr(T,B,B1), uBr(T1,B1), time(T1).
 % literals, are applied at the same node: postdiction would be unsound (SPEC §4).
 :- apply(E1,T,B), apply(E2,T,B), E1 < E2, hasEff(E1,L), hasEff(E2,L), time(T).
 :- apply(E1,T,B), apply(E2,T,B), hasEff(E1,L), hasEff(E2,LC), compl(L,LC), time(T).
+
+% At most max_actions actions of the agent per node (when max_actions > 0).
+:- uBr(T,B), max_actions > 0, #count{ A : occ(A,T,B), not ea(A) } > max_actions, time(T).
 
 %# Sensing and branching (seed rule 7, T7-T9 of HPX) --------------------------------
 %*! split(T,B,F)

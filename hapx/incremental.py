@@ -32,6 +32,14 @@ HORIZON = "horizon"
 QUERY = "query"
 
 
+BODY_STATEMENTS = (
+    ast.ASTType.Rule,
+    ast.ASTType.Minimize,
+    ast.ASTType.External,
+    ast.ASTType.Heuristic,
+)
+
+
 class EncodingError(Exception):
     """An encoding breaks the one-time-atom convention."""
 
@@ -103,12 +111,13 @@ def split_parts(files: Sequence[str]) -> tuple[list[str], list[str], list[str]]:
             return
         if kind == ast.ASTType.Comment:
             return
-        if kind != ast.ASTType.Rule:
+        if kind not in BODY_STATEMENTS:
             base.append(str(stm))
             return
-        head = stm.head
+        head = getattr(stm, "head", None)
         if (
-            head.ast_type == ast.ASTType.Literal
+            head is not None
+            and head.ast_type == ast.ASTType.Literal
             and head.atom.ast_type == ast.ASTType.SymbolicAtom
             and head.atom.symbol.ast_type == ast.ASTType.Function
             and head.atom.symbol.name == TIME
@@ -135,7 +144,10 @@ def split_parts(files: Sequence[str]) -> tuple[list[str], list[str], list[str]]:
             base.append(str(stm))
             base_rules.append(stm)
             return
-        _signatures(stm.head, step_heads)
+        if head is not None:
+            _signatures(head, step_heads)
+        elif kind == ast.ASTType.External:
+            _signatures(stm.atom, step_heads)
         key = body[times[0]].atom.symbol.arguments[0]
 
         def keyed(value: ast.AST) -> str:

@@ -38,7 +38,7 @@ def plan_from_atoms(atoms: Iterable[clingo.Symbol], horizon: int, status: str = 
     """The SPEC §3 plan object of one answer set (all its atoms)."""
     occ, nextbr, splits, leaves, wgoal, knowledge = [], [], {}, [], set(), []
     exo_actions: set[str] = set()
-    exo_happened = 0
+    measured: dict[str, int] = {}
     for atom in atoms:
         name, args = atom.name, atom.arguments
         if name == "occ" and len(args) == 3:
@@ -55,18 +55,20 @@ def plan_from_atoms(atoms: Iterable[clingo.Symbol], horizon: int, status: str = 
             knowledge.append((args[3].number, args[2].number, args[1].number, _sym(args[0])))
         elif name == "ea" and len(args) == 1:
             exo_actions.add(_sym(args[0]))
-        elif name == "exoHappened":
-            exo_happened += 1
+        elif name in ("strength", "mVal") and len(args) == 2 and args[1].number == horizon:
+            measured[name] = args[0].number
     occ.sort()
     nextbr.sort()
     knowledge.sort()
     own = [o for o in occ if o[2] not in exo_actions]
-    strength = 100 * len(wgoal & set(leaves)) // len(leaves) if leaves else 0
+    strength = measured.get("strength")
+    if strength is None:  # quality.lp not loaded: the same figure, counted here
+        strength = 100 * len(wgoal & set(leaves)) // len(leaves) if leaves else 0
     return {
         "status": status,
         "horizon": horizon,
         "strength": strength,
-        "m_value": 0,
+        "m_value": measured.get("mVal", 0),
         "exogenous": sum(1 for o in occ if o[2] in exo_actions),
         "actions": len(own),
         "occurrences": [{"action": a, "step": t, "branch": b} for t, b, a in occ],

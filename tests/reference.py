@@ -108,7 +108,11 @@ class Problem:
 
         def lit(sym: clingo.Symbol) -> Literal:
             pos = True
-            if sym.type == clingo.SymbolType.Function and sym.name == "neg" and len(sym.arguments) == 1:
+            if (
+                sym.type == clingo.SymbolType.Function
+                and sym.name == "neg"
+                and len(sym.arguments) == 1
+            ):
                 sym, pos = sym.arguments[0], False
             key = str(sym)
             if key not in index:
@@ -265,10 +269,18 @@ class _Judge:
         self.occ: dict[tuple[int, int], list[str]] = defaultdict(list)
         for o in plan.get("occurrences", []):
             self.occ[(int(o["step"]), int(o["branch"]))].append(norm(o["action"]))
-        self.splits = [
-            _Split(int(b["step"]), int(b["parent"]), int(b["child"]), norm(b["literal"]))
-            for b in plan.get("branches", [])
-        ]
+        self.splits = []
+        for b in plan.get("branches", []):
+            if not b.get("literal"):
+                self.bad(
+                    "structure",
+                    f"nextBr({b['step']},{b['parent']},{b['child']})",
+                    "split without a sensing literal",
+                )
+                continue
+            self.splits.append(
+                _Split(int(b["step"]), int(b["parent"]), int(b["child"]), norm(b["literal"]))
+            )
         self.entry: dict[int, _Split] = {}
         self.children: dict[int, list[_Split]] = defaultdict(list)
         self.branches = {0}
@@ -278,7 +290,14 @@ class _Judge:
         self._conflicts_seen: set[tuple[int, int]] = set()
         self.vacuous_goal_only = False
 
-    def bad(self, kind: str, atom: str, message: str, world: int | None = None, branch: int | None = None) -> None:
+    def bad(
+        self,
+        kind: str,
+        atom: str,
+        message: str,
+        world: int | None = None,
+        branch: int | None = None,
+    ) -> None:
         traj = None
         if world is not None and branch is not None:
             traj = [self.p.state_str(s) for s in self.trajectory(branch, world)]
@@ -292,7 +311,11 @@ class _Judge:
         for sp in self.splits:
             atom = f"nextBr({sp.step},{sp.parent},{sp.child})"
             if sp.child == 0 or sp.child in self.entry:
-                self.bad("structure", atom, f"branch {sp.child} is created more than once (or is the root)")
+                self.bad(
+                    "structure",
+                    atom,
+                    f"branch {sp.child} is created more than once (or is the root)",
+                )
                 continue
             self.entry[sp.child] = sp
             self.children[sp.parent].append(sp)
@@ -302,7 +325,9 @@ class _Judge:
             if sp.parent not in self.branches:
                 self.bad("structure", atom, f"parent branch {sp.parent} does not exist")
             elif sp.parent != 0 and sp.step <= self.entry[sp.parent].step:
-                self.bad("structure", atom, f"branch {sp.parent} splits at or before its own creation")
+                self.bad(
+                    "structure", atom, f"branch {sp.parent} splits at or before its own creation"
+                )
             try:
                 f, _ = self.p.lit_of(sp.literal)
             except KeyError:
@@ -331,7 +356,9 @@ class _Judge:
                 if b not in self.branches:
                     self.bad("structure", atom, f"branch {b} does not exist")
                 elif b != 0 and t <= self.entry[b].step:
-                    parent_acts = sorted(self.occ.get((t, self.owner_chain(self.entry[b].parent, t)), []))
+                    parent_acts = sorted(
+                        self.occ.get((t, self.owner_chain(self.entry[b].parent, t)), [])
+                    )
                     if a not in parent_acts:
                         self.bad(
                             "structure",
@@ -447,7 +474,11 @@ class _Judge:
         self.check_pre()
         self.check_goals()
         return Report(
-            self.violations, len(self.p.worlds()), self.vacuous, self.checked, self.vacuous_goal_only
+            self.violations,
+            len(self.p.worlds()),
+            self.vacuous,
+            self.checked,
+            self.vacuous_goal_only,
         )
 
     def check_knowledge(self) -> None:
@@ -493,12 +524,15 @@ class _Judge:
                     self.vacuous += 1
                     continue
                 for lt in self.p.pre.get(a, []):
-                    w = next((w for w in worlds if not self.p.holds(self.trajectory(b, w)[t], lt)), None)
+                    w = next(
+                        (w for w in worlds if not self.p.holds(self.trajectory(b, w)[t], lt)), None
+                    )
                     if w is not None:
                         self.bad(
                             "pre",
                             f"occ({a},{t},{b})",
-                            f"precondition {self.p.lit_str(lt)} is false at step {t} in a reaching world",
+                            f"precondition {self.p.lit_str(lt)} is false at step {t} "
+                            "in a world that reaches the node",
                             w,
                             b,
                         )
@@ -523,7 +557,14 @@ class _Judge:
                 continue
             reachable_goal = True
             for lt in goal_lits:
-                w = next((w for w in worlds if not self.p.holds(self.trajectory(b, w)[self.horizon], lt)), None)
+                w = next(
+                    (
+                        w
+                        for w in worlds
+                        if not self.p.holds(self.trajectory(b, w)[self.horizon], lt)
+                    ),
+                    None,
+                )
                 if w is not None:
                     self.bad(
                         "goal",
@@ -536,9 +577,15 @@ class _Judge:
         if status == "plan" and (goal_lits or leaves):
             if self.p.sgoal:
                 # an unreachable (e.g. inconsistent, brInvalid) branch needs no goal
-                missing = sorted(b for b in self.branches - goal_leaves if self.reaching(b, self.horizon))
+                missing = sorted(
+                    b for b in self.branches - goal_leaves if self.reaching(b, self.horizon)
+                )
                 if missing:
-                    self.bad("goal", f"leaves {missing}", "strong goal: these reachable branches are not goal leaves")
+                    self.bad(
+                        "goal",
+                        f"leaves {missing}",
+                        "strong goal: these reachable branches are not goal leaves",
+                    )
             elif not goal_leaves:
                 self.bad("goal", "leaves", "weak goal: no leaf reaches the goal")
         self.vacuous_goal_only = bool(goal_leaves) and not reachable_goal
@@ -551,7 +598,9 @@ def check_plan(problem: Problem | str, plan: dict[str, Any]) -> Report:
     return _Judge(problem, plan).run()
 
 
-def assert_sound(problem: Problem | str, plan: dict[str, Any], kinds: tuple[str, ...] | None = None) -> Report:
+def assert_sound(
+    problem: Problem | str, plan: dict[str, Any], kinds: tuple[str, ...] | None = None
+) -> Report:
     """check_plan, raising AssertionError with facts, plan and counterexamples."""
     if isinstance(problem, str):
         problem = Problem.from_facts(problem)
@@ -562,7 +611,9 @@ def assert_sound(problem: Problem | str, plan: dict[str, Any], kinds: tuple[str,
     return report
 
 
-def failure_message(problem: Problem, plan: dict[str, Any], report: Report, bad: list[Violation]) -> str:
+def failure_message(
+    problem: Problem, plan: dict[str, Any], report: Report, bad: list[Violation]
+) -> str:
     return "\n".join(
         [
             "plan is not sound under the possible-worlds semantics",
@@ -580,15 +631,62 @@ def failure_message(problem: Problem, plan: dict[str, Any], report: Report, bad:
 
 def format_plan(plan: dict[str, Any]) -> str:
     lines = [f"horizon {plan.get('horizon')}"]
-    for o in sorted(plan.get("occurrences", []), key=lambda o: (o["branch"], o["step"], o["action"])):
+    for o in sorted(
+        plan.get("occurrences", []), key=lambda o: (o["branch"], o["step"], o["action"])
+    ):
         lines.append(f"  occ({o['action']},{o['step']},{o['branch']})")
     for b in plan.get("branches", []):
         lines.append(f"  split step {b['step']}: {b['parent']} -> {b['child']} on {b['literal']}")
     for leaf in plan.get("leaves", []):
         lines.append(f"  leaf {leaf['branch']} goal={leaf.get('goal')}")
-    ks = sorted(plan.get("knowledge", []), key=lambda k: (k["branch"], k["at"], k["step"], k["literal"]))
-    lines.append("  knowledge: " + " ".join(f"knows({k['literal']},{k['step']},{k['at']},{k['branch']})" for k in ks))
+    ks = sorted(
+        plan.get("knowledge", []), key=lambda k: (k["branch"], k["at"], k["step"], k["literal"])
+    )
+    lines.append(
+        "  knowledge: "
+        + " ".join(f"knows({k['literal']},{k['step']},{k['at']},{k['branch']})" for k in ks)
+    )
     return "\n".join(lines)
+
+
+def owner(plan: dict[str, Any], branch: int, step: int) -> int:
+    """The branch whose actions run at ``step`` on ``branch``'s path."""
+    entry = {int(b["child"]): (int(b["step"]), int(b["parent"])) for b in plan.get("branches", [])}
+    seen = set()
+    while branch in entry and step <= entry[branch][0] and branch not in seen:
+        seen.add(branch)
+        branch = entry[branch][1]
+    return branch
+
+
+def postdictive(plan: dict[str, Any]) -> list[dict[str, Any]]:
+    """Knowledge about a past step that was not known at that step.
+
+    The entries ``knows(L,T,T1,B)``, ``T < T1``, such that L about T was not
+    known at T (in the branch that owned step T on B's path), and that are not
+    the sensing result itself (a split at step T on B's path on L's fluent).
+    This is what postdiction and backward inertia derive.
+    """
+    known = {
+        (norm(k["literal"]), int(k["step"]), int(k["at"]), int(k["branch"]))
+        for k in plan.get("knowledge", [])
+    }
+    sensed = {
+        (int(b["step"]), int(b["parent"]), norm(b["literal"])) for b in plan.get("branches", [])
+    }
+    out = []
+    for k in plan.get("knowledge", []):
+        lit, t, t1, b = norm(k["literal"]), int(k["step"]), int(k["at"]), int(k["branch"])
+        if t >= t1:
+            continue
+        o = owner(plan, b, t)
+        if (lit, t, t, o) in known:
+            continue
+        f = lit[4:-1] if lit.startswith("neg(") else lit
+        if (t, o, f"neg({f})") in sensed:
+            continue
+        out.append(k)
+    return out
 
 
 def worlds_of(text: str) -> list[set[str]]:
@@ -607,5 +705,7 @@ __all__ = [
     "failure_message",
     "format_plan",
     "norm",
+    "owner",
+    "postdictive",
     "worlds_of",
 ]

@@ -52,18 +52,23 @@ def problems(draw) -> GenProblem:
     normal = NORMAL[: n_fl - n_ab]
     ab = ABNORMAL[:n_ab]
     facts: set[str] = {f"fl({f})." for f in normal + ab}
+    # the door pattern: act0 makes normal[0] true unless ab[0]; act1 senses it
+    door = bool(ab) and draw(st.integers(0, 3)) == 0
 
     # -- initial state -------------------------------------------------------
     free = list(normal)  # fluents still unconstrained
-    if len(normal) >= 2 and draw(st.integers(0, 9)) < 3:
-        size = draw(st.integers(2, min(3, len(normal))))
-        group = draw(st.permutations(normal))[:size]
+    if door:
+        facts.add(f"init(neg({normal[0]})).")
+        free.remove(normal[0])
+    if len(free) >= 2 and draw(st.integers(0, 9)) < 3:
+        size = draw(st.integers(2, min(3, len(free))))
+        group = draw(st.permutations(free))[:size]
         for f in group:
             facts.add(f"oneof(0,{f}).")
             free.remove(f)
     init_cands = list(free)
-    if len(normal) >= 2 and draw(st.integers(0, 9)) < 3:
-        pair = draw(st.permutations(normal))[:2]
+    if len(free) >= 2 and draw(st.integers(0, 9)) < 3:
+        pair = draw(st.permutations(free))[:2]
         for f in pair:
             facts.add(f"orClause(0,{draw(st.sampled_from([f, neg(f)]))}).")
             if f in init_cands:
@@ -80,9 +85,20 @@ def problems(draw) -> GenProblem:
     actions = ACTIONS[:n_act]
     effects: list[str] = []
     effect_lits: list[str] = []
+    if door:
+        e = f"ep({actions[0]},0)"
+        facts |= {
+            f"hasEP({actions[0]},{e}).",
+            f"hasCond({e},neg({ab[0]})).",
+            f"hasEff({e},{normal[0]}).",
+            f"hasKP({actions[1]},{normal[0]}).",
+        }
+        effects.append(normal[0])
+        effect_lits.append(normal[0])
     for a in actions:
         facts.add(f"a({a}).")
-        for i in range(draw(st.integers(0, 2))):
+        first = 1 if door and a == actions[0] else 0
+        for i in range(first, first + draw(st.integers(0, 2 - first))):
             e = f"ep({a},{i})"
             facts.add(f"hasEP({a},{e}).")
             eff = _lit(draw, normal)
@@ -99,13 +115,15 @@ def problems(draw) -> GenProblem:
         for _ in range(draw(st.sampled_from([0, 0, 0, 1, 2]))):
             facts.add(f"hasPre({a},{_lit(draw, normal)}).")
     for a in actions:
-        if draw(st.integers(0, 9)) < 4:
+        if not (door and a == actions[1]) and draw(st.integers(0, 9)) < 4:
             pool = effects if effects and draw(st.booleans()) else normal
             facts.add(f"hasKP({a},{draw(st.sampled_from(pool))}).")
 
     # -- goal ----------------------------------------------------------------
     n_goal = draw(st.integers(1, min(2, len(normal))))
     goal_fluents = draw(st.permutations(normal))[:n_goal]
+    if door and normal[0] not in goal_fluents:
+        goal_fluents[0] = normal[0]
     kind = "sGoal" if draw(st.integers(0, 3)) == 0 else "goal"
     for f in goal_fluents:
         # mostly a value that some effect can bring about

@@ -16,7 +16,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from tests.reference import Problem, check_plan, failure_message
+from tests.reference import Problem, check_plan, failure_message, postdictive
 from tests.strategies import GenProblem, problems
 
 try:
@@ -24,7 +24,9 @@ try:
 except ImportError:  # the planner is written in parallel
     solve_models = None
 
-needs_planner = pytest.mark.skipif(solve_models is None, reason="hapx.planner.solve_models not available yet")
+needs_planner = pytest.mark.skipif(
+    solve_models is None, reason="hapx.planner.solve_models not available yet"
+)
 
 HORIZONS = (1, 2, 3)
 MODELS = 5  # answer sets judged per horizon
@@ -37,20 +39,19 @@ def judge_all(gp: GenProblem, stats: dict | None = None) -> None:
         for plan in solve_models(gp.facts, h, limit=MODELS):
             report = check_plan(problem, plan)
             if report.violations:
-                raise AssertionError(f"horizon {h}:\n" + failure_message(problem, plan, report, report.violations))
+                raise AssertionError(
+                    f"horizon {h}:\n" + failure_message(problem, plan, report, report.violations)
+                )
             if stats is not None:
                 stats["plans"] += 1
                 stats["vacuous"] += report.vacuous
                 stats["knows"] += len(plan.get("knowledge", []))
                 if plan.get("branches"):
                     stats["split"] += 1
-                if any(k["step"] < k["at"] and k["literal"].startswith(("ab_", "neg(ab_")) for k in plan["knowledge"]):
+                if any("ab_" in k["literal"] for k in plan["knowledge"]):
+                    # abnormalities are only ever learnt by postdiction
                     stats["postdiction_ab"] += 1
-                if plan.get("branches") and any(
-                    k["step"] < b["step"] and k["at"] > b["step"]
-                    for k in plan["knowledge"]
-                    for b in plan["branches"]
-                ):
+                if plan.get("branches") and postdictive(plan):
                     stats["postdiction"] += 1
 
 
@@ -69,7 +70,15 @@ def test_planner_is_sound(gp: GenProblem) -> None:
 @needs_planner
 def test_generated_problems_have_branching_postdictive_plans() -> None:
     """The generator is not vacuous: plans with splits and postdiction occur."""
-    stats = {"problems": 0, "plans": 0, "split": 0, "postdiction": 0, "postdiction_ab": 0, "vacuous": 0, "knows": 0}
+    stats = {
+        "problems": 0,
+        "plans": 0,
+        "split": 0,
+        "postdiction": 0,
+        "postdiction_ab": 0,
+        "vacuous": 0,
+        "knows": 0,
+    }
 
     @settings(max_examples=80, deadline=None, database=None, derandomize=True)
     @given(problems())
@@ -82,7 +91,8 @@ def test_generated_problems_have_branching_postdictive_plans() -> None:
     print(f"\nnon-vacuity sample: {stats} in {time.perf_counter() - start:.1f}s")
     assert stats["plans"] >= 20
     assert stats["split"] >= 3
-    assert stats["postdiction"] >= 1
+    assert stats["postdiction"] >= 3
+    assert stats["postdiction_ab"] >= 1
 
 
 # -- robustness of the judge on arbitrary plan dicts --------------------------
@@ -106,17 +116,33 @@ def problem_and_plan(draw):
             }
         )
     occ = [
-        {"action": draw(st.sampled_from(gp.actions)), "step": draw(st.integers(0, h)), "branch": draw(st.integers(0, nb))}
+        {
+            "action": draw(st.sampled_from(gp.actions)),
+            "step": draw(st.integers(0, h)),
+            "branch": draw(st.integers(0, nb)),
+        }
         for _ in range(draw(st.integers(0, 4)))
     ]
     knowledge = []
     for _ in range(draw(st.integers(0, 6))):
         t1 = draw(st.integers(0, h))
         knowledge.append(
-            {"literal": draw(st.sampled_from(lits)), "step": draw(st.integers(0, t1)), "at": t1, "branch": draw(st.integers(0, nb))}
+            {
+                "literal": draw(st.sampled_from(lits)),
+                "step": draw(st.integers(0, t1)),
+                "at": t1,
+                "branch": draw(st.integers(0, nb)),
+            }
         )
     leaves = [{"branch": b, "goal": draw(st.booleans())} for b in range(nb + 1)]
-    plan = {"status": "plan", "horizon": h, "occurrences": occ, "branches": branches, "leaves": leaves, "knowledge": knowledge}
+    plan = {
+        "status": "plan",
+        "horizon": h,
+        "occurrences": occ,
+        "branches": branches,
+        "leaves": leaves,
+        "knowledge": knowledge,
+    }
     return problem, plan
 
 
@@ -126,5 +152,7 @@ def test_reference_judges_any_plan_dict(pp) -> None:
     problem, plan = pp
     report = check_plan(problem, plan)
     assert report.checked >= len(plan["knowledge"])
-    assert all(v.kind in {"knows", "pre", "goal", "conflict", "structure"} for v in report.violations)
+    assert all(
+        v.kind in {"knows", "pre", "goal", "conflict", "structure"} for v in report.violations
+    )
     report.format()

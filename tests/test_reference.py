@@ -22,7 +22,9 @@ def k(lit: str, t: int, t1: int, b: int) -> dict:
     return {"literal": lit, "step": t, "at": t1, "branch": b}
 
 
-def door_plan(knowledge: list[dict], leaves: list[dict] | None = None, extra_occ: list[dict] | None = None) -> dict:
+def door_plan(
+    knowledge: list[dict], leaves: list[dict] | None = None, extra_occ: list[dict] | None = None
+) -> dict:
     return {
         "status": "plan",
         "horizon": 2,
@@ -32,7 +34,9 @@ def door_plan(knowledge: list[dict], leaves: list[dict] | None = None, extra_occ
         ]
         + (extra_occ or []),
         "branches": [{"step": 1, "parent": 0, "child": 1, "literal": "neg(open(d1))"}],
-        "leaves": leaves if leaves is not None else [{"branch": 0, "goal": True}, {"branch": 1, "goal": False}],
+        "leaves": leaves
+        if leaves is not None
+        else [{"branch": 0, "goal": True}, {"branch": 1, "goal": False}],
         "knowledge": knowledge,
     }
 
@@ -89,7 +93,9 @@ def test_door_unsound_knowledge_reported(bad):
 
 
 def test_literals_compared_as_symbols():
-    report = check_plan(DOOR, door_plan([k("neg( ab_doopen(d1) )", 0, 2, 0), k("neg(open(d1) )", 0, 0, 0)]))
+    report = check_plan(
+        DOOR, door_plan([k("neg( ab_doopen(d1) )", 0, 2, 0), k("neg(open(d1) )", 0, 0, 0)])
+    )
     assert report.ok
 
 
@@ -157,14 +163,23 @@ def test_oneof_worlds():
 
 
 def plan0(knowledge: list[dict]) -> dict:
-    return {"status": "plan", "horizon": 0, "occurrences": [], "branches": [], "leaves": [], "knowledge": knowledge}
+    return {
+        "status": "plan",
+        "horizon": 0,
+        "occurrences": [],
+        "branches": [],
+        "leaves": [],
+        "knowledge": knowledge,
+    }
 
 
 def test_oneof_knowledge():
     facts = ONEOF + "init(neg(at(2))).\n"
     assert check_plan(facts, plan0([k("at(3)", 0, 0, 0), k("neg(at(2))", 0, 0, 0)])).ok
     assert atoms(check_plan(ONEOF, plan0([k("at(3)", 0, 0, 0)])), "knows") == {"knows(at(3),0,0,0)"}
-    assert atoms(check_plan(ONEOF, plan0([k("neg(at(3))", 0, 0, 0)])), "knows") == {"knows(neg(at(3)),0,0,0)"}
+    assert atoms(check_plan(ONEOF, plan0([k("neg(at(3))", 0, 0, 0)])), "knows") == {
+        "knows(neg(at(3)),0,0,0)"
+    }
     assert atoms(check_plan(ONEOF, plan0([k("x", 0, 0, 0)])), "knows") == {"knows(x,0,0,0)"}
 
 
@@ -237,7 +252,14 @@ def test_nested_branch_paths_sound():
 
 @pytest.mark.parametrize(
     "bad",
-    [k("q", 1, 2, 2), k("p", 0, 2, 3), k("neg(q)", 1, 1, 2), k("q", 1, 1, 1), k("p", 0, 0, 0), k("neg(q)", 1, 2, 1)],
+    [
+        k("q", 1, 2, 2),
+        k("p", 0, 2, 3),
+        k("neg(q)", 1, 1, 2),
+        k("q", 1, 1, 1),
+        k("p", 0, 0, 0),
+        k("neg(q)", 1, 2, 1),
+    ],
 )
 def test_nested_branch_paths_unsound(bad):
     report = check_plan(TWO, two_plan([bad]))
@@ -284,13 +306,17 @@ def test_vacuous_branch_counted():
 def test_conditional_effects_and_inertia():
     facts = """
     fl(on). fl(lit). fl(ab_t). a(toggle). a(look). hasKP(look,lit).
-    hasEP(toggle,ep(toggle,0)). hasCond(ep(toggle,0),on). hasCond(ep(toggle,0),neg(ab_t)). hasEff(ep(toggle,0),lit).
+    hasEP(toggle,ep(toggle,0)). hasCond(ep(toggle,0),on). hasCond(ep(toggle,0),neg(ab_t)).
+    hasEff(ep(toggle,0),lit).
     init(on). init(neg(lit)).
     """
     plan = {
         "status": "plan",
         "horizon": 3,
-        "occurrences": [{"action": "toggle", "step": 0, "branch": 0}, {"action": "look", "step": 2, "branch": 0}],
+        "occurrences": [
+            {"action": "toggle", "step": 0, "branch": 0},
+            {"action": "look", "step": 2, "branch": 0},
+        ],
         "branches": [{"step": 2, "parent": 0, "child": 1, "literal": "neg(lit)"}],
         "leaves": [],
         "knowledge": [
@@ -316,7 +342,10 @@ def test_complementary_effects_reported():
     plan = {
         "status": "plan",
         "horizon": 1,
-        "occurrences": [{"action": "x", "step": 0, "branch": 0}, {"action": "y", "step": 0, "branch": 0}],
+        "occurrences": [
+            {"action": "x", "step": 0, "branch": 0},
+            {"action": "y", "step": 0, "branch": 0},
+        ],
         "branches": [],
         "leaves": [],
         "knowledge": [],
@@ -344,14 +373,32 @@ def test_child_acting_in_parents_past_is_structural_error():
 
 
 def test_action_at_horizon_and_future_knowledge_are_structural_errors():
-    plan = door_plan([k("open(d1)", 2, 1, 0)], extra_occ=[{"action": "doopen(d1)", "step": 2, "branch": 0}])
-    assert atoms(check_plan(DOOR, plan), "structure") == {"occ(doopen(d1),2,0)", "knows(open(d1),2,1,0)"}
+    plan = door_plan(
+        [k("open(d1)", 2, 1, 0)], extra_occ=[{"action": "doopen(d1)", "step": 2, "branch": 0}]
+    )
+    assert atoms(check_plan(DOOR, plan), "structure") == {
+        "occ(doopen(d1),2,0)",
+        "knows(open(d1),2,1,0)",
+    }
 
 
 def test_problem_parse():
     p = Problem.from_facts(DOOR)
     assert [str(f) for f in p.fluents] == ["ab_doopen(d1)", "open(d1)"]
     assert p.kp == {"senseopen(d1)": {p.index["open(d1)"]}}
-    assert p.eps["doopen(d1)"] == [("ep(doopen(d1),0)", [(p.index["ab_doopen(d1)"], False)], (p.index["open(d1)"], True))]
+    assert p.eps["doopen(d1)"] == [
+        ("ep(doopen(d1),0)", [(p.index["ab_doopen(d1)"], False)], (p.index["open(d1)"], True))
+    ]
     with pytest.raises(ValueError):
         Problem.from_facts("fl(p). init(q).")
+
+
+def test_postdictive_knowledge_detected():
+    from tests.reference import owner, postdictive
+
+    plan = door_plan(SOUND_DOOR)
+    assert owner(plan, 1, 1) == 0 and owner(plan, 1, 2) == 1 and owner(plan, 0, 2) == 0
+    got = {(x["literal"], x["step"], x["at"], x["branch"]) for x in postdictive(plan)}
+    assert ("neg(ab_doopen(d1))", 0, 2, 0) in got and ("ab_doopen(d1)", 0, 2, 1) in got
+    assert ("neg(open(d1))", 0, 2, 1) not in got  # known at 0 already
+    assert ("open(d1)", 1, 2, 0) not in got  # the sensing result itself

@@ -55,6 +55,21 @@ def build_parser() -> Parser:
     pl.add_argument("--dot", metavar="FILE", help="write the plan tree as Graphviz (.dot/.png/.svg)")
     pl.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
 
+    on = sub.add_parser("online", help="control a (simulated) robot online")
+    problem_args(on)
+    on.add_argument("--world", required=True, help="world file: true/1, happens/2 facts")
+    on.add_argument("--max-horizon", type=int, default=20)
+    on.add_argument("--branches", type=int, default=7, help="branch ids 0..N (max splits)")
+    on.add_argument("--concurrency", type=int, default=0,
+                    help="at most N own actions per step (0: no limit)")
+    on.add_argument("--optimize", action="store_true", help="choose plans by quality.lp")
+    on.add_argument("--opt-budget", type=float, default=1.0,
+                    help="seconds of optimisation per re-plan after the first plan")
+    on.add_argument("--budget", type=float, default=120.0, help="wall-clock budget (s)")
+    on.add_argument("--from-scratch", action="store_true",
+                    help="re-ground and re-solve from scratch after every event (baseline)")
+    on.add_argument("--json", action="store_true", help="one SPEC §3 event per line")
+
     inc = sub.add_parser("incremental", help="print the multi-shot form of the encodings")
     inc.add_argument("files", nargs="*", help="encodings (default: encodings/hapx_base.lp)")
     return p
@@ -116,6 +131,32 @@ def cmd_plan(args: argparse.Namespace, clingo_args: list[str], limit: float | No
     return {"plan": EXIT_OK, "timeout": EXIT_TIMEOUT}.get(result["status"], EXIT_NO_PLAN)
 
 
+def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | None) -> int:
+    from hapx.api import translate
+    from hapx.controller import Controller, Settings
+    from hapx.story import story_line
+    from hapx.world import SimulatedWorld
+
+    facts = translate(args.domain, args.problem, args.closed_init)
+    world = SimulatedWorld.from_file(facts, args.world)
+    settings = Settings(
+        max_horizon=args.max_horizon,
+        max_branch=args.branches,
+        max_actions=args.concurrency,
+        optimize=args.optimize,
+        opt_budget=args.opt_budget,
+        budget=limit if limit is not None else args.budget,
+        from_scratch=args.from_scratch,
+        options=clingo_args,
+    )
+
+    def show(event: dict) -> None:
+        print(json.dumps(event) if args.json else story_line(event), flush=True)
+
+    final = Controller(facts, world, settings, on_event=show).run()
+    return EXIT_OK if final["event"] == "goal" else EXIT_NO_PLAN
+
+
 def cmd_incremental(args: argparse.Namespace) -> int:
     from hapx.incremental import incremental_program
     from hapx.planner import encoding_files
@@ -134,6 +175,8 @@ def main(argv: list[str] | None = None) -> int:
             return cmd_translate(args)
         if args.command == "plan":
             return cmd_plan(args, clingo_args, limit)
+        if args.command == "online":
+            return cmd_online(args, clingo_args, limit)
         if args.command == "incremental":
             return cmd_incremental(args)
     except UsageError as err:

@@ -312,7 +312,7 @@ class Reader:
             if not values:
                 raise self.error(key, f"expected a value after {key.name}")
             if key.name == ":effect":
-                effects += self._flat_effect(key, values, scope)
+                effects += self._flat_effect(values, scope)
                 continue
             if len(values) != 1:
                 raise self.error(values[1], f"unexpected token: {key.name} takes one value")
@@ -332,8 +332,7 @@ class Reader:
 
     # -- conditions, effects, literals ------------------------------------------
 
-    def _flat_effect(self, key: Symbol, values: list[Node],
-                     scope: dict[str, str]) -> list[EffectProp]:
+    def _flat_effect(self, values: list[Node], scope: dict[str, str]) -> list[EffectProp]:
         """``:effect EFFECT`` or the seed's flat ``:effect when COND EFFECT``."""
         if isinstance(values[0], Symbol) and values[0].name == "when":
             if len(values) != 3:

@@ -1,0 +1,53 @@
+%*
+Purpose: explanation of unexpected change by exogenous actions (seed, "Exogenous
+         Actions" and "Explanation", rules 10-13).  When a literal known at step T is
+         sensed false at T+1, some exogenous action with the opposite effect may be
+         abduced to have happened at T; nothing is abduced where sensing agrees.
+Input predicates:  ea/1, hasEP/2, hasEff/2, sensed/2
+Used predicates:   knows/4, compl/2, uBr/2, time/1
+Output predicates: exoHappened/3, occ/3 (of exogenous actions), numExo/2, maxExo/2
+Call:              clingo encodings/hapx_base.lp encodings/online.lp encodings/explain.lp
+                   FACTS NARRATIVE -c horizon=N -c strong_goals=0
+*%
+
+%*! exo_mod
+The seed's bound: at horizon t at most  t mod exo_mod  exogenous actions (rules 10-12).
+*%
+#const exo_mod = 10.
+%*! max_exo
+A fixed bound on the number of exogenous actions instead; -1: use  horizon mod exo_mod.
+*%
+#const max_exo = -1.
+
+#defined ea/1.
+#defined sensed/2.
+
+%# Abduction of exogenous actions (seed rule 13) ------------------------------------------
+%*! exoHappened(A,T,B)
+Exogenous action A is abduced to have happened at step T in branch B: it explains why
+a literal known to hold at T was sensed false at T+1.
+*%
+% Candidates: exogenous actions with an effect that was sensed at T+1 ...
+{ exoHappened(A,T,B) : ea(A), hasEP(A,E), hasEff(E,LC) } :-
+    sensed(LC,T+1), uBr(T,B), time(T).
+% ... and only where the complement was known to hold at T (the seed's
+% knows(L,t,t,B); known at T+1 at the latest, so that a sensing result of step T,
+% which is known at T+1, counts too): no explanation where none is needed.
+explains(A,T,B) :- exoHappened(A,T,B), hasEP(A,E), hasEff(E,LC), sensed(LC,T1),
+                   compl(L,LC), knows(L,T,T1,B), T = T1-1, time(T1).
+:- exoHappened(A,T,B), not explains(A,T,B), T = T1-1, time(T1).
+occ(A,T,B) :- exoHappened(A,T,B), time(T).
+
+%# The bound on exogenous actions (seed rules 10-12) ---------------------------------------
+%*! numExo(N,T)
+N exogenous actions occur in the plan of horizon T.
+*%
+numExo(N,horizon) :- N = #count{ A,T,B : occ(A,T,B), ea(A) }.
+%*! maxExo(N,T)
+At most N exogenous actions are allowed at horizon T.
+*%
+maxExo(horizon \ exo_mod, horizon) :- max_exo < 0.
+maxExo(max_exo, horizon) :- max_exo >= 0.
+:- maxExo(N,horizon), numExo(M,horizon), M > N.
+
+#show exoHappened/3.

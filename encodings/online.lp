@@ -1,0 +1,58 @@
+%*
+Purpose: the execution narrative of online control (seed, "Narrativised Online Robot
+         Control", rules 5-9).  Actions already executed commit the planner; real
+         sensing results override the projected ones and invalidate the branch that
+         contradicts them; monitoring reports become knowledge at once.
+Input predicates:  exec/3, sensed/2, idle/2  (#external: the controller switches them)
+Used predicates:   a/1, fl/1, hasKP/2, occ/3, uBr/2, nextBr/3, compl/2, time/1, br/1
+Output predicates: brInvalid/2, executed/2, knows/4 (monitoring reports)
+Call:              clingo encodings/hapx_base.lp encodings/online.lp FACTS NARRATIVE
+                   -c horizon=N -c strong_goals=0    (narrative as plain facts)
+
+Rules 6, 7 and 9 of the seed live in hapx_base.lp (plan generation only where
+nothing was executed, sensing projections disabled by real results, branches that
+persist or are created only when valid): without a narrative they are the offline
+h-approximation.
+*%
+
+%# Narrative input ----------------------------------------------------------------------
+%*! exec(A,T,B)
+Action A was physically executed at step T in branch B.
+*%
+#external exec(A,T,B) : a(A), br(B), time(T).
+%*! sensed(L,T)
+The real sensing at step T gave literal L (declared one step ahead: explanation at T
+looks at the result of T+1).
+*%
+#external sensed(L,0) : compl(L,_).
+#external sensed(L,T+1) : compl(L,_), time(T).
+%*! idle(T,B)
+The agent did nothing at step T in branch B (the step is over, with no action).
+*%
+#external idle(T,B) : br(B), time(T).
+
+executed(T,B) :- idle(T,B), time(T).
+
+%# Commitment (seed rule 5) ----------------------------------------------------------------
+% An executed action occurs; if the node it names is not valid, the narrative
+% contradicts the plan tree and there is no model (the controller re-plans).
+occ(A,T,B) :- exec(A,T,B), a(A), uBr(T,B), time(T).
+:- exec(A,T,B), not uBr(T,B), time(T).
+
+%# Invalid branches (seed rule 8) ----------------------------------------------------------
+%*! brInvalid(T,B)
+Branch B contradicts the real sensing at step T: the parent when the result was
+negative, the child when it was positive.
+*%
+sensingOf(F,T,B) :- occ(A,T,B), hasKP(A,F), time(T).
+brInvalid(T,B)  :- sensed(neg(F),T), sensingOf(F,T,B), time(T).
+brInvalid(T,B1) :- sensed(F,T), fl(F), sensingOf(F,T,B), nextBr(T,B,B1), time(T).
+
+%# Monitoring reports ------------------------------------------------------------------------
+% A sensed literal that no executed sensing action at that step accounts for is a
+% report of continuous monitoring: it is known at once, in every valid node of that
+% step (before the current step only the executed path is valid).
+fluentOf(F,F) :- fl(F).
+fluentOf(neg(F),F) :- fl(F).
+sensedByAction(F,T) :- exec(A,T,_), hasKP(A,F), time(T).
+knows(L,T,T,B) :- sensed(L,T), fluentOf(L,F), not sensedByAction(F,T), uBr(T,B), time(T).

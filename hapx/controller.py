@@ -1,0 +1,293 @@
+"""Online control: the loop of the seed's Figure "System Architecture".
+
+Find a first weak plan by incrementing the horizon, start executing it at once,
+feed every executed action and every sensing result back into one running
+multi-shot solver (``#external`` atoms of ``encodings/online.lp``), and re-plan,
+with a longer horizon if need be, whenever the world disagrees with the plan.
+Unexpected changes of monitored fluents are explained by abducing exogenous
+actions (``encodings/explain.lp``); with ``optimize`` the plans are chosen by the
+seed's quality criteria (``encodings/quality.lp``) while acting.
+
+The controller talks to the world only through ``hapx.world.World``
+(``monitor(step)``, ``execute(step, actions)``), so a robot can replace the
+simulator.  Events (SPEC §3) go to a callback as dictionaries.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import clingo
+
+from hapx.planner import Planner, encoding_files, plan_from_atoms
+from hapx.world import World
+
+Event = dict
+
+
+@dataclass
+class Model:
+    """One answer set of the online program, with what the controller needs of it."""
+
+    horizon: int
+    atoms: list[clingo.Symbol]
+    plan: dict = field(default_factory=dict)
+
+    def has(self, name: str, *args: object) -> bool:
+        target = clingo.Function(name, [_term(a) for a in args])
+        return target in self._set
+
+    def __post_init__(self) -> None:
+        self._set = set(self.atoms)
+        self.plan = plan_from_atoms(self.atoms, self.horizon)
+
+    def actions_at(self, step: int, branch: int, exogenous: set[str]) -> list[str]:
+        return sorted(
+            str(a.arguments[0])
+            for a in self.atoms
+            if a.match("occ", 3)
+            and a.arguments[1].number == step
+            and a.arguments[2].number == branch
+            and str(a.arguments[0]) not in exogenous
+        )
+
+    def children(self, step: int, branch: int) -> list[tuple[int, str]]:
+        """(child, fluent) of the split at node (step, branch), if any."""
+        fluent = {
+            (a.arguments[0].number, a.arguments[1].number): str(a.arguments[2])
+            for a in self.atoms
+            if a.match("split", 3)
+        }.get((step, branch))
+        return [
+            (a.arguments[2].number, fluent)
+            for a in self.atoms
+            if a.match("nextBr", 3)
+            and a.arguments[0].number == step
+            and a.arguments[1].number == branch
+            and fluent is not None
+        ]
+
+    def path_actions(self, step: int, branch: int) -> list[tuple[int, str]]:
+        """The actions the plan projects from (step, branch) on, staying in ``branch``."""
+        return sorted(
+            (a.arguments[1].number, str(a.arguments[0]))
+            for a in self.atoms
+            if a.match("occ", 3) and a.arguments[1].number >= step and a.arguments[2].number == branch
+        )
+
+
+def _term(value: object) -> clingo.Symbol:
+    if isinstance(value, clingo.Symbol):
+        return value
+    if isinstance(value, int):
+        return clingo.Number(value)
+    return clingo.parse_term(str(value))
+
+
+@dataclass
+class Settings:
+    max_horizon: int = 20
+    max_branch: int = 7
+    max_actions: int = 0
+    optimize: bool = False
+    opt_budget: float = 1.0  # seconds of optimisation per re-plan after the first model
+    budget: float = 120.0  # wall clock for the whole run
+    from_scratch: bool = False
+    exo_mod: int = 10
+    max_exo: int = -1
+    options: Sequence[str] = ()
+
+
+class Controller:
+    def __init__(
+        self,
+        facts: str,
+        world: World,
+        settings: Settings | None = None,
+        on_event: Callable[[Event], None] | None = None,
+    ) -> None:
+        self.facts = facts
+        self.world = world
+        self.s = settings or Settings()
+        self.on_event = on_event or (lambda e: None)
+        names = ["hapx_base", "online", "explain"] + (["quality"] if self.s.optimize else [])
+        self.encodings = encoding_files(names)
+        self.consts = {
+            "max_branch": self.s.max_branch,
+            "max_actions": self.s.max_actions,
+            "strong_goals": 0,
+            "exo_mod": self.s.exo_mod,
+            "max_exo": self.s.max_exo,
+        }
+        self.narrative: list[clingo.Symbol] = []
+        self.exogenous = self._exogenous_actions(facts)
+        self.replan_ms: list[float] = []  # solve time of every re-plan after an event
+        self.events: list[Event] = []
+        self.start = time.perf_counter()
+        self.planner: Planner | None = None
+        self.last_report: set[str] = set()
+
+    # -- solver ---------------------------------------------------------------------
+    @staticmethod
+    def _exogenous_actions(facts: str) -> set[str]:
+        ctl = clingo.Control(logger=lambda c, m: None)
+        ctl.add("base", [], facts)
+        ctl.ground([("base", [])])
+        return {str(a.symbol.arguments[0]) for a in ctl.symbolic_atoms.by_signature("ea", 1)}
+
+    def _new_planner(self) -> Planner:
+        return Planner(self.facts, self.encodings, self.consts, self.s.options)
+
+    def _remaining(self) -> float:
+        return self.s.budget - (time.perf_counter() - self.start)
+
+    def _solve(self, horizon: int) -> tuple[str, Model | None]:
+        """Solve at ``horizon`` with the narrative so far."""
+        if self.s.from_scratch or self.planner is None:
+            self.planner = self._new_planner()
+        planner = self.planner
+        planner.extend(horizon)
+        for atom in self.narrative:
+            planner.ctl.assign_external(atom, True)
+        planner.set_horizon(horizon)
+        best: list[list[clingo.Symbol]] = []
+        first_at: list[float] = []
+
+        def on_model(model: clingo.Model) -> None:
+            best[:] = [model.symbols(atoms=True)]
+            if not first_at:
+                first_at.append(time.perf_counter())
+
+        remaining = max(self._remaining(), 0.0)
+        with planner.ctl.solve(on_model=on_model, async_=True) as handle:
+            deadline = time.perf_counter() + remaining
+            while not handle.wait(0.01):
+                now = time.perf_counter()
+                if now > deadline or (first_at and now - first_at[0] > self.s.opt_budget):
+                    handle.cancel()
+                    break
+            result = handle.get()
+        if best:
+            return "plan", Model(horizon, best[0])
+        if result.interrupted or self._remaining() <= 0:
+            return "timeout", None
+        return "no-plan", None
+
+    def _plan_from(self, low: int) -> tuple[str, Model | None, int]:
+        """The first horizon >= low with a plan, as in iterative deepening."""
+        for horizon in range(low, self.s.max_horizon + 1):
+            status, model = self._solve(horizon)
+            if status != "no-plan":
+                return status, model, horizon
+        return "no-plan", None, self.s.max_horizon
+
+    # -- events ---------------------------------------------------------------------
+    def emit(self, event: Event) -> None:
+        self.events.append(event)
+        self.on_event(event)
+
+    def _feed(self, atom: clingo.Symbol) -> None:
+        self.narrative.append(atom)
+        if self.planner is not None and not self.s.from_scratch:
+            self.planner.ctl.assign_external(atom, True)
+
+    # -- the loop -------------------------------------------------------------------
+    def run(self) -> Event:
+        t0 = time.perf_counter()
+        self._monitor(0)
+        status, model, horizon = self._plan_from(0)
+        if model is None:
+            return self._fail(f"no plan up to horizon {self.s.max_horizon}" if status == "no-plan"
+                              else "time budget exhausted while planning")
+        self._plan_event(model, (time.perf_counter() - t0) * 1000)
+        step, branch = 0, 0
+        reported: set[str] = set()
+        while True:
+            if model.has("wGoal", step, branch):
+                return self._finish({"event": "goal", "step": step})
+            if step >= model.horizon:
+                return self._fail(f"horizon {model.horizon} reached without the goal")
+            actions = model.actions_at(step, branch, self.exogenous)
+            for action in actions:
+                self._feed(clingo.Function(
+                    "exec", [clingo.parse_term(action), clingo.Number(step), clingo.Number(branch)]))
+                self.emit({"event": "exec", "action": action, "step": step, "branch": branch})
+            if not actions:
+                self._feed(clingo.Function("idle", [clingo.Number(step), clingo.Number(branch)]))
+            outcome = self.world.execute(step, actions)
+            for lit in outcome.sensed:
+                self._feed(clingo.Function("sensed", [clingo.parse_term(lit), clingo.Number(step)]))
+                self.emit({"event": "sensed", "literal": lit, "step": step})
+            # follow the real sensing result into the child branch, if it was negative
+            for child, fluent in model.children(step, branch):
+                if f"neg({fluent})" in outcome.sensed:
+                    branch = child
+            step += 1
+            self._monitor(step)
+            model = self._replan(model, step, branch)
+            if model is None:
+                return self.events[-1]
+            self._report(model, step, branch, reported)
+
+    def _monitor(self, step: int) -> None:
+        """Feed the monitoring reports of the state at ``step``; an event when one changed."""
+        reports = self.world.monitor(step)
+        for lit in reports:
+            self._feed(clingo.Function("sensed", [clingo.parse_term(lit), clingo.Number(step)]))
+            if lit not in self.last_report:
+                self.emit({"event": "sensed", "literal": lit, "step": step})
+        self.last_report = set(reports)
+
+    def _replan(self, old: Model, step: int, branch: int) -> Model | None:
+        """Re-solve with the new narrative; a longer horizon if the old one fails."""
+        start = time.perf_counter()
+        status, model = self._solve(old.horizon)
+        horizon = old.horizon
+        if model is None and status == "no-plan":
+            status, model, horizon = self._plan_from(old.horizon + 1)
+        ms = (time.perf_counter() - start) * 1000
+        self.replan_ms.append(ms)
+        if model is None:
+            reason = ("time budget exhausted" if status == "timeout"
+                      else f"no plan from step {step} up to horizon {self.s.max_horizon}")
+            self._fail(reason)
+            return None
+        if horizon != old.horizon or model.path_actions(step, branch) != old.path_actions(step, branch):
+            self._plan_event(model, ms)
+        return model
+
+    def _plan_event(self, model: Model, ms: float) -> None:
+        p = model.plan
+        self.emit({"event": "plan", "horizon": model.horizon, "strength": p["strength"],
+                   "ms": round(ms, 1), "m_value": p["m_value"], "exogenous": p["exogenous"],
+                   "actions": p["actions"]})
+
+    def _report(self, model: Model, step: int, branch: int, reported: set[str]) -> None:
+        """Postdicted abnormalities and abduced exogenous actions, once each."""
+        for atom in model.atoms:
+            if atom.match("knows", 4) and atom.arguments[2].number == step \
+                    and atom.arguments[3].number == branch and atom.arguments[1].number < step:
+                lit = atom.arguments[0]
+                fluent = lit.arguments[0] if lit.match("neg", 1) else lit
+                if fluent.name.startswith("ab_") and str(lit) not in reported:
+                    earliest = min(
+                        a.arguments[1].number for a in model.atoms
+                        if a.match("knows", 4) and a.arguments[0] == lit
+                        and a.arguments[2].number == step and a.arguments[3].number == branch)
+                    reported.add(str(lit))
+                    self.emit({"event": "postdicted", "literal": str(lit), "step": earliest})
+            elif atom.match("exoHappened", 3):
+                key = f"exo:{atom}"
+                if key not in reported:
+                    reported.add(key)
+                    self.emit({"event": "explained", "action": str(atom.arguments[0]),
+                               "step": atom.arguments[1].number})
+
+    def _finish(self, event: Event) -> Event:
+        self.emit(event)
+        return event
+
+    def _fail(self, reason: str) -> Event:
+        return self._finish({"event": "failed", "reason": reason})

@@ -1,0 +1,423 @@
+"""The world the online controller acts in: the interface, and a simulation of it.
+
+A real robot (or a ROS bridge) implements :class:`World`; :class:`SimulatedWorld`
+implements it from the problem's facts (SPEC §2) and a world file (SPEC §3):
+
+    from hapx.world import SimulatedWorld
+    world = SimulatedWorld.from_file(facts, "domains/door/world.lp")
+    world.monitor(0)                       # ['...'] literals of the monitored fluents at 0
+    out = world.execute(0, ["doopen(d1)"])  # Outcome(sensed=[...], took={...}, failed=[...])
+    world.monitor(1); world.execute(1, ["senseopen(d1)"]); ...
+
+Steps go in order: at every step t the controller calls ``monitor(t)`` (optional) and
+then ``execute(t, actions)`` exactly once (``execute(t, [])`` when the agent idles),
+which advances the world to t+1.  Literals and actions are printed clingo symbols
+(``"open(d1)"``, ``"neg(open(d1))"``, ``"doopen(d1)"``).
+
+World file: ASP facts ``true(F).`` (F true at step 0, every other fluent false),
+``happens(A,T).`` (exogenous A really happens at T, its effects hold at T+1) and
+``took(A,T,S).`` (A executed at T really took S seconds).  Anything else is an
+:class:`translator.InputError` naming file, line and column.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Protocol
+
+import clingo
+import clingo.ast as cast
+
+from translator import InputError
+
+__all__ = ["Outcome", "SimulatedWorld", "World", "WorldError"]
+
+
+class WorldError(Exception):
+    """The world cannot go on: out-of-order calls, unknown actions, conflicting effects."""
+
+
+@dataclass
+class Outcome:
+    """What the agent learns from executing actions at one step."""
+
+    sensed: list[str] = field(default_factory=list)
+    """Sensing results: for each executed action A and hasKP(A,F), F or neg(F) at the step."""
+    took: dict[str, int] = field(default_factory=dict)
+    """Seconds each executed action really took."""
+    failed: list[str] = field(default_factory=list)
+    """Executed actions whose preconditions did not hold: they had no effect."""
+
+
+class World(Protocol):
+    """The narrow interface between the online controller and the world (robot or simulation)."""
+
+    def monitor(self, step: int) -> list[str]:
+        """Literals of every fluent that is monitored at ``step`` (its ``mon_F`` holds)."""
+        ...
+
+    def execute(self, step: int, actions: list[str]) -> Outcome:
+        """Execute ``actions`` at ``step``; the world then advances to ``step + 1``."""
+        ...
+
+    def state(self, step: int) -> frozenset[str]:
+        """The fluents true at ``step``: ground truth (a robot may raise NotImplementedError)."""
+        ...
+
+
+# ---------------------------------------------------------------------------
+# helpers
+
+Symbol = clingo.Symbol
+
+
+def _is_neg(lit: Symbol) -> bool:
+    return lit.type == clingo.SymbolType.Function and lit.name == "neg" and len(lit.arguments) == 1
+
+
+def _fluent(lit: Symbol) -> Symbol:
+    return lit.arguments[0] if _is_neg(lit) else lit
+
+
+def _holds(lit: Symbol, state: frozenset[Symbol]) -> bool:
+    return (_fluent(lit) not in state) if _is_neg(lit) else (lit in state)
+
+
+def _literal(fluent: Symbol, state: frozenset[Symbol]) -> Symbol:
+    return fluent if fluent in state else clingo.Function("neg", [fluent])
+
+
+def _mon(fluent: Symbol) -> Symbol | None:
+    if fluent.type != clingo.SymbolType.Function or not fluent.name:
+        return None
+    return clingo.Function("mon_" + fluent.name, fluent.arguments, fluent.positive)
+
+
+def _uniq(items: Iterable) -> list:
+    return list(dict.fromkeys(items))
+
+
+_LOG_POS = re.compile(r":(\d+):(\d+)(?:-[\d:]+)?:\s*(?:error|info|warning):\s*(.*)", re.S)
+
+
+class _Problem:
+    """The facts of SPEC §2 that the simulation needs, read from the grounded facts."""
+
+    def __init__(self, facts: str) -> None:
+        ctl = clingo.Control(["--warn=none"])
+        ctl.add("base", [], facts)
+        ctl.ground([("base", [])])
+        self.fluents: set[Symbol] = set()
+        self.actions: set[Symbol] = set()
+        self.exogenous: set[Symbol] = set()
+        self.eps: dict[Symbol, list[Symbol]] = {}
+        self.cond: dict[Symbol, list[Symbol]] = {}
+        self.eff: dict[Symbol, list[Symbol]] = {}
+        self.pre: dict[Symbol, list[Symbol]] = {}
+        self.kp: dict[Symbol, list[Symbol]] = {}
+        self.init: list[Symbol] = []
+        self.oneof: dict[Symbol, list[Symbol]] = {}
+        self.orclause: dict[Symbol, list[Symbol]] = {}
+        pairs = {
+            "hasEP": self.eps,
+            "hasCond": self.cond,
+            "hasEff": self.eff,
+            "hasPre": self.pre,
+            "hasKP": self.kp,
+            "oneof": self.oneof,
+            "orClause": self.orclause,
+        }
+        atoms = sorted(a.symbol for a in ctl.symbolic_atoms)
+        for sym in atoms:
+            if sym.type != clingo.SymbolType.Function:
+                continue
+            args = sym.arguments
+            if sym.name == "fl" and len(args) == 1:
+                self.fluents.add(args[0])
+            elif sym.name == "a" and len(args) == 1:
+                self.actions.add(args[0])
+            elif sym.name == "ea" and len(args) == 1:
+                self.exogenous.add(args[0])
+            elif sym.name == "init" and len(args) == 1:
+                self.init.append(args[0])
+            elif sym.name in pairs and len(args) == 2:
+                pairs[sym.name].setdefault(args[0], []).append(args[1])
+        self.exogenous &= self.actions
+        # the monitored fluents: F such that mon_F is a fluent too
+        self.monitorable: list[tuple[Symbol, Symbol]] = []
+        for f in sorted(self.fluents):
+            m = _mon(f)
+            if m is not None and m in self.fluents:
+                self.monitorable.append((f, m))
+
+
+@dataclass
+class _Fact:
+    symbol: Symbol
+    line: int
+    column: int
+
+
+def _term(node: cast.AST) -> Symbol | None:
+    """The symbol of a ground, operator-free term, else None."""
+    t = node.ast_type
+    if t == cast.ASTType.SymbolicTerm:
+        return node.symbol
+    if t == cast.ASTType.Function and not node.external:
+        args = [_term(a) for a in node.arguments]
+        if any(a is None for a in args):
+            return None
+        return clingo.Function(node.name, args)
+    if (
+        t == cast.ASTType.UnaryOperation
+        and node.operator_type == cast.UnaryOperator.Minus
+        and node.argument.ast_type == cast.ASTType.SymbolicTerm
+        and node.argument.symbol.type == clingo.SymbolType.Number
+    ):
+        return clingo.Number(-node.argument.symbol.number)
+    return None
+
+
+def _parse_world(text: str, file: str) -> list[_Fact]:
+    """The facts of a world file with their positions; InputError for anything else."""
+    stmts: list[cast.AST] = []
+    messages: list[str] = []
+
+    def logger(_code: clingo.MessageCode, message: str) -> None:
+        messages.append(message)
+
+    try:
+        cast.parse_string(text, stmts.append, logger=logger)
+    except RuntimeError as exc:
+        for msg in messages:
+            m = _LOG_POS.search(msg)
+            if m:
+                raise InputError(
+                    file, int(m.group(1)), int(m.group(2)), m.group(3).strip()
+                ) from None
+        raise InputError(file, 1, 1, f"cannot parse world file: {exc}") from None
+
+    facts: list[_Fact] = []
+    for st in stmts:
+        loc = st.location.begin
+        line, col = loc.line, loc.column
+        if st.ast_type == cast.ASTType.Comment:
+            continue
+        if st.ast_type == cast.ASTType.Program and st.name == "base" and not st.parameters:
+            continue
+        expected = "expected a fact true(F), happens(A,T) or took(A,T,S)"
+        if st.ast_type != cast.ASTType.Rule or len(st.body) != 0:
+            raise InputError(file, line, col, f"{expected}, got '{st}'")
+        head = st.head
+        if (
+            head.ast_type != cast.ASTType.Literal
+            or head.sign != cast.Sign.NoSign
+            or head.atom.ast_type != cast.ASTType.SymbolicAtom
+        ):
+            raise InputError(file, line, col, f"{expected}, got '{st}'")
+        sym = _term(head.atom.symbol)
+        if sym is None or sym.type != clingo.SymbolType.Function:
+            raise InputError(file, line, col, f"{expected} with ground terms, got '{st}'")
+        facts.append(_Fact(sym, line, col))
+    return facts
+
+
+# ---------------------------------------------------------------------------
+
+
+class SimulatedWorld:
+    """A deterministic world simulated from the problem's facts and a world file.
+
+    ``durations`` optionally gives the nominal duration (seconds) of actions, keyed by the
+    printed action; ``took(A,T,S)`` world facts override it; the default is 1.
+    Failed actions (preconditions false in the true state) have no effect and sense nothing.
+    Exogenous actions of the world file take effect like executed actions (their
+    conditional effects evaluated at their step; preconditions, if any, must hold).
+    """
+
+    def __init__(
+        self,
+        facts: str,
+        world: str,
+        world_file: str = "<world>",
+        *,
+        durations: Mapping[str, int] | None = None,
+    ) -> None:
+        self.world_file = world_file
+        self._p = _Problem(facts)
+        self._durations = dict(durations or {})
+        self._happens: dict[int, list[Symbol]] = {}
+        self._took: dict[tuple[Symbol, int], int] = {}
+        true: dict[Symbol, _Fact] = {}
+        p = self._p
+        for fact in _parse_world(world, world_file):
+            sym, args = fact.symbol, fact.symbol.arguments
+
+            def err(msg: str, fact: _Fact = fact) -> InputError:
+                return InputError(world_file, fact.line, fact.column, msg)
+
+            if sym.name == "true" and len(args) == 1:
+                if args[0] not in p.fluents:
+                    raise err(f"unknown fluent '{args[0]}' in '{sym}'")
+                true.setdefault(args[0], fact)
+            elif sym.name == "happens" and len(args) == 2:
+                act, t = args
+                if act not in p.actions:
+                    raise err(f"unknown action '{act}' in '{sym}'")
+                if act not in p.exogenous:
+                    raise err(f"'{act}' is not an exogenous action (in '{sym}')")
+                if t.type != clingo.SymbolType.Number or t.number < 0:
+                    raise err(f"step must be a non-negative integer in '{sym}'")
+                lst = self._happens.setdefault(t.number, [])
+                if act not in lst:
+                    lst.append(act)
+            elif sym.name == "took" and len(args) == 3:
+                act, t, s = args
+                if act not in p.actions:
+                    raise err(f"unknown action '{act}' in '{sym}'")
+                if t.type != clingo.SymbolType.Number or t.number < 0:
+                    raise err(f"step must be a non-negative integer in '{sym}'")
+                if s.type != clingo.SymbolType.Number or s.number < 0:
+                    raise err(f"seconds must be a non-negative integer in '{sym}'")
+                self._took[(act, t.number)] = s.number
+            else:
+                raise err(
+                    f"unknown predicate {sym.name}/{len(args)}: "
+                    "expected true/1, happens/2 or took/3"
+                )
+        state0 = frozenset(true)
+        self._check_initial(state0, true)
+        self._states: list[frozenset[Symbol]] = [state0]
+
+    @classmethod
+    def from_file(
+        cls, facts: str, path: str | Path, *, durations: Mapping[str, int] | None = None
+    ) -> SimulatedWorld:
+        """Read the world file at ``path``."""
+        try:
+            text = Path(path).read_text(encoding="utf-8")
+        except (OSError, UnicodeDecodeError) as exc:
+            raise InputError(str(path), 1, 1, f"cannot read world file: {exc}") from None
+        return cls(facts, text, str(path), durations=durations)
+
+    # -- initial state ----------------------------------------------------
+
+    def _check_initial(self, state: frozenset[Symbol], true: dict[Symbol, _Fact]) -> None:
+        def fail(what: str, lits: list[Symbol]) -> None:
+            # point at the true(F) fact that makes a literal false, if there is one
+            pos = (1, 1)
+            for lit in lits:
+                f = _fluent(lit)
+                if _is_neg(lit) and f in true:
+                    pos = (true[f].line, true[f].column)
+                    break
+            raise InputError(
+                self.world_file,
+                pos[0],
+                pos[1],
+                f"world contradicts the problem's initial knowledge: {what}",
+            )
+
+        p = self._p
+        for lit in p.init:
+            if not _holds(lit, state):
+                fail(f"init({lit}) is false in the world", [lit])
+        for g, lits in sorted(p.oneof.items()):
+            n = sum(_holds(lit, state) for lit in lits)
+            if n != 1:
+                shown = ", ".join(str(x) for x in lits)
+                fail(f"oneof group {g} ({shown}) has {n} true literals, not exactly 1", lits)
+        for g, lits in sorted(p.orclause.items()):
+            if not any(_holds(lit, state) for lit in lits):
+                shown = ", ".join(str(x) for x in lits)
+                fail(f"or group {g} ({shown}) has no true literal", lits)
+
+    # -- stepping ---------------------------------------------------------
+
+    @property
+    def current_step(self) -> int:
+        """The step the world is at: the next ``execute`` must be for this step."""
+        return len(self._states) - 1
+
+    def _state_at(self, step: int) -> frozenset[Symbol]:
+        if not isinstance(step, int) or step < 0 or step > self.current_step:
+            raise WorldError(
+                f"step {step} is not reached yet (the world is at step {self.current_step})"
+            )
+        return self._states[step]
+
+    def state(self, step: int) -> frozenset[str]:
+        """The fluents true at ``step`` (any step up to the current one)."""
+        return frozenset(str(f) for f in self._state_at(step))
+
+    def holds(self, literal: str, step: int) -> bool:
+        """Whether ``literal`` (``F`` or ``neg(F)``) holds in the true state at ``step``."""
+        return _holds(clingo.parse_term(literal), self._state_at(step))
+
+    def exogenous(self, step: int) -> list[str]:
+        """The exogenous actions that the world file lets happen at ``step``."""
+        return [str(a) for a in self._happens.get(step, [])]
+
+    def monitor(self, step: int) -> list[str]:
+        """Literals (sorted) of every fluent F whose ``mon_F`` holds at ``step``."""
+        state = self._state_at(step)
+        return sorted(str(_literal(f, state)) for f, m in self._p.monitorable if m in state)
+
+    def execute(self, step: int, actions: list[str]) -> Outcome:
+        """Execute ``actions`` at ``step`` (= the current step) and advance to ``step + 1``."""
+        if step != self.current_step:
+            raise WorldError(
+                f"execute({step}) out of order: the world is at step {self.current_step}"
+            )
+        p = self._p
+        state = self._states[step]
+        acts: list[Symbol] = []
+        for text in actions:
+            try:
+                act = clingo.parse_term(text)
+            except RuntimeError as exc:
+                raise WorldError(f"cannot parse action '{text}': {exc}") from None
+            if act not in p.actions:
+                raise WorldError(f"unknown action '{text}' at step {step}")
+            if act in p.exogenous:
+                raise WorldError(f"'{text}' is exogenous: the agent cannot execute it")
+            acts.append(act)
+        acts = _uniq(acts)
+
+        out = Outcome()
+        effective: list[Symbol] = []
+        for act in acts:
+            name = str(act)
+            if (act, step) in self._took:
+                out.took[name] = self._took[(act, step)]
+            else:
+                out.took[name] = int(self._durations.get(name, 1))
+            if all(_holds(lit, state) for lit in p.pre.get(act, [])):
+                effective.append(act)
+            else:
+                out.failed.append(name)
+        out.sensed = _uniq(str(_literal(f, state)) for act in effective for f in p.kp.get(act, []))
+        for act in self._happens.get(step, []):
+            if all(_holds(lit, state) for lit in p.pre.get(act, [])):
+                effective.append(act)
+
+        pos: dict[Symbol, Symbol] = {}  # fluent -> action making it true
+        neg: dict[Symbol, Symbol] = {}  # fluent -> action making it false
+        for act in effective:
+            for ep in p.eps.get(act, []):
+                if not all(_holds(lit, state) for lit in p.cond.get(ep, [])):
+                    continue
+                for eff in p.eff.get(ep, []):
+                    (neg if _is_neg(eff) else pos).setdefault(_fluent(eff), act)
+        clash = sorted(set(pos) & set(neg))
+        if clash:
+            f = clash[0]
+            raise WorldError(
+                f"complementary effects at step {step}: {pos[f]} makes {f} true "
+                f"and {neg[f]} makes it false"
+            )
+        self._states.append(frozenset((state - set(neg)) | set(pos)))
+        return out
