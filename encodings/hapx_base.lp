@@ -38,6 +38,13 @@ splits.  Raise it for problems with many contingencies (the runner does so).
 *%
 #const strong_goals = 1.
 
+%*! weak_path
+1: act only on the path to one goal leaf (every weak plan can be cut down to such a
+path, so no weak plan is lost, but off-path branches stay idle: strength is not
+sought).  Used for fast weak planning online; 0: no restriction.
+*%
+#const weak_path = 0.
+
 %*! max_actions
 Concurrency limit: at most max_actions of the agent's own actions per node; 0: no limit.
 *%
@@ -229,6 +236,22 @@ goalSomewhere(T) :- wGoal(T,_), time(T).
 :- not goalSomewhere(horizon).
 % Strong goal: every leaf knows the strong goal literals.
 :- uBr(horizon,B), not sGoalAt(horizon,B), strong_goals = 1.
+
+%# Search heuristic ----------------------------------------------------------------------
+% With clingo's --heuristic=Domain (the runner sets it), try to leave actions out
+% first: weak plans are found much sooner and carry fewer pointless actions.  Without
+% that option this line changes nothing.
+#heuristic occ(A,T,B) : possible(A,T,B), time(T). [1,false]
+
+%# Weak plans as paths (weak_path = 1) -----------------------------------------------------
+%*! onGoalPath(T,B,H)
+In the plan of horizon H, node (T,B) lies on the path from the root to a goal leaf.
+*%
+onGoalPath(horizon,B,horizon) :- wGoal(horizon,B), weak_path = 1.
+onGoalPath(T,B,horizon) :- onGoalPath(T+1,B,horizon), T >= 0, uBr(T,B), weak_path = 1.
+onGoalPath(T,B,horizon) :- onGoalPath(T+1,C,horizon), nextBr(T,B,C), T >= 0, weak_path = 1.
+:- occ(A,T,B), not ea(A), not onGoalPath(T,B,horizon), not executed(T,B), T < horizon,
+   weak_path = 1.
 
 %# Display ------------------------------------------------------------------------------
 #show occ/3.

@@ -118,6 +118,7 @@ class Controller:
             "max_branch": self.s.max_branch,
             "max_actions": self.s.max_actions,
             "strong_goals": 0,
+            "weak_path": 0 if self.s.optimize else 1,
             "exo_mod": self.s.exo_mod,
             "max_exo": self.s.max_exo,
         }

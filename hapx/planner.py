@@ -92,6 +92,14 @@ def no_plan(status: str, horizon: int | None) -> dict:
     return {"status": status, "horizon": horizon}
 
 
+DEFAULT_OPTIONS = ("--heuristic=Domain",)
+
+
+def _options(options: Sequence[str]) -> list[str]:
+    """clingo options: ours first, so that the caller's override them."""
+    return [*DEFAULT_OPTIONS, *options]
+
+
 def _consts(consts: dict[str, object]) -> list[str]:
     out = []
     for key, value in sorted(consts.items()):
@@ -109,7 +117,7 @@ def solve_models(
 ) -> list[dict]:
     """Every answer set (up to ``limit``; 0 = all) of the one-shot program."""
     ctl = clingo.Control(
-        [str(limit), *_consts({"horizon": horizon, **(consts or {})}), *options],
+        [str(limit), *_consts({"horizon": horizon, **(consts or {})}), *_options(options)],
         logger=lambda code, msg: None,
     )
     for path in encodings or encoding_files():
@@ -144,7 +152,9 @@ class Planner:
     ) -> None:
         from hapx.incremental import incremental_program
 
-        self.ctl = clingo.Control([*_consts(consts or {}), *options], logger=lambda c, m: None)
+        self.ctl = clingo.Control(
+            [*_consts(consts or {}), *_options(options)], logger=lambda c, m: None
+        )
         self.ctl.add("base", [], incremental_program(list(encodings or encoding_files())))
         self.ctl.add("base", [], facts)
         if extra_program:

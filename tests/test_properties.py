@@ -156,3 +156,36 @@ def test_reference_judges_any_plan_dict(pp) -> None:
         v.kind in {"knows", "pre", "goal", "conflict", "structure"} for v in report.violations
     )
     report.format()
+
+
+# -- the door example, every answer set ---------------------------------------
+
+DOOR = """
+fl(open(d1)). fl(ab_doopen(d1)).
+a(doopen(d1)). a(senseopen(d1)).
+hasEP(doopen(d1),ep(doopen(d1),0)).
+hasCond(ep(doopen(d1),0),neg(ab_doopen(d1))).
+hasEff(ep(doopen(d1),0),open(d1)).
+hasKP(senseopen(d1),open(d1)).
+init(neg(open(d1))).
+goal(open(d1)).
+"""
+
+
+@needs_planner
+def test_door_every_answer_set_is_sound_and_postdiction_happens() -> None:
+    problem = Problem.from_facts(DOOR)
+    postdicted = set()
+    for h in (1, 2, 3):
+        for plan in solve_models(DOOR, h):
+            report = check_plan(problem, plan)
+            assert report.ok, failure_message(problem, plan, report, report.violations)
+            postdicted |= {
+                (k["literal"], k["step"], k["at"], k["branch"])
+                for k in plan["knowledge"]
+                if "ab_" in k["literal"]
+            }
+    # the seed's door: the failure branch learns the abnormality, the success
+    # branch its absence, both about step 0 and known at step 2
+    assert ("ab_doopen(d1)", 0, 2, 1) in postdicted
+    assert ("neg(ab_doopen(d1))", 0, 2, 0) in postdicted
