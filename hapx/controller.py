@@ -69,12 +69,29 @@ class Model:
             and fluent is not None
         ]
 
+    def reaches_goal_below(self, step: int, branch: int) -> bool:
+        """Some goal leaf lies in the subtree of node (step, branch)."""
+        below = {branch}
+        for t, b, c in sorted(self.plan_children()):
+            if t >= step and b in below:
+                below.add(c)
+        return any(leaf["goal"] and leaf["branch"] in below for leaf in self.plan["leaves"])
+
+    def plan_children(self) -> list[tuple[int, int, int]]:
+        return [
+            (a.arguments[0].number, a.arguments[1].number, a.arguments[2].number)
+            for a in self.atoms
+            if a.match("nextBr", 3)
+        ]
+
     def path_actions(self, step: int, branch: int) -> list[tuple[int, str]]:
         """The actions the plan projects from (step, branch) on, staying in ``branch``."""
         return sorted(
             (a.arguments[1].number, str(a.arguments[0]))
             for a in self.atoms
-            if a.match("occ", 3) and a.arguments[1].number >= step and a.arguments[2].number == branch
+            if a.match("occ", 3)
+            and a.arguments[1].number >= step
+            and a.arguments[2].number == branch
         )
 
 
@@ -125,6 +142,8 @@ class Controller:
         self.narrative: list[clingo.Symbol] = []
         self.exogenous = self._exogenous_actions(facts)
         self.replan_ms: list[float] = []  # solve time of every re-plan after an event
+        self.decision_ms: list[float] = []  # time from every event to the next decision
+        self.pending: list[clingo.Symbol] = []  # narrative since the last solve
         self.events: list[Event] = []
         self.start = time.perf_counter()
         self.planner: Planner | None = None
@@ -191,6 +210,7 @@ class Controller:
 
     def _feed(self, atom: clingo.Symbol) -> None:
         self.narrative.append(atom)
+        self.pending.append(atom)
         if self.planner is not None and not self.s.from_scratch:
             self.planner.ctl.assign_external(atom, True)
 
@@ -200,8 +220,11 @@ class Controller:
         self._monitor(0)
         status, model, horizon = self._plan_from(0)
         if model is None:
-            return self._fail(f"no plan up to horizon {self.s.max_horizon}" if status == "no-plan"
-                              else "time budget exhausted while planning")
+            return self._fail(
+                f"no plan up to horizon {self.s.max_horizon}"
+                if status == "no-plan"
+                else "time budget exhausted while planning"
+            )
         self._plan_event(model, (time.perf_counter() - t0) * 1000)
         step, branch = 0, 0
         reported: set[str] = set()
@@ -212,8 +235,12 @@ class Controller:
                 return self._fail(f"horizon {model.horizon} reached without the goal")
             actions = model.actions_at(step, branch, self.exogenous)
             for action in actions:
-                self._feed(clingo.Function(
-                    "exec", [clingo.parse_term(action), clingo.Number(step), clingo.Number(branch)]))
+                self._feed(
+                    clingo.Function(
+                        "exec",
+                        [clingo.parse_term(action), clingo.Number(step), clingo.Number(branch)],
+                    )
+                )
                 self.emit({"event": "exec", "action": action, "step": step, "branch": branch})
             if not actions:
                 self._feed(clingo.Function("idle", [clingo.Number(step), clingo.Number(branch)]))
@@ -242,49 +269,95 @@ class Controller:
         self.last_report = set(reports)
 
     def _replan(self, old: Model, step: int, branch: int) -> Model | None:
-        """Re-solve with the new narrative; a longer horizon if the old one fails."""
+        """Keep the plan if the world did what it projected; otherwise re-solve with the
+        new narrative, with a longer horizon if the old one fails."""
         start = time.perf_counter()
+        pending, self.pending = self.pending, []
+        if self._agrees(old, step, branch, pending):
+            self.decision_ms.append((time.perf_counter() - start) * 1000)
+            return old
         status, model = self._solve(old.horizon)
         horizon = old.horizon
         if model is None and status == "no-plan":
             status, model, horizon = self._plan_from(old.horizon + 1)
         ms = (time.perf_counter() - start) * 1000
         self.replan_ms.append(ms)
+        self.decision_ms.append(ms)
         if model is None:
-            reason = ("time budget exhausted" if status == "timeout"
-                      else f"no plan from step {step} up to horizon {self.s.max_horizon}")
+            reason = (
+                "time budget exhausted"
+                if status == "timeout"
+                else f"no plan from step {step} up to horizon {self.s.max_horizon}"
+            )
             self._fail(reason)
             return None
-        if horizon != old.horizon or model.path_actions(step, branch) != old.path_actions(step, branch):
+        if horizon != old.horizon or model.path_actions(step, branch) != old.path_actions(
+            step, branch
+        ):
             self._plan_event(model, ms)
         return model
 
+    @staticmethod
+    def _agrees(model: Model, step: int, branch: int, new: list[clingo.Symbol]) -> bool:
+        """The model projected every new sensing result and still reaches the goal
+        below the current node (so re-solving would find this plan again)."""
+        for atom in new:
+            if atom.match("sensed", 2):
+                lit, at = atom.arguments[0], atom.arguments[1].number
+                known = model.has("knows", lit, at, at, branch) or model.has(
+                    "knows", lit, at, at + 1, branch
+                )
+                if not known:
+                    return False
+        return model.reaches_goal_below(step, branch)
+
     def _plan_event(self, model: Model, ms: float) -> None:
         p = model.plan
-        self.emit({"event": "plan", "horizon": model.horizon, "strength": p["strength"],
-                   "ms": round(ms, 1), "m_value": p["m_value"], "exogenous": p["exogenous"],
-                   "actions": p["actions"]})
+        self.emit(
+            {
+                "event": "plan",
+                "horizon": model.horizon,
+                "strength": p["strength"],
+                "ms": round(ms, 1),
+                "m_value": p["m_value"],
+                "exogenous": p["exogenous"],
+                "actions": p["actions"],
+            }
+        )
 
     def _report(self, model: Model, step: int, branch: int, reported: set[str]) -> None:
         """Postdicted abnormalities and abduced exogenous actions, once each."""
         for atom in model.atoms:
-            if atom.match("knows", 4) and atom.arguments[2].number == step \
-                    and atom.arguments[3].number == branch and atom.arguments[1].number < step:
+            if (
+                atom.match("knows", 4)
+                and atom.arguments[2].number == step
+                and atom.arguments[3].number == branch
+                and atom.arguments[1].number < step
+            ):
                 lit = atom.arguments[0]
                 fluent = lit.arguments[0] if lit.match("neg", 1) else lit
                 if fluent.name.startswith("ab_") and str(lit) not in reported:
                     earliest = min(
-                        a.arguments[1].number for a in model.atoms
-                        if a.match("knows", 4) and a.arguments[0] == lit
-                        and a.arguments[2].number == step and a.arguments[3].number == branch)
+                        a.arguments[1].number
+                        for a in model.atoms
+                        if a.match("knows", 4)
+                        and a.arguments[0] == lit
+                        and a.arguments[2].number == step
+                        and a.arguments[3].number == branch
+                    )
                     reported.add(str(lit))
                     self.emit({"event": "postdicted", "literal": str(lit), "step": earliest})
             elif atom.match("exoHappened", 3):
                 key = f"exo:{atom}"
                 if key not in reported:
                     reported.add(key)
-                    self.emit({"event": "explained", "action": str(atom.arguments[0]),
-                               "step": atom.arguments[1].number})
+                    self.emit(
+                        {
+                            "event": "explained",
+                            "action": str(atom.arguments[0]),
+                            "step": atom.arguments[1].number,
+                        }
+                    )
 
     def _finish(self, event: Event) -> Event:
         self.emit(event)

@@ -192,7 +192,8 @@ def _check_keys(base_rules: list[ast.AST], step_heads: set[tuple[str, int]]) -> 
             loc = stm.location.begin
             names = ", ".join(f"{n}/{a}" for n, a in bad)
             raise EncodingError(
-                f"{loc.filename}:{loc.line}: rule reads the time-indexed {names} but has no time/1 atom"
+                f"{loc.filename}:{loc.line}: rule reads the time-indexed {names}"
+                " but has no time/1 atom"
             )
 
 

@@ -6,8 +6,10 @@ from __future__ import annotations
 def story_line(event: dict) -> str:
     kind = event.get("event")
     if kind == "plan":
-        return (f"plan     horizon {event['horizon']}, strength {event['strength']}%, "
-                f"{event.get('actions', '?')} actions, found in {event['ms']:.0f} ms")
+        return (
+            f"plan     horizon {event['horizon']}, strength {event['strength']}%, "
+            f"{event.get('actions', '?')} actions, found in {event['ms']:.0f} ms"
+        )
     if kind == "exec":
         return f"step {event['step']:>2}  do {event['action']}   (branch {event['branch']})"
     if kind == "sensed":

@@ -30,14 +30,20 @@ class Parser(argparse.ArgumentParser):
 
 
 def build_parser() -> Parser:
-    p = Parser(prog="run.py", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = Parser(
+        prog="run.py", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     sub = p.add_subparsers(dest="command", required=True, parser_class=Parser)
 
     def problem_args(q: argparse.ArgumentParser) -> None:
         q.add_argument("domain")
         q.add_argument("problem")
-        q.add_argument("--closed-init", action="store_true", default=None,
-                       help="unlisted fluents are known false (contingent PDDL)")
+        q.add_argument(
+            "--closed-init",
+            action="store_true",
+            default=None,
+            help="unlisted fluents are known false (contingent PDDL)",
+        )
 
     t = sub.add_parser("translate", help="print the ASP facts of a problem")
     problem_args(t)
@@ -52,7 +58,9 @@ def build_parser() -> Parser:
     pl.add_argument("--weak", action="store_true", help="treat strong goals as weak")
     pl.add_argument("--optimize", action="store_true", help="optimise plan quality (quality.lp)")
     pl.add_argument("--json", action="store_true", help="print the SPEC §3 JSON object")
-    pl.add_argument("--dot", metavar="FILE", help="write the plan tree as Graphviz (.dot/.png/.svg)")
+    pl.add_argument(
+        "--dot", metavar="FILE", help="write the plan tree as Graphviz (.dot/.png/.svg)"
+    )
     pl.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
 
     on = sub.add_parser("online", help="control a (simulated) robot online")
@@ -60,14 +68,22 @@ def build_parser() -> Parser:
     on.add_argument("--world", required=True, help="world file: true/1, happens/2 facts")
     on.add_argument("--max-horizon", type=int, default=20)
     on.add_argument("--branches", type=int, default=7, help="branch ids 0..N (max splits)")
-    on.add_argument("--concurrency", type=int, default=0,
-                    help="at most N own actions per step (0: no limit)")
+    on.add_argument(
+        "--concurrency", type=int, default=0, help="at most N own actions per step (0: no limit)"
+    )
     on.add_argument("--optimize", action="store_true", help="choose plans by quality.lp")
-    on.add_argument("--opt-budget", type=float, default=1.0,
-                    help="seconds of optimisation per re-plan after the first plan")
+    on.add_argument(
+        "--opt-budget",
+        type=float,
+        default=1.0,
+        help="seconds of optimisation per re-plan after the first plan",
+    )
     on.add_argument("--budget", type=float, default=120.0, help="wall-clock budget (s)")
-    on.add_argument("--from-scratch", action="store_true",
-                    help="re-ground and re-solve from scratch after every event (baseline)")
+    on.add_argument(
+        "--from-scratch",
+        action="store_true",
+        help="re-ground and re-solve from scratch after every event (baseline)",
+    )
     on.add_argument("--json", action="store_true", help="one SPEC §3 event per line")
 
     inc = sub.add_parser("incremental", help="print the multi-shot form of the encodings")
@@ -79,7 +95,7 @@ def split_clingo_args(argv: list[str]) -> tuple[list[str], list[str], float | No
     if "--" not in argv:
         return argv, [], None
     i = argv.index("--")
-    ours, theirs = argv[:i], argv[i + 1:]
+    ours, theirs = argv[:i], argv[i + 1 :]
     limit = None
     rest = []
     for opt in theirs:
