@@ -15,6 +15,9 @@ persist or are created only when valid): without a narrative they are the offlin
 h-approximation.
 *%
 
+fluentOf(F,F) :- fl(F).
+fluentOf(neg(F),F) :- fl(F).
+
 %# Narrative input ----------------------------------------------------------------------
 %*! exec(A,T,B)
 Action A was physically executed at step T in branch B.
@@ -41,18 +44,19 @@ occ(A,T,B) :- exec(A,T,B), a(A), uBr(T,B), time(T).
 
 %# Invalid branches (seed rule 8) ----------------------------------------------------------
 %*! brInvalid(T,B)
-Branch B contradicts the real sensing at step T: the parent when the result was
-negative, the child when it was positive.
+Branch B contradicts the real sensing at step T: at a split, the parent when the
+result was negative and the child when it was positive; without a split (the sensed
+fluent was known), the branch itself when what it knew is contradicted.
 *%
 sensingOf(F,T,B) :- occ(A,T,B), hasKP(A,F), time(T).
-brInvalid(T,B)  :- sensed(neg(F),T), sensingOf(F,T,B), time(T).
-brInvalid(T,B1) :- sensed(F,T), fl(F), sensingOf(F,T,B), nextBr(T,B,B1), time(T).
+brInvalid(T,B)  :- sensed(neg(F),T), split(T,B,F), time(T).
+brInvalid(T,B1) :- sensed(F,T), fl(F), split(T,B,F), nextBr(T,B,B1), time(T).
+brInvalid(T,B)  :- sensed(LC,T), sensingOf(F,T,B), fluentOf(LC,F), compl(L,LC),
+                   knows(L,T,T,B), time(T).
 
 %# Monitoring reports ------------------------------------------------------------------------
 % A sensed literal that no executed sensing action at that step accounts for is a
 % report of continuous monitoring: it is known at once, in every valid node of that
 % step (before the current step only the executed path is valid).
-fluentOf(F,F) :- fl(F).
-fluentOf(neg(F),F) :- fl(F).
 sensedByAction(F,T) :- exec(A,T,_), hasKP(A,F), time(T).
 knows(L,T,T,B) :- sensed(L,T), fluentOf(L,F), not sensedByAction(F,T), uBr(T,B), time(T).

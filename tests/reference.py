@@ -371,7 +371,9 @@ class _Judge:
 
     def owner_chain(self, b: int, t: int) -> int:
         """The branch whose actions run at step t on b's path."""
-        while b != 0 and b in self.entry and t <= self.entry[b].step:
+        for _ in range(len(self.entry) + 1):  # bounded: a cyclic plan is reported, not looped
+            if b == 0 or b not in self.entry or t > self.entry[b].step:
+                break
             b = self.entry[b].parent
         return b
 

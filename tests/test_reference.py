@@ -402,3 +402,22 @@ def test_postdictive_knowledge_detected():
     assert ("neg(ab_doopen(d1))", 0, 2, 0) in got and ("ab_doopen(d1)", 0, 2, 1) in got
     assert ("neg(open(d1))", 0, 2, 1) not in got  # known at 0 already
     assert ("open(d1)", 1, 2, 0) not in got  # the sensing result itself
+
+
+def test_cyclic_branches_reported_not_looped():
+    plan = {
+        "status": "plan",
+        "horizon": 2,
+        "occurrences": [
+            {"action": "sp", "step": 0, "branch": 1},
+            {"action": "sq", "step": 1, "branch": 2},
+        ],
+        "branches": [
+            {"step": 1, "parent": 2, "child": 1, "literal": "neg(q)"},
+            {"step": 0, "parent": 1, "child": 2, "literal": "neg(p)"},
+        ],
+        "leaves": [],
+        "knowledge": [k("p", 0, 1, 1)],
+    }
+    report = check_plan(TWO, plan)
+    assert any("cyclic" in v.message for v in report.by_kind("structure"))
