@@ -107,6 +107,30 @@ def _consts(consts: dict[str, object]) -> list[str]:
     return out
 
 
+def solve_raw(
+    program: str,
+    horizon: int,
+    encodings: Sequence[str],
+    consts: dict[str, object] | None = None,
+    options: Sequence[str] = (),
+    limit: int = 0,
+) -> list[tuple[list[clingo.Symbol], bool]]:
+    """Every answer set of the one-shot program: (all atoms, optimality proven)."""
+    ctl = clingo.Control(
+        [str(limit), *_consts({"horizon": horizon, **(consts or {})}), *_options(options)],
+        logger=lambda code, msg: None,
+    )
+    for path in encodings:
+        ctl.load(path)
+    ctl.add("base", [], program)
+    ctl.ground([("base", [])])
+    found: list[tuple[list[clingo.Symbol], bool]] = []
+    with ctl.solve(yield_=True) as handle:
+        for model in handle:
+            found.append((model.symbols(atoms=True), model.optimality_proven))
+    return found
+
+
 def solve_models(
     facts: str,
     horizon: int,
@@ -115,20 +139,9 @@ def solve_models(
     consts: dict[str, object] | None = None,
     options: Sequence[str] = (),
 ) -> list[dict]:
-    """Every answer set (up to ``limit``; 0 = all) of the one-shot program."""
-    ctl = clingo.Control(
-        [str(limit), *_consts({"horizon": horizon, **(consts or {})}), *_options(options)],
-        logger=lambda code, msg: None,
-    )
-    for path in encodings or encoding_files():
-        ctl.load(path)
-    ctl.add("base", [], facts)
-    ctl.ground([("base", [])])
-    plans: list[dict] = []
-    with ctl.solve(yield_=True) as handle:
-        for model in handle:
-            plans.append(plan_from_atoms(model.symbols(atoms=True), horizon))
-    return plans
+    """Every answer set (up to ``limit``; 0 = all) of the one-shot program, as plans."""
+    found = solve_raw(facts, horizon, encodings or encoding_files(), consts, options, limit)
+    return [plan_from_atoms(atoms, horizon) for atoms, _ in found]
 
 
 @dataclass

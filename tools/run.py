@@ -63,6 +63,15 @@ def build_parser() -> Parser:
     )
     pl.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
 
+    ex = sub.add_parser("explain", help="postdictions and explanations of a narrative")
+    problem_args(ex)
+    ex.add_argument("--narrative", required=True, help="exec/3, sensed/2, idle/2 facts")
+    ex.add_argument("--horizon", type=int, help="default: one past the narrative's last step")
+    ex.add_argument("--branches", type=int, default=7, help="branch ids 0..N (max splits)")
+    ex.add_argument("--max-exo", type=int, default=-1,
+                    help="at most N exogenous actions (default: the seed's horizon mod 10)")
+    ex.add_argument("--json", action="store_true")
+
     on = sub.add_parser("online", help="control a (simulated) robot online")
     problem_args(on)
     on.add_argument("--world", required=True, help="world file: true/1, happens/2 facts")
@@ -147,6 +156,24 @@ def cmd_plan(args: argparse.Namespace, clingo_args: list[str], limit: float | No
     return {"plan": EXIT_OK, "timeout": EXIT_TIMEOUT}.get(result["status"], EXIT_NO_PLAN)
 
 
+def cmd_explain(args: argparse.Namespace) -> int:
+    from hapx.api import translate
+    from hapx.explain import explain, explanation_text, read_narrative
+
+    facts = translate(args.domain, args.problem, args.closed_init)
+    try:
+        text = Path(args.narrative).read_text()
+    except (OSError, UnicodeDecodeError) as err:
+        from translator import InputError
+
+        raise InputError(args.narrative, 1, 1, f"cannot read the narrative: {err}") from err
+    narrative, last = read_narrative(text, args.narrative)
+    horizon = args.horizon if args.horizon is not None else last + 1
+    result = explain(facts, narrative, horizon, args.branches, args.max_exo)
+    print(json.dumps(result) if args.json else explanation_text(result))
+    return EXIT_OK if result["status"] == "explained" else EXIT_NO_PLAN
+
+
 def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | None) -> int:
     from hapx.api import translate
     from hapx.controller import Controller, Settings
@@ -191,6 +218,8 @@ def main(argv: list[str] | None = None) -> int:
             return cmd_translate(args)
         if args.command == "plan":
             return cmd_plan(args, clingo_args, limit)
+        if args.command == "explain":
+            return cmd_explain(args)
         if args.command == "online":
             return cmd_online(args, clingo_args, limit)
         if args.command == "incremental":

@@ -1,0 +1,119 @@
+"""Explain a narrative: what must have been abnormal, and who changed the world.
+
+Given the problem's facts and a narrative (``exec/3``, ``sensed/2``, ``idle/2``
+facts), solve the online program with ``explain.lp`` and ``quality.lp`` over the
+steps of the narrative, with the goal left out (nothing is planned), minimising the
+number of exogenous actions (the seed's criterion @4).  The result lists the
+postdicted abnormalities and every optimal explanation (a set of exogenous
+occurrences); no model means the narrative contradicts the domain even with the
+allowed number of exogenous actions.
+"""
+
+from __future__ import annotations
+
+import clingo
+from clingo import ast
+
+from hapx.planner import encoding_files, solve_raw
+from translator import InputError
+
+NARRATIVE = {("exec", 3), ("sensed", 2), ("idle", 2)}
+
+
+def read_narrative(text: str, name: str = "<narrative>") -> tuple[str, int]:
+    """Check a narrative file; return it and its last step."""
+    last = 0
+
+    def on_statement(stm: ast.AST) -> None:
+        nonlocal last
+        if stm.ast_type == ast.ASTType.Program or stm.ast_type == ast.ASTType.Comment:
+            return
+        pos = stm.location.begin
+        where = (name, pos.line, pos.column)
+        if stm.ast_type != ast.ASTType.Rule or stm.body:
+            raise InputError(*where, "expected a fact exec(A,T,B), sensed(L,T) or idle(T,B)")
+        atom = stm.head.atom if stm.head.ast_type == ast.ASTType.Literal else None
+        sym = getattr(atom, "symbol", None)
+        if sym is None or sym.ast_type != ast.ASTType.Function:
+            raise InputError(*where, "expected a fact exec(A,T,B), sensed(L,T) or idle(T,B)")
+        if (sym.name, len(sym.arguments)) not in NARRATIVE:
+            raise InputError(
+                *where,
+                f"unknown narrative fact {sym.name}/{len(sym.arguments)}"
+                " (expected exec/3, sensed/2 or idle/2)",
+            )
+        step_arg = sym.arguments[1] if sym.name != "idle" else sym.arguments[0]
+        try:
+            step = clingo.parse_term(str(step_arg)).number
+        except (RuntimeError, TypeError) as err:
+            raise InputError(*where, f"the step {step_arg} is not a number") from err
+        last = max(last, step)
+
+    try:
+        ast.parse_string(text, on_statement)
+    except RuntimeError as err:
+        raise InputError(name, 1, 1, f"not a narrative of ASP facts: {err}") from err
+    return text, last
+
+
+def explain(facts: str, narrative: str, horizon: int, max_branch: int = 7,
+            max_exo: int = -1, exo_mod: int = 10) -> dict:
+    """Postdictions and optimal explanations of a narrative up to ``horizon``."""
+    facts = "\n".join(
+        line for line in facts.splitlines() if not line.startswith(("goal(", "sGoal("))
+    )
+    names = ["hapx_base", "online", "explain", "quality"]
+    consts = {"max_branch": max_branch, "strong_goals": 0, "max_exo": max_exo,
+              "exo_mod": exo_mod}
+    models = solve_raw(facts + "\n" + narrative, horizon, encoding_files(names), consts,
+                       ["--opt-mode=optN"])
+    optimal = [atoms for atoms, is_opt in models if is_opt] or [m for m, _ in models[-1:]]
+    if not optimal:
+        return {"status": "inconsistent", "horizon": horizon, "postdicted": [],
+                "explanations": []}
+    postdicted = None
+    explanations = []
+    for atoms in optimal:
+        leaves = {a.arguments[1].number for a in atoms
+                  if a.match("uBr", 2) and a.arguments[0].number == horizon}
+        found = set()
+        for a in atoms:
+            if a.match("knows", 4) and a.arguments[2].number == horizon \
+                    and a.arguments[3].number in leaves:
+                lit = a.arguments[0]
+                fluent = lit.arguments[0] if lit.match("neg", 1) else lit
+                if fluent.name.startswith("ab_"):
+                    found.add((str(lit), a.arguments[1].number, a.arguments[3].number))
+        postdicted = found if postdicted is None else postdicted & found
+        expl = sorted((str(a.arguments[0]), a.arguments[1].number, a.arguments[2].number)
+                      for a in atoms if a.match("exoHappened", 3))
+        if expl not in explanations:
+            explanations.append(expl)
+    earliest: dict[tuple[str, int], int] = {}
+    for lit, step, branch in postdicted or set():
+        key = (lit, branch)
+        earliest[key] = min(step, earliest.get(key, step))
+    return {
+        "status": "explained",
+        "horizon": horizon,
+        "postdicted": [{"literal": lit, "step": step, "branch": branch}
+                       for (lit, branch), step in sorted(earliest.items())],
+        "explanations": [[{"action": a, "step": t, "branch": b} for a, t, b in e]
+                         for e in explanations],
+    }
+
+
+def explanation_text(result: dict) -> str:
+    if result["status"] != "explained":
+        return (f"no explanation: the narrative contradicts the domain up to step "
+                f"{result['horizon']} (with the allowed number of exogenous actions)")
+    lines = [f"narrative up to step {result['horizon']}"]
+    for p in result["postdicted"]:
+        lines.append(f"postdicted  {p['literal']} (held from step {p['step']} on,"
+                     f" branch {p['branch']})")
+    if not result["postdicted"]:
+        lines.append("postdicted  no abnormality")
+    for i, e in enumerate(result["explanations"], 1):
+        what = ", ".join(f"{x['action']} at step {x['step']}" for x in e) or "nothing happened"
+        lines.append(f"explanation {i}: {what}")
+    return "\n".join(lines)
