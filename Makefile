@@ -12,8 +12,10 @@ $(VENV)/.installed: requirements.txt
 	$(PY) -m pip install --quiet --disable-pip-version-check -r requirements.txt
 	touch $@
 
+# The seed's case study: Paul, the wheelchair, a broken door and Mary.
 demo: venv
-	$(PY) tools/run.py plan domains/door/domain.pddl domains/door/problem.pddl --max-horizon 4
+	$(PY) tools/run.py online domains/baall/domain.pddl domains/baall/problem.pddl \
+	    --world domains/baall/world.lp --concurrency 1
 
 lint: venv
 	$(PY) -m ruff check .

@@ -57,6 +57,8 @@ Concurrency limit: at most max_actions of the agent's own actions per node; 0: n
 
 time(0..horizon).
 br(0..max_branch).
+% A negative max_branch would let sensing split without a negative branch: no plan.
+:- max_branch < 0.
 
 %# Literals ----------------------------------------------------------------------
 %*! compl(L,LC)

@@ -147,6 +147,8 @@ class Controller:
         self.events: list[Event] = []
         self.start = time.perf_counter()
         self.planner: Planner | None = None
+        self.model: Model | None = None  # the plan the controller acts on
+        self.path: list[tuple[int, int]] = []  # the nodes (step, branch) really lived
         self.last_report: set[str] = set()
 
     # -- solver ---------------------------------------------------------------------
@@ -226,9 +228,11 @@ class Controller:
                 else "time budget exhausted while planning"
             )
         self._plan_event(model, (time.perf_counter() - t0) * 1000)
+        self.model = model
         step, branch = 0, 0
         reported: set[str] = set()
         while True:
+            self.path.append((step, branch))
             if model.has("wGoal", step, branch):
                 return self._finish({"event": "goal", "step": step})
             if step >= model.horizon:
@@ -257,6 +261,7 @@ class Controller:
             model = self._replan(model, step, branch)
             if model is None:
                 return self.events[-1]
+            self.model = model
             self._report(model, step, branch, reported)
 
     def _monitor(self, step: int) -> None:
@@ -289,6 +294,8 @@ class Controller:
                 if status == "timeout"
                 else f"no plan from step {step} up to horizon {self.s.max_horizon}"
             )
+            if status == "no-plan":
+                self._explain_failure(step, branch)
             self._fail(reason)
             return None
         if horizon != old.horizon or model.path_actions(step, branch) != old.path_actions(
@@ -358,6 +365,20 @@ class Controller:
                             "step": atom.arguments[1].number,
                         }
                     )
+
+    def _explain_failure(self, step: int, branch: int) -> None:
+        """No plan: still say what the narrative tells (postdictions, explanations)."""
+        from hapx.explain import explain
+
+        narrative = "".join(f"{a}." for a in self.narrative)
+        result = explain(self.facts, narrative, step, self.s.max_branch, self.s.max_exo,
+                         self.s.exo_mod)
+        for p in result["postdicted"]:
+            if p["branch"] == branch:
+                self.emit({"event": "postdicted", "literal": p["literal"], "step": p["step"]})
+        for e in result["explanations"][:1]:
+            for x in e:
+                self.emit({"event": "explained", "action": x["action"], "step": x["step"]})
 
     def _finish(self, event: Event) -> Event:
         self.emit(event)

@@ -56,12 +56,28 @@ def read_narrative(text: str, name: str = "<narrative>") -> tuple[str, int]:
     return text, last
 
 
+def without_goals(facts: str) -> str:
+    """The facts without goal/1 and sGoal/1: nothing needs to be planned."""
+    kept: list[str] = []
+
+    def on_statement(stm: ast.AST) -> None:
+        if stm.ast_type == ast.ASTType.Program:
+            return
+        head = getattr(stm, "head", None)
+        sym = getattr(getattr(head, "atom", None), "symbol", None)
+        if sym is not None and sym.ast_type == ast.ASTType.Function \
+                and (sym.name, len(sym.arguments)) in (("goal", 1), ("sGoal", 1)):
+            return
+        kept.append(str(stm))
+
+    ast.parse_string(facts, on_statement)
+    return "\n".join(kept) + "\n"
+
+
 def explain(facts: str, narrative: str, horizon: int, max_branch: int = 7,
             max_exo: int = -1, exo_mod: int = 10) -> dict:
     """Postdictions and optimal explanations of a narrative up to ``horizon``."""
-    facts = "\n".join(
-        line for line in facts.splitlines() if not line.startswith(("goal(", "sGoal("))
-    )
+    facts = without_goals(facts)
     names = ["hapx_base", "online", "explain", "quality"]
     consts = {"max_branch": max_branch, "strong_goals": 0, "max_exo": max_exo,
               "exo_mod": exo_mod}

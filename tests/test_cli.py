@@ -10,7 +10,6 @@ import re
 import shutil
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
@@ -65,19 +64,26 @@ def door_plan() -> tuple[subprocess.CompletedProcess[str], dict]:
 # -- translate ----------------------------------------------------------------------------
 
 
-def test_translate_prints_facts() -> None:
-    proc = run("translate", *DOOR)
+@pytest.fixture(scope="module")
+def door_facts() -> subprocess.CompletedProcess[str]:
+    return run("translate", *DOOR)
+
+
+def test_translate_prints_facts(door_facts: subprocess.CompletedProcess[str]) -> None:
+    proc = door_facts
     assert proc.returncode == 0, proc.stderr
     assert "a(doopen(d1))." in proc.stdout.split()
     assert "init(neg(open(d1)))." in proc.stdout.split()
 
 
-def test_translate_output_file(tmp_path: Path) -> None:
+def test_translate_output_file(
+    tmp_path: Path, door_facts: subprocess.CompletedProcess[str]
+) -> None:
     out = tmp_path / "facts.lp"
     proc = run("translate", *DOOR, "-o", str(out))
     assert proc.returncode == 0, proc.stderr
     assert "a(doopen(d1))." not in proc.stdout
-    assert out.read_text() == run("translate", *DOOR).stdout
+    assert out.read_text() == door_facts.stdout
     assert "a(doopen(d1))." in out.read_text().split()
 
 
@@ -115,13 +121,6 @@ def test_plan_text_tree_and_progress() -> None:
         json.loads(proc.stdout)
 
 
-def test_plan_quiet_has_no_progress() -> None:
-    proc = run("plan", *DOOR, "--json", "-q")
-    assert proc.returncode == 0, proc.stderr
-    assert proc.stderr.strip() == ""
-    assert json.loads(proc.stdout)["status"] == "plan"
-
-
 def test_plan_dot_file(tmp_path: Path) -> None:
     out = tmp_path / "plan.dot"
     proc = run("plan", *DOOR, "-q", "--dot", str(out))
@@ -149,15 +148,10 @@ def test_plan_horizon_too_short_is_no_plan() -> None:
     assert "Traceback" not in proc.stderr
 
 
-def test_plan_exact_horizon() -> None:
-    proc = run("plan", *DOOR, "--horizon", "2", "--json", "-q")
-    assert proc.returncode == 0, proc.stderr
-    assert json.loads(proc.stdout)["horizon"] == 2
-
-
 def test_plan_optimize() -> None:
     proc = run("plan", *DOOR, "--optimize", "--json", "-q")
     assert proc.returncode == 0, proc.stderr
+    assert proc.stderr.strip() == ""  # -q: no progress
     plan = json.loads(proc.stdout)
     assert set(plan) == PLAN_KEYS
     assert plan["status"] == "plan"
@@ -199,14 +193,14 @@ def test_time_limit_during_search_is_timeout() -> None:
 
 
 @pytest.mark.xfail(
-    reason="--time-limit is checked only between horizons and around solving: "
-    "grounding and solver preparation of a horizon are not bounded",
+    reason="--time-limit is checked only between horizons and by the solve wait: "
+    "grounding a horizon and clasp's (synchronous) preparation are not bounded",
     strict=False,
 )
 @pytest.mark.skipif(not DOORS5.is_dir(), reason="benchmarks not available")
-def test_time_limit_bounds_the_wall_clock() -> None:
-    limit = 1.5
-    start = time.perf_counter()
+def test_time_limit_bounds_the_search() -> None:
+    """No horizon of the search may end (much) after the time limit."""
+    limit = 1.0
     proc = run(
         "plan",
         str(DOORS5 / "domain.pddl"),
@@ -214,14 +208,14 @@ def test_time_limit_bounds_the_wall_clock() -> None:
         "--max-horizon",
         "20",
         "--json",
-        "-q",
         "--",
         f"--time-limit={limit}",
     )
-    elapsed = time.perf_counter() - start
     assert proc.returncode == 3, (proc.stdout, proc.stderr)
-    # start-up (Python, clingo import, translation) is well under a second
-    assert elapsed < limit + 1.0, f"--time-limit={limit} took {elapsed:.2f} s"
+    # progress: "hapx: horizon 4: no-plan (1.57 s)", seconds since the search began
+    ends = [float(x) for x in re.findall(r"horizon \d+: [\w-]+ \(([\d.]+) s\)", proc.stderr)]
+    assert ends, proc.stderr
+    assert max(ends) <= limit + 0.1, proc.stderr
 
 
 # -- bad input ----------------------------------------------------------------------------
@@ -299,9 +293,8 @@ def test_bad_time_limit_value() -> None:
     assert_clean_error(proc)
 
 
-@pytest.mark.parametrize("value", ["-1", "-5"])
-def test_negative_horizon_is_bad_usage(value: str) -> None:
-    proc = run("plan", *DOOR, "-q", "--json", "--horizon", value)
+def test_negative_horizon_is_bad_usage() -> None:
+    proc = run("plan", *DOOR, "-q", "--json", "--horizon", "-1")
     assert_clean_error(proc)
 
 

@@ -99,9 +99,11 @@ def result_line(out: str) -> str:
     raise AssertionError(f"no result line in:\n{out}")
 
 
-def summary(out: str, key: str) -> str:
-    """The value of a summary line such as ``Models       : 4``."""
+def summary(out: str, key: str, default: str | None = None) -> str:
+    """The value of a summary line such as ``Models       : 4`` (the last one)."""
     found = re.findall(rf"^\s*{key}\s*:\s*(.*?)\s*$", out, re.MULTILINE)
+    if not found and default is not None:
+        return default
     assert found, f"no {key!r} line in:\n{out}"
     return found[-1]
 
@@ -145,7 +147,7 @@ def optimum(files: list[str], horizon: int) -> dict[str, tuple[str, str, str]]:
         assert result_line(out) == "OPTIMUM FOUND", (name, out)
         result[name] = (
             summary(out, "Optimization"),
-            summary(out, "Optimal"),
+            summary(out, "Optimal", default="1"),  # printed only when more than one
             summary(out, "Optimum"),
         )
     return result

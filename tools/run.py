@@ -109,10 +109,32 @@ def split_clingo_args(argv: list[str]) -> tuple[list[str], list[str], float | No
     rest = []
     for opt in theirs:
         if opt.startswith("--time-limit="):
-            limit = float(opt.split("=", 1)[1])
+            value = opt.split("=", 1)[1]
+            try:
+                limit = float(value)
+            except ValueError:
+                raise UsageError(f"run.py: error: --time-limit={value}: expected seconds") from None
         else:
             rest.append(opt)
     return ours, rest, limit
+
+
+def check_numbers(args: argparse.Namespace) -> None:
+    for name in ("horizon", "max_horizon", "branches", "concurrency", "max_exo"):
+        value = getattr(args, name, None)
+        low = -1 if name == "max_exo" else 0
+        if value is not None and value < low:
+            flag = "--" + name.replace("_", "-")
+            raise UsageError(f"run.py: error: {flag} {value}: expected a number >= {low}")
+
+
+def write_output(path: str, text: str) -> None:
+    try:
+        Path(path).write_text(text)
+    except OSError as err:
+        from translator import InputError
+
+        raise InputError(path, 1, 1, f"cannot write the output file: {err.strerror}") from err
 
 
 def cmd_translate(args: argparse.Namespace) -> int:
@@ -120,7 +142,7 @@ def cmd_translate(args: argparse.Namespace) -> int:
 
     facts = translate(args.domain, args.problem, args.closed_init)
     if args.output:
-        Path(args.output).write_text(facts)
+        write_output(args.output, facts)
     else:
         sys.stdout.write(facts)
     return EXIT_OK
@@ -151,8 +173,14 @@ def cmd_plan(args: argparse.Namespace, clingo_args: list[str], limit: float | No
         print(plan_tree_text(result))
     if args.dot and result.get("status") == "plan":
         from hapx.render import write_dot
+        from translator import InputError
 
-        write_dot(result, args.dot)
+        try:
+            written = write_dot(result, args.dot)
+        except OSError as err:
+            raise InputError(args.dot, 1, 1, f"cannot write the picture: {err.strerror}") from err
+        if not args.quiet:
+            print(f"hapx: {written.message}", file=sys.stderr)
     return {"plan": EXIT_OK, "timeout": EXIT_TIMEOUT}.get(result["status"], EXIT_NO_PLAN)
 
 
@@ -209,11 +237,14 @@ def cmd_incremental(args: argparse.Namespace) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ours, clingo_args, limit = split_clingo_args(list(sys.argv[1:] if argv is None else argv))
     from translator import InputError
 
     try:
+        ours, clingo_args, limit = split_clingo_args(
+            list(sys.argv[1:] if argv is None else argv)
+        )
         args = build_parser().parse_args(ours)
+        check_numbers(args)
         if args.command == "translate":
             return cmd_translate(args)
         if args.command == "plan":

@@ -1,0 +1,85 @@
+"""Scalable problem families for the benchmark (bench/run.py).
+
+* ``flat(n)``: the wheelchair domain of ``domains/baall`` (copied unchanged) in a flat
+  of rooms ``r0 .. rn`` in a row, door ``di`` between ``r(i-1)`` and ``ri``, and a detour
+  around the first door: door ``e1`` from ``r0`` to room ``x``, a passage from ``x`` to
+  ``r1``.  Paul starts in ``r0`` and wants to reach ``rn`` (weak goal).  The world file
+  breaks ``d1``, the first door on the short route.
+* ``doors(n)``: the contingent ``doors`` domain of the benchmarks (copied unchanged) on a
+  grid of ``n`` columns and 3 rows: rows 1 and 3 are open, row 2 is a wall with exactly
+  one open door (``oneof``).  Start and goal are in the middle column of rows 1 and 3;
+  a strong plan has ``n`` leaves (one per door position), so it needs ``n - 1`` branch ids
+  besides the root.
+
+Each function writes ``domain.pddl`` and ``problem.pddl`` (and ``world.lp`` for the flat)
+into a directory and returns their paths.
+"""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+BAALL_DOMAIN = ROOT / "domains" / "baall" / "domain.pddl"
+DOORS_DOMAIN = Path("/work/shared/benchmarks/contingent/doors5/domain.pddl")
+
+
+def _both(pred: str, a: str, b: str) -> str:
+    return f"({pred} {a} {b}) ({pred} {b} {a})"
+
+
+def flat_problem(n: int) -> str:
+    rooms = [f"r{i}" for i in range(n + 1)] + ["x"]
+    doors = [f"d{i}" for i in range(1, n + 1)] + ["e1"]
+    links = [(f"d{i}", f"r{i - 1}", f"r{i}") for i in range(1, n + 1)] + [("e1", "r0", "x")]
+    init = []
+    for d, a, b in links:
+        init.append(f"{_both('connects ' + d, a, b)} (beside {d} {a}) (beside {d} {b})")
+    init.append(_both("passage", "x", "r1"))
+    init.append("(at r0) " + " ".join(f"(not (at {r}))" for r in rooms if r != "r0"))
+    init.append(" ".join(f"(not (open {d})) (not (mon_open {d}))" for d in doors))
+    body = "\n     ".join(init)
+    return (
+        f"(define (problem flat-{n}) (:domain baall)\n"
+        f"  (:objects {' '.join(rooms)} - room\n            {' '.join(doors)} - door)\n"
+        f"  (:init\n     {body})\n"
+        f"  (:goal weak (at r{n})))\n"
+    )
+
+
+def doors_problem(n: int) -> str:
+    cols = range(1, n + 1)
+    cells = [f"p{r}-{c}" for r in (1, 2, 3) for c in cols]
+    adj = [_both("adj", f"p{r}-{c}", f"p{r + 1}-{c}") for r in (1, 2) for c in cols]
+    adj += [_both("adj", f"p{r}-{c}", f"p{r}-{c + 1}") for r in (1, 2, 3) for c in cols[:-1]]
+    mid = (n + 1) // 2
+    opened = [f"(opened p{r}-{c})" for r in (1, 3) for c in cols]
+    oneof = "(oneof " + " ".join(f"(opened p2-{c})" for c in cols) + ")"
+    init = "\n     ".join([f"(at p1-{mid})", *adj, *opened, oneof])
+    return (
+        f"(define (problem doors-{n}) (:domain doors)\n"
+        f"  (:objects {' '.join(cells)} - pos)\n"
+        f"  (:init (and\n     {init}))\n"
+        f"  (:goal (and (at p3-{mid}))))\n"
+    )
+
+
+def _write(out: Path, domain: Path, problem: str, world: str | None = None) -> dict[str, str]:
+    out.mkdir(parents=True, exist_ok=True)
+    paths = {"domain": str(out / "domain.pddl"), "problem": str(out / "problem.pddl")}
+    shutil.copyfile(domain, paths["domain"])
+    Path(paths["problem"]).write_text(problem, encoding="utf-8")
+    if world is not None:
+        paths["world"] = str(out / "world.lp")
+        Path(paths["world"]).write_text(world, encoding="utf-8")
+    return paths
+
+
+def flat(n: int, out: Path) -> dict[str, str]:
+    world = "% the first door on the short route is broken\ntrue(at(r0)).\ntrue(ab_doopen(d1)).\n"
+    return _write(out, BAALL_DOMAIN, flat_problem(n), world)
+
+
+def doors(n: int, out: Path) -> dict[str, str]:
+    return _write(out, DOORS_DOMAIN, doors_problem(n))

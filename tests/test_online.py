@@ -1,0 +1,40 @@
+"""The online controller on the door example: incremental and from scratch agree."""
+
+from __future__ import annotations
+
+import pytest
+
+from hapx.api import translate
+from hapx.controller import Controller, Settings
+from hapx.world import SimulatedWorld
+
+DOOR = ("domains/door/domain.pddl", "domains/door/problem.pddl")
+
+
+def run(world: str, **kw) -> list[dict]:
+    facts = translate(*DOOR)
+    ctl = Controller(facts, SimulatedWorld(facts, world), Settings(max_horizon=5, **kw))
+    ctl.run()
+    return ctl.events
+
+
+def strip(events: list[dict]) -> list[dict]:
+    return [{k: v for k, v in e.items() if k != "ms"} for e in events]
+
+
+@pytest.mark.parametrize("world", ["", "true(ab_doopen(d1))."])
+def test_from_scratch_gives_the_same_plans_and_actions(world: str) -> None:
+    assert strip(run(world)) == strip(run(world, from_scratch=True))
+
+
+def test_working_door_reaches_the_goal() -> None:
+    events = run("")
+    assert events[-1] == {"event": "goal", "step": 2}
+    assert {"event": "postdicted", "literal": "neg(ab_doopen(d1))", "step": 0} in events
+
+
+def test_broken_door_fails_and_says_why() -> None:
+    events = run("true(ab_doopen(d1)).")
+    assert events[-1]["event"] == "failed"
+    assert {"event": "postdicted", "literal": "ab_doopen(d1)", "step": 0} in events
+    assert {"event": "sensed", "literal": "neg(open(d1))", "step": 1} in events
