@@ -22,7 +22,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 BAALL_DOMAIN = ROOT / "domains" / "baall" / "domain.pddl"
-DOORS_DOMAIN = Path("/work/shared/benchmarks/contingent/doors5/domain.pddl")
+CONTINGENT = Path("/work/shared/benchmarks/contingent")
+DOORS_DOMAIN = CONTINGENT / "doors5" / "domain.pddl"
 
 
 def _both(pred: str, a: str, b: str) -> str:

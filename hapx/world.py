@@ -404,20 +404,33 @@ class SimulatedWorld:
             if all(_holds(lit, state) for lit in p.pre.get(act, [])):
                 effective.append(act)
 
+        # The agent's effects first, then the exogenous ones: where someone else undoes
+        # what the agent just did at the same step (Mary closes the door as it opens),
+        # the exogenous action wins, as it would in the world.
+        exo = set(self._happens.get(step, []))
         pos: dict[Symbol, Symbol] = {}  # fluent -> action making it true
         neg: dict[Symbol, Symbol] = {}  # fluent -> action making it false
-        for act in effective:
-            for ep in p.eps.get(act, []):
-                if not all(_holds(lit, state) for lit in p.cond.get(ep, [])):
-                    continue
-                for eff in p.eff.get(ep, []):
-                    (neg if _is_neg(eff) else pos).setdefault(_fluent(eff), act)
-        clash = sorted(set(pos) & set(neg))
-        if clash:
-            f = clash[0]
-            raise WorldError(
-                f"complementary effects at step {step}: {pos[f]} makes {f} true "
-                f"and {neg[f]} makes it false"
-            )
+        for group in ([a for a in effective if a not in exo], [a for a in effective if a in exo]):
+            gpos: dict[Symbol, Symbol] = {}
+            gneg: dict[Symbol, Symbol] = {}
+            for act in group:
+                for ep in p.eps.get(act, []):
+                    if not all(_holds(lit, state) for lit in p.cond.get(ep, [])):
+                        continue
+                    for eff in p.eff.get(ep, []):
+                        (gneg if _is_neg(eff) else gpos).setdefault(_fluent(eff), act)
+            clash = sorted(set(gpos) & set(gneg))
+            if clash:
+                f = clash[0]
+                raise WorldError(
+                    f"complementary effects at step {step}: {gpos[f]} makes {f} true "
+                    f"and {gneg[f]} makes it false"
+                )
+            for f, act in gpos.items():
+                neg.pop(f, None)
+                pos[f] = act
+            for f, act in gneg.items():
+                pos.pop(f, None)
+                neg[f] = act
         self._states.append(frozenset((state - set(neg)) | set(pos)))
         return out

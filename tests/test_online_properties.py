@@ -23,7 +23,7 @@ from hypothesis import strategies as st
 from hapx.controller import Controller, Settings
 from hapx.planner import encoding_files, solve_raw
 from hapx.world import SimulatedWorld
-from tests.reference import Problem
+from tests.reference import Problem, check_plan
 from tests.strategies import GenProblem, problems
 
 
@@ -96,3 +96,35 @@ def test_controller_acts_soundly(gp: GenProblem, pick: int) -> None:
                         and x.arguments[1].number == t and x.arguments[2].number > t \
                         and (x.arguments[2].number, x.arguments[3].number) in valid:
                     raise AssertionError(f"after {a}, valid node knows {x}\n{gp.facts}")
+
+
+@settings(max_examples=60, deadline=None, database=None,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@given(problems(), st.integers(0, 1 << 20), st.integers(0, 3), st.booleans(), st.data())
+def test_unexpected_changes_are_explained_soundly(gp: GenProblem, pick: int, when: int,
+                                                  sign: bool, data) -> None:
+    """An exogenous action really happens; whatever the controller abduces, its plan
+    is sound once the abduced occurrences are taken as having happened, and never
+    has more exogenous actions than the bound allows."""
+    normal = [f for f in gp.fluents if not f.startswith("ab_")]
+    target = data.draw(st.sampled_from(normal))
+    effect = target if sign else f"neg({target})"
+    facts = gp.facts + (f"a(exo). ea(exo). hasEP(exo,ep(exo,0)). hasEff(ep(exo,0),{effect}).\n")
+    problem = Problem.from_facts(facts)
+    worlds = problem.worlds()
+    if not worlds:
+        return
+    state = worlds[pick % len(worlds)]
+    true = "".join(f"true({f})." for i, f in enumerate(problem.fluents) if state >> i & 1)
+    world = Recorder(SimulatedWorld(facts, true + f"happens(exo,{when})."))
+    ctl = Controller(facts, world, Settings(max_horizon=5, max_branch=3, budget=30))
+    final = ctl.run()
+    assert final["event"] in ("goal", "failed"), final
+    if ctl.model is None:
+        return
+    plan = ctl.model.plan
+    assert plan["exogenous"] <= plan["horizon"] % 10, plan
+    # online planning is weak planning: strong goals are planned for weakly
+    weak = Problem.from_facts(facts.replace("sGoal(", "goal("))
+    report = check_plan(weak, plan)
+    assert report.ok, f"{report.format()}\nfacts:\n{facts}\nworld: {true} happens(exo,{when})"

@@ -90,9 +90,9 @@ def test_generated_problems_have_branching_postdictive_plans() -> None:
     run()
     print(f"\nnon-vacuity sample: {stats} in {time.perf_counter() - start:.1f}s")
     assert stats["plans"] >= 20
-    assert stats["split"] >= 3
-    assert stats["postdiction"] >= 3
-    assert stats["postdiction_ab"] >= 1
+    assert stats["split"] >= 10
+    assert stats["postdiction"] >= 10
+    assert stats["postdiction_ab"] >= 3
 
 
 # -- robustness of the judge on arbitrary plan dicts --------------------------

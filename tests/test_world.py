@@ -110,12 +110,21 @@ def test_took() -> None:
     assert SimulatedWorld(DOOR, "").execute(0, ["senseopen(d1)"]).took == {"senseopen(d1)": 1}
 
 
-def test_complementary_effects() -> None:
+def test_exogenous_action_undoes_the_agent_at_the_same_step() -> None:
     facts = EXO + "a(slam(d1)). hasEP(slam(d1),ep(slam(d1),0)).\n"
     facts += "hasEff(ep(slam(d1),0),open(d1)).\n"
-    w = SimulatedWorld(facts, "true(open(d1)). happens(exoclose(d1),0).")
+    w = SimulatedWorld(facts, "happens(exoclose(d1),0).")
+    w.execute(0, ["slam(d1)"])
+    assert not w.holds("open(d1)", 1)
+
+
+def test_complementary_effects_of_the_agent() -> None:
+    facts = EXO + "a(slam(d1)). hasEP(slam(d1),ep(slam(d1),0)).\n"
+    facts += "hasEff(ep(slam(d1),0),open(d1)).\n"
+    facts += "a(shut(d1)). hasEP(shut(d1),ep(shut(d1),0)). hasEff(ep(shut(d1),0),neg(open(d1))).\n"
+    w = SimulatedWorld(facts, "")
     with pytest.raises(WorldError, match="complementary"):
-        w.execute(0, ["slam(d1)"])
+        w.execute(0, ["slam(d1)", "shut(d1)"])
 
 
 def test_call_order() -> None:

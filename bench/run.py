@@ -1,0 +1,629 @@
+#!/usr/bin/env python3
+"""The hapx benchmark (``make bench``): writes bench/RESULTS.md and the plots next to it.
+
+Sections (``--only`` picks some, ``--quick`` runs a small subset as a smoke test):
+
+* ``offline``:  every instance of the contingent benchmarks, strong plan by iterative
+  deepening (``api.plan_problem``, 60 s), ground size and peak memory;
+* ``online``:   the same instances, weak planning and re-planning by the controller
+  against 3 sampled true initial states;
+* ``families``: wheelchair flats and doors grids of growing size (bench/families.py),
+  and the horizon at a fixed size;
+* ``case``:     the baall case study, incremental controller against ``from_scratch``.
+
+Every measurement runs in a child process (``run.py --one JSON``, one JSON object a line
+on stdout) with a hard time limit, so that peak memory is per instance and a crash or a
+runaway grounding costs one row, not the run.  A partial run (``--quick``/``--only``)
+writes RESULTS-partial.md instead, so it never overwrites the full results.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import resource
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import families
+
+BENCH = Path(__file__).resolve().parent
+ROOT = BENCH.parent
+GENERATED = BENCH / "generated"
+CONTINGENT = families.CONTINGENT
+BAALL = ROOT / "domains" / "baall"
+sys.path.insert(0, str(ROOT))  # hapx, imported where it is used
+
+TIME_LIMIT = 60.0  # seconds per offline instance and per online run (SPEC budget)
+MAX_HORIZON = 20
+SEEDS = 3  # sampled true initial states per instance
+MEMORY_LIMIT = 8 << 30  # address space of a child: a runaway grounding fails, not the box
+
+# max_branch K per contingent instance: a strong plan needs one leaf per initial case
+# it must tell apart, i.e. K >= leaves - 1.  7 (the default) unless more is needed and
+# within reach; where no feasible K suffices, 7 is kept and the note says so.
+BRANCHES = {
+    "blocks2": (7, "default; <= 4 cases"),
+    "blocks3": (7, "default"),
+    "colorballs2-2": (7, "default; a strong plan needs far more (4^4 cases)"),
+    "doors15": (7, "default; a strong plan needs 15^7 leaves"),
+    "doors5": (24, "5 x 5 door combinations = 25 leaves"),
+    "localize5": (18, "19 initial positions"),
+    "medpks010": (10, "11 illnesses = 11 leaves"),
+    "unix1": (7, "default; 4 directories"),
+    "wumpus05": (7, "3 oneof pairs = 8 cases"),
+    "wumpus10": (7, "default; up to 2^8 cases"),
+}
+
+STATE_PROGRAM = """
+{ bench_true(F) } :- fl(F).
+bench_holds(F) :- bench_true(F).
+bench_holds(neg(F)) :- fl(F), not bench_true(F).
+:- init(L), not bench_holds(L).
+:- oneof(G,_), #count { L : oneof(G,L), bench_holds(L) } != 1.
+:- orClause(G,_), not bench_holds(L) : orClause(G,L).
+#show bench_true/1.
+"""
+
+
+# -- measurements (run in a child process) ---------------------------------------------
+
+
+def emit(**fields: object) -> None:
+    print(json.dumps(fields), flush=True)
+
+
+def peak_mb() -> float:
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+
+
+def ground_size(facts: str, horizon: int, consts: dict[str, int]) -> dict:
+    """Atoms and rules of the one-shot program at ``horizon`` (clingo's lp statistics)."""
+    import clingo
+
+    from hapx import planner
+
+    start = time.perf_counter()
+    args = [f"-c{k}={v}" for k, v in {"horizon": horizon, **consts}.items()]
+    ctl = clingo.Control(args, logger=lambda code, msg: None)
+    ctl.load(str(planner.BASE))
+    ctl.add("base", [], facts)
+    ctl.ground([("base", [])])
+    with ctl.solve(async_=True) as handle:  # the statistics exist once solving starts
+        handle.cancel()
+        handle.get()
+    lp = ctl.statistics["problem"]["lp"]
+    return {
+        "atoms": int(lp["atoms"]),
+        "rules": int(lp["rules"]),
+        "ground_s": time.perf_counter() - start,
+    }
+
+
+def plan_consts(k: int, weak: bool) -> dict[str, int]:
+    return {"max_branch": k, "strong_goals": 0 if weak else 1}
+
+
+def job_plan(domain: str, problem: str, k: int, max_horizon: int, weak: bool = False) -> None:
+    """Iterative deepening to the first plan, then the ground size at its horizon."""
+    from hapx import api
+
+    facts = api.translate(domain, problem)
+    start = time.perf_counter()
+    plan = api.plan_problem(
+        domain, problem, max_horizon=max_horizon, max_branch=k, weak=weak, time_limit=TIME_LIMIT
+    )
+    emit(
+        status=plan["status"],
+        horizon=plan["horizon"],
+        leaves=len(plan.get("leaves", [])),
+        actions=plan.get("actions"),
+        time_s=time.perf_counter() - start,
+        rss_mb=peak_mb(),
+    )
+    if plan["horizon"] is not None:
+        emit(**ground_size(facts, plan["horizon"], plan_consts(k, weak)))
+
+
+def job_horizon(domain: str, problem: str, k: int, horizon: int, weak: bool) -> None:
+    """One shot at a fixed horizon (``planner.solve_models``), then its ground size."""
+    from hapx import api, planner
+
+    facts = api.translate(domain, problem)
+    consts = plan_consts(k, weak)
+    start = time.perf_counter()
+    models = planner.solve_models(facts, horizon, limit=1, consts=consts)
+    emit(status="plan" if models else "no-plan", time_s=time.perf_counter() - start)
+    emit(**ground_size(facts, horizon, consts))
+
+
+def job_online(
+    domain: str,
+    problem: str,
+    world: str,
+    k: int,
+    max_horizon: int,
+    budget: float,
+    max_actions: int = 0,
+    from_scratch: bool = False,
+) -> None:
+    """One run of the online controller against a simulated world."""
+    from hapx import api
+    from hapx.controller import Controller, Settings
+    from hapx.world import SimulatedWorld
+
+    facts = api.translate(domain, problem)
+    settings = Settings(
+        max_horizon=max_horizon,
+        max_branch=k,
+        max_actions=max_actions,
+        budget=budget,
+        from_scratch=from_scratch,
+    )
+    start = time.perf_counter()
+    ctl = Controller(facts, SimulatedWorld(facts, world), settings)
+    final = ctl.run()
+    plans = [e for e in ctl.events if e["event"] == "plan"]
+    emit(
+        goal=final["event"] == "goal",
+        reason=final.get("reason", ""),
+        actions=[e["action"] for e in ctl.events if e["event"] == "exec"],
+        replan_ms=ctl.replan_ms,
+        decision_ms=ctl.decision_ms,
+        first_plan_ms=plans[0]["ms"] if plans else None,
+        horizons=[e["horizon"] for e in plans],
+        time_s=time.perf_counter() - start,
+        rss_mb=peak_mb(),
+    )
+
+
+JOBS: dict[str, Callable[..., None]] = {
+    "plan": job_plan,
+    "horizon": job_horizon,
+    "online": job_online,
+}
+
+
+def child_main(spec: str) -> int:
+    resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT, MEMORY_LIMIT))
+    job = json.loads(spec)
+    try:
+        JOBS[job.pop("job")](**job)
+    except Exception as exc:  # recorded per instance, the run goes on
+        emit(error=f"{type(exc).__name__}: {exc}".strip())
+    return 0
+
+
+# -- the parent: child processes, sampling, sections ---------------------------------
+
+
+def run_child(job: dict, timeout: float) -> dict:
+    """Run one job in a child process; its JSON lines merged, plus peak RSS and wall time."""
+    cmd = [sys.executable, str(Path(__file__).resolve()), "--one", json.dumps(job)]
+    start = time.perf_counter()
+    with tempfile.TemporaryFile("w+") as out, tempfile.TemporaryFile("w+") as err:
+        proc = subprocess.Popen(cmd, stdout=out, stderr=err, text=True)
+        killed = False
+        while True:
+            pid, status, usage = os.wait4(proc.pid, os.WNOHANG)
+            if pid:
+                break
+            if time.perf_counter() - start > timeout:
+                proc.kill()
+                _, status, usage = os.wait4(proc.pid, 0)
+                killed = True
+                break
+            time.sleep(0.05)
+        proc.returncode = os.waitstatus_to_exitcode(status)
+        out.seek(0)
+        err.seek(0)
+        result: dict = {}
+        for line in out:
+            if line.startswith("{"):
+                result.update(json.loads(line))
+        stderr = err.read().strip()
+    result.setdefault("rss_mb", usage.ru_maxrss / 1024)
+    result["wall_s"] = time.perf_counter() - start
+    if killed:
+        result["killed"] = f"killed after {timeout:.0f} s"
+    elif proc.returncode != 0 and "error" not in result:
+        result["error"] = f"exit {proc.returncode}: {stderr.splitlines()[-1] if stderr else ''}"
+    return result
+
+
+def sample_states(facts: str, count: int) -> list[list[str]]:
+    """Up to ``count`` distinct true initial states allowed by init/oneof/orClause:
+    random models of STATE_PROGRAM (clasp with random decisions and signs)."""
+    import clingo
+
+    states: list[list[str]] = []
+    for seed in range(1, 10 * count + 1):
+        ctl = clingo.Control(["1", f"--seed={seed}", "--rand-freq=1", "--sign-def=rnd"])
+        ctl.add("base", [], facts + STATE_PROGRAM)
+        ctl.ground([("base", [])])
+        with ctl.solve(yield_=True) as handle:
+            model = next(iter(handle), None)
+            state = sorted(str(s.arguments[0]) for s in model.symbols(shown=True)) if model else []
+        if model is None:
+            break
+        if state not in states:
+            states.append(state)
+        if len(states) == count:
+            break
+    return states
+
+
+def parallel(jobs: list[tuple[dict, float]], workers: int) -> list[dict]:
+    with ThreadPoolExecutor(max_workers=workers) as pool:
+        return list(pool.map(lambda jt: run_child(*jt), jobs))
+
+
+def outcome(r: dict) -> str:
+    return r.get("error") or r.get("killed") or r.get("status", "?")
+
+
+def fmt(value: object, digits: int = 1) -> str:
+    if value is None:
+        return "–"
+    if isinstance(value, float):
+        return f"{value:.{digits}f}"
+    if isinstance(value, int):
+        return f"{value:,}"
+    return str(value)
+
+
+def table(header: list[str], rows: list[list[object]]) -> str:
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(fmt(v).replace("|", "\\|") for v in row) + " |" for row in rows]
+    return "\n".join(lines)
+
+
+def instances(quick: bool) -> list[Path]:
+    names = ["blocks2", "localize5"] if quick else sorted(BRANCHES)
+    return [CONTINGENT / n for n in names]
+
+
+def section_offline(args: argparse.Namespace) -> str:
+    dirs = instances(args.quick)
+    jobs = []
+    for d in dirs:
+        k = BRANCHES[d.name][0]
+        spec = {"job": "plan", "domain": str(d / "domain.pddl"), "problem": str(d / "problem.pddl")}
+        jobs.append(({**spec, "k": k, "max_horizon": MAX_HORIZON}, TIME_LIMIT + 120))
+    rows = []
+    for d, r in zip(dirs, parallel(jobs, args.jobs), strict=True):
+        k, note = BRANCHES[d.name]
+        solved = r.get("status") == "plan" and r.get("time_s", 1e9) <= TIME_LIMIT
+        rows.append(
+            [
+                d.name,
+                k,
+                outcome(r),
+                "yes" if solved else "no",
+                r.get("horizon"),
+                r.get("leaves") if r.get("status") == "plan" else None,
+                r.get("time_s"),
+                r.get("atoms"),
+                r.get("rules"),
+                r.get("ground_s"),
+                r.get("rss_mb"),
+                note,
+            ]
+        )
+    header = ["instance", "K", "status", "solved ≤ 60 s", "horizon", "branches", "time (s)"]
+    header += ["atoms", "rules", "one-shot ground (s)", "peak RSS (MB)", "K chosen because"]
+    return (
+        "## 1a. Contingent benchmarks offline: strong plans\n\n"
+        f"`api.plan_problem(max_horizon={MAX_HORIZON}, max_branch=K, time_limit=60)`, "
+        "iterative deepening from horizon 0 in one multi-shot solver. *horizon* is the plan's, "
+        "or the last one tried (time-out) or the bound (no-plan); *branches* = leaves of the "
+        "plan; *time* is the wall time of `plan_problem` (translation included; the time "
+        "limit bounds solving, not grounding, so it can be overrun). Ground size: a separate "
+        "one-shot `Control` (hapx_base.lp) at that horizon, clingo's "
+        "`statistics['problem']['lp']` after grounding. Peak RSS: the child process "
+        "(`ru_maxrss`) after planning.\n\n" + table(header, rows)
+    )
+
+
+def section_online(args: argparse.Namespace) -> str:
+    from hapx import api
+
+    dirs = instances(args.quick)
+    jobs, keys = [], []
+    for d in dirs:
+        domain, problem = str(d / "domain.pddl"), str(d / "problem.pddl")
+        facts = api.translate(domain, problem)
+        for i, state in enumerate(sample_states(facts, 1 if args.quick else SEEDS)):
+            world = "".join(f"true({f}).\n" for f in state)
+            job = {"job": "online", "domain": domain, "problem": problem, "world": world}
+            job |= {"k": BRANCHES[d.name][0], "max_horizon": MAX_HORIZON, "budget": TIME_LIMIT}
+            jobs.append((job, TIME_LIMIT + 120))
+            keys.append((d.name, i + 1, len(state)))
+    rows = []
+    for (name, i, ntrue), r in zip(keys, parallel(jobs, args.jobs), strict=True):
+        status = r.get("error") or r.get("killed") or ("goal" if r.get("goal") else "failed")
+        rows.append(
+            [
+                name,
+                i,
+                ntrue,
+                status,
+                r.get("reason") or None,
+                len(r["actions"]) if "actions" in r else None,
+                len(r["replan_ms"]) if "replan_ms" in r else None,
+                r.get("first_plan_ms", 0) / 1000 if r.get("first_plan_ms") is not None else None,
+                r.get("time_s"),
+            ]
+        )
+    header = ["instance", "state", "true fluents", "result", "reason", "actions executed"]
+    header += ["re-plans", "first plan (s)", "total (s)"]
+    return (
+        "## 1b. Contingent benchmarks online: weak planning and re-planning\n\n"
+        f"`Controller` with `Settings(max_horizon={MAX_HORIZON}, max_branch=K, budget=60)` "
+        "(K as in 1a) against a `SimulatedWorld` per sampled true initial state. States: "
+        "random models (clasp `--rand-freq=1 --sign-def=rnd`, seeds 1, 2, ...; distinct "
+        "ones kept) of a program that picks exactly one literal of every `oneof`, at least "
+        "one of every `orClause`, respects `init`, and leaves the other fluents free. "
+        "*re-plans* = `len(controller.replan_ms)`.\n\n" + table(header, rows)
+    )
+
+
+def family_jobs(quick: bool) -> list[tuple[str, int, dict]]:
+    """(family, N, job) for the growth in N."""
+    flats = [2, 4] if quick else [2, 4, 8, 16, 32]
+    grids = [2, 3] if quick else [2, 3, 4, 5]
+    out = []
+    for n in flats:
+        paths = families.flat(n, GENERATED / f"flat-{n}")
+        job = {"job": "plan", "domain": paths["domain"], "problem": paths["problem"]}
+        out.append(("flat", n, job | {"k": n, "max_horizon": 3 * n + 2, "weak": True}))
+    for n in grids:
+        paths = families.doors(n, GENERATED / f"doors-{n}")
+        job = {"job": "plan", "domain": paths["domain"], "problem": paths["problem"]}
+        out.append(("doors", n, job | {"k": max(n - 1, 1), "max_horizon": 2 * n + 4}))
+    return out
+
+
+def horizon_jobs(quick: bool) -> list[tuple[str, int, dict]]:
+    n = 2 if quick else 4
+    horizons = range(4, 7) if quick else range(4, 13)
+    out = []
+    for family, k, weak in (("flat", n, True), ("doors", n - 1, False)):
+        paths = getattr(families, family)(n, GENERATED / f"{family}-{n}")
+        base = {"job": "horizon", "domain": paths["domain"], "problem": paths["problem"]}
+        out += [(family, h, base | {"k": k, "horizon": h, "weak": weak}) for h in horizons]
+    return out
+
+
+def plot(path: Path, title: str, xlabel: str, series: dict[str, list[dict]], x: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (ax_t, ax_g) = plt.subplots(1, 2, figsize=(11, 4.2))
+    for name, rows in series.items():
+        xs = [r[x] for r in rows]
+        done = [(r[x], r["time_s"]) for r in rows if r.get("status") == "plan"]
+        cut = [(r[x], r.get("time_s") or TIME_LIMIT) for r in rows if r.get("status") != "plan"]
+        line = ax_t.plot(*zip(*done, strict=True), "o-", label=f"{name}: plan")[0] if done else None
+        if cut:
+            color = line.get_color() if line else None
+            ax_t.plot(*zip(*cut, strict=True), "x", ms=9, color=color, label=f"{name}: none")
+        for key, style in (("atoms", "o-"), ("rules", "s--")):
+            pts = [(xv, r[key]) for xv, r in zip(xs, rows, strict=True) if r.get(key)]
+            if pts:
+                ax_g.plot(*zip(*pts, strict=True), style, label=f"{name}: {key}")
+    ax_t.set(xlabel=xlabel, ylabel="time (s)", yscale="log", title="time")
+    ax_g.set(xlabel=xlabel, ylabel="ground size", yscale="log", title="ground program")
+    for ax in (ax_t, ax_g):
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def section_families(args: argparse.Namespace, suffix: str) -> str:
+    fam = family_jobs(args.quick)
+    res = parallel([(job, TIME_LIMIT + 240) for _, _, job in fam], args.jobs)
+    rows, series = [], {}
+    for (family, n, job), r in zip(fam, res, strict=True):
+        series.setdefault(family, []).append({"n": n, **r})
+        rows.append(
+            [
+                family,
+                n,
+                job["k"],
+                outcome(r),
+                r.get("horizon"),
+                r.get("actions"),
+                r.get("time_s"),
+                r.get("atoms"),
+                r.get("rules"),
+                r.get("ground_s"),
+                r.get("rss_mb"),
+            ]
+        )
+    hz = horizon_jobs(args.quick)
+    res_h = parallel([(job, TIME_LIMIT + 120) for _, _, job in hz], args.jobs)
+    rows_h, series_h = [], {}
+    for (family, h, _job), r in zip(hz, res_h, strict=True):
+        series_h.setdefault(family, []).append({"h": h, **r})
+        rows_h.append(
+            [
+                family,
+                h,
+                outcome(r),
+                r.get("time_s"),
+                r.get("atoms"),
+                r.get("rules"),
+                r.get("ground_s"),
+                r.get("rss_mb"),
+            ]
+        )
+    n_fixed = hz[0][2]["k"]
+    plot_n, plot_h = BENCH / f"scaling{suffix}.png", BENCH / f"horizon{suffix}.png"
+    plot(plot_n, "time to the first plan and ground size against N", "N", series, "n")
+    plot(plot_h, f"one shot at a fixed horizon, N = {n_fixed}", "horizon", series_h, "h")
+    head = ["family", "N", "K", "status", "horizon", "actions", "time to first plan (s)"]
+    head += ["atoms", "rules", "one-shot ground (s)", "peak RSS (MB)"]
+    head_h = ["family", "horizon", "status", "solve_models (s)", "atoms", "rules"]
+    head_h += ["one-shot ground (s)", "peak RSS (MB)"]
+    return (
+        "## 2. Scaling families (bench/families.py)\n\n"
+        "*flat-N*: the baall wheelchair domain, rooms r0..rN in a row, door di between "
+        "r(i-1) and ri, a detour room x around d1 (door e1, then a passage); first weak plan "
+        "(`plan_problem(weak=True)`, K = N: every door is one sensing split). "
+        "A plan needs horizon 3N (open, sense, drive per door). "
+        "*doors-N*: the benchmark doors domain on N columns x 3 rows, one wall with one open "
+        "door (`oneof`); first strong plan, K = N-1 (N leaves). Same measurements as 1a "
+        "(60 s limit, ground size at the plan's or the last tried horizon).\n\n"
+        + table(head, rows)
+        + f"\n\n![growth in N]({plot_n.name})\n\n"
+        f"### Horizon at fixed N = {n_fixed}\n\n"
+        "`planner.solve_models(facts, horizon, limit=1, consts={max_branch, strong_goals})` "
+        "one shot per horizon (no time limit inside; the child is killed after 180 s); "
+        "ground size from a separate one-shot `Control`.\n\n"
+        + table(head_h, rows_h)
+        + f"\n\n![growth in the horizon]({plot_h.name})"
+    )
+
+
+def latency(ms: list[float]) -> tuple[float | None, float | None]:
+    return (statistics.median(ms), max(ms)) if ms else (None, None)
+
+
+def section_case(args: argparse.Namespace) -> str:
+    world = BAALL / ("world_ok.lp" if args.quick else "world.lp")
+    base = {"job": "online", "domain": str(BAALL / "domain.pddl")}
+    base |= {"problem": str(BAALL / "problem.pddl"), "world": world.read_text()}
+    base |= {"k": 7, "max_horizon": 20, "max_actions": 1, "budget": 300.0}
+    runs = {
+        mode: run_child(base | {"from_scratch": mode == "from scratch"}, 420)
+        for mode in ("incremental", "from scratch")
+    }  # one after the other, nothing else running: these are latencies
+    stats: dict[str, dict[str, float | None]] = {}
+    rows = []
+    for mode, r in runs.items():
+        dec, rep = latency(r.get("decision_ms", [])), latency(r.get("replan_ms", []))
+        stats[mode] = {"dm": dec[0], "dw": dec[1], "rm": rep[0], "rw": rep[1]}
+        stats[mode] |= {"first": r.get("first_plan_ms"), "total": r.get("time_s")}
+        status = r.get("error") or r.get("killed") or ("goal" if r.get("goal") else "failed")
+        rows.append(
+            [
+                mode,
+                status,
+                len(r.get("actions", [])),
+                len(r.get("decision_ms", [])),
+                len(r.get("replan_ms", [])),
+                r.get("first_plan_ms"),
+                dec[0],
+                dec[1],
+                rep[0],
+                rep[1],
+                r.get("time_s"),
+                r.get("rss_mb"),
+            ]
+        )
+    inc, scr = stats["incremental"], stats["from scratch"]
+    ratio = ["ratio scratch / incremental", None, None, None, None]
+    for key in ("first", "dm", "dw", "rm", "rw", "total"):
+        a, b = inc[key], scr[key]
+        ratio.append(f"{b / a:.1f}x" if a and b else None)
+    rows.append([*ratio, None])
+    same = runs["incremental"].get("actions") == runs["from scratch"].get("actions")
+    head = ["controller", "result", "actions", "events", "re-plans", "first plan (ms)"]
+    head += ["decision median (ms)", "decision worst (ms)", "re-plan median (ms)"]
+    head += ["re-plan worst (ms)", "total (s)", "peak RSS (MB)"]
+    return (
+        "## 3. Online case study: baall\n\n"
+        f"domains/baall with {world.relative_to(ROOT)}, `Settings(max_actions=1, "
+        "budget=300)`, the incremental controller (one multi-shot solver) against "
+        "`from_scratch=True` (re-ground and re-solve after every event), one after the "
+        "other. *decision* = `controller.decision_ms` (every event to the next decision, "
+        "kept plans included); *re-plan* = `controller.replan_ms` (real re-solves only). "
+        f"Both runs executed the same actions: {'yes' if same else 'NO'}.\n\n" + table(head, rows)
+    )
+
+
+def machine() -> str:
+    def sh(*cmd: str) -> str:
+        try:
+            return subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT).stdout.strip()
+        except OSError:
+            return "?"
+
+    import clingo
+
+    cpu = next(
+        (
+            ln.split(":", 1)[1].strip()
+            for ln in Path("/proc/cpuinfo").read_text().splitlines()
+            if ln.startswith("model name")
+        ),
+        platform.processor(),
+    )
+    load = " / ".join(f"{x:.2f}" for x in os.getloadavg())
+    return "\n".join(
+        [
+            f"- date: {time.strftime('%Y-%m-%d %H:%M:%S %Z')}",
+            f"- commit: `{sh('git', 'rev-parse', '--short', 'HEAD')}`",
+            f"- `uname -a`: `{sh('uname', '-a')}`",
+            f"- CPU: {cpu}, {os.cpu_count()} cores",
+            f"- Python {platform.python_version()}, clingo {clingo.__version__}",
+            f"- load average at the start (1/5/15 min): {load}",
+        ]
+    )
+
+
+SECTIONS = ("offline", "online", "families", "case")
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--quick", action="store_true", help="a small subset (smoke test)")
+    p.add_argument("--only", action="append", choices=SECTIONS, help="run only this section")
+    p.add_argument("--jobs", type=int, default=2, help="child processes at a time (sections 1-2)")
+    p.add_argument("--one", metavar="JSON", help=argparse.SUPPRESS)
+    args = p.parse_args(argv)
+    if args.one:
+        return child_main(args.one)
+    chosen = [s for s in SECTIONS if s in (args.only or SECTIONS)]
+    partial = args.quick or len(chosen) < len(SECTIONS)
+    suffix = "-partial" if partial else ""
+    header = f"# hapx benchmark results{' (partial run)' if partial else ''}\n\n{machine()}"
+    parts, spent = [header], []
+    for name in chosen:
+        start = time.perf_counter()
+        if name == "families":
+            text = section_families(args, suffix)
+        else:
+            text = globals()[f"section_{name}"](args)
+        spent.append((name, time.perf_counter() - start))
+        print(text + "\n", flush=True)
+        parts.append(text)
+    total = sum(s for _, s in spent)
+    timing = table(["section", "wall time (s)"], [*spent, ("total", total)])
+    parts.append(
+        f"## Where the time went\n\n{args.jobs} child process(es) at a time in sections 1-2, "
+        f"section 3 alone.\n\n{timing}"
+    )
+    print(timing)
+    out = BENCH / f"RESULTS{suffix}.md"
+    out.write_text("\n\n".join(parts) + "\n", encoding="utf-8")
+    print(f"\nwrote {out.relative_to(ROOT)}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
