@@ -25,5 +25,8 @@ test: venv
 
 check: lint test
 
+bench: venv
+	$(PY) bench/run.py
+
 clean:
 	rm -rf $(VENV) .hypothesis .pytest_cache

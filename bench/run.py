@@ -29,8 +29,9 @@ import subprocess
 import sys
 import tempfile
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from concurrent.futures import ThreadPoolExecutor
+from contextlib import contextmanager
 from pathlib import Path
 
 import families
@@ -81,12 +82,15 @@ def emit(**fields: object) -> None:
     print(json.dumps(fields), flush=True)
 
 
-def peak_mb() -> float:
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+def lp_size(ctl: object) -> dict[str, int]:
+    """Atoms and rules grounded so far: clingo's ``statistics['problem']['lp']``
+    (accumulated over all steps of a multi-shot solver; exists once solving started)."""
+    lp = ctl.statistics["problem"]["lp"]
+    return {"atoms": int(lp["atoms"]), "rules": int(lp["rules"])}
 
 
-def ground_size(facts: str, horizon: int, consts: dict[str, int]) -> dict:
-    """Atoms and rules of the one-shot program at ``horizon`` (clingo's lp statistics)."""
+def one_shot_size(facts: str, horizon: int, consts: dict[str, int]) -> dict:
+    """The ground size of the one-shot program at ``horizon`` (a separate Control)."""
     import clingo
 
     from hapx import planner
@@ -97,15 +101,30 @@ def ground_size(facts: str, horizon: int, consts: dict[str, int]) -> dict:
     ctl.load(str(planner.BASE))
     ctl.add("base", [], facts)
     ctl.ground([("base", [])])
-    with ctl.solve(async_=True) as handle:  # the statistics exist once solving starts
+    with ctl.solve(async_=True) as handle:  # the statistics are filled once solving starts
         handle.cancel()
         handle.get()
-    lp = ctl.statistics["problem"]["lp"]
-    return {
-        "atoms": int(lp["atoms"]),
-        "rules": int(lp["rules"]),
-        "ground_s": time.perf_counter() - start,
-    }
+    return {**lp_size(ctl), "ground_s": time.perf_counter() - start}
+
+
+@contextmanager
+def planners_made() -> Iterator[list]:
+    """Record the ``hapx.planner.Planner`` objects that ``plan()`` creates meanwhile."""
+    from hapx import planner
+
+    made: list = []
+    original = planner.Planner
+
+    class Recording(original):
+        def __init__(self, *args: object, **kwargs: object) -> None:
+            super().__init__(*args, **kwargs)
+            made.append(self)
+
+    planner.Planner = Recording
+    try:
+        yield made
+    finally:
+        planner.Planner = original
 
 
 def plan_consts(k: int, weak: bool) -> dict[str, int]:
@@ -113,24 +132,28 @@ def plan_consts(k: int, weak: bool) -> dict[str, int]:
 
 
 def job_plan(domain: str, problem: str, k: int, max_horizon: int, weak: bool = False) -> None:
-    """Iterative deepening to the first plan, then the ground size at its horizon."""
+    """Iterative deepening to the first plan; the ground size is the planner's own."""
     from hapx import api
 
-    facts = api.translate(domain, problem)
     start = time.perf_counter()
-    plan = api.plan_problem(
-        domain, problem, max_horizon=max_horizon, max_branch=k, weak=weak, time_limit=TIME_LIMIT
-    )
+    with planners_made() as made:
+        plan = api.plan_problem(
+            domain,
+            problem,
+            max_horizon=max_horizon,
+            max_branch=k,
+            weak=weak,
+            time_limit=TIME_LIMIT,
+        )
+    size = lp_size(made[-1].ctl) if made and made[-1].query is not None else {}
     emit(
         status=plan["status"],
         horizon=plan["horizon"],
         leaves=len(plan.get("leaves", [])),
         actions=plan.get("actions"),
         time_s=time.perf_counter() - start,
-        rss_mb=peak_mb(),
+        **size,
     )
-    if plan["horizon"] is not None:
-        emit(**ground_size(facts, plan["horizon"], plan_consts(k, weak)))
 
 
 def job_horizon(domain: str, problem: str, k: int, horizon: int, weak: bool) -> None:
@@ -142,7 +165,7 @@ def job_horizon(domain: str, problem: str, k: int, horizon: int, weak: bool) -> 
     start = time.perf_counter()
     models = planner.solve_models(facts, horizon, limit=1, consts=consts)
     emit(status="plan" if models else "no-plan", time_s=time.perf_counter() - start)
-    emit(**ground_size(facts, horizon, consts))
+    emit(**one_shot_size(facts, horizon, consts))
 
 
 def job_online(
@@ -181,7 +204,6 @@ def job_online(
         first_plan_ms=plans[0]["ms"] if plans else None,
         horizons=[e["horizon"] for e in plans],
         time_s=time.perf_counter() - start,
-        rss_mb=peak_mb(),
     )
 
 
@@ -230,7 +252,7 @@ def run_child(job: dict, timeout: float) -> dict:
             if line.startswith("{"):
                 result.update(json.loads(line))
         stderr = err.read().strip()
-    result.setdefault("rss_mb", usage.ru_maxrss / 1024)
+    result["rss_mb"] = usage.ru_maxrss / 1024  # this child's peak (wait4)
     result["wall_s"] = time.perf_counter() - start
     if killed:
         result["killed"] = f"killed after {timeout:.0f} s"
@@ -246,7 +268,8 @@ def sample_states(facts: str, count: int) -> list[list[str]]:
 
     states: list[list[str]] = []
     for seed in range(1, 10 * count + 1):
-        ctl = clingo.Control(["1", f"--seed={seed}", "--rand-freq=1", "--sign-def=rnd"])
+        opts = ["1", f"--seed={seed}", "--rand-freq=1", "--sign-def=rnd"]
+        ctl = clingo.Control(opts, logger=lambda code, msg: None)
         ctl.add("base", [], facts + STATE_PROGRAM)
         ctl.ground([("base", [])])
         with ctl.solve(yield_=True) as handle:
@@ -313,23 +336,22 @@ def section_offline(args: argparse.Namespace) -> str:
                 r.get("time_s"),
                 r.get("atoms"),
                 r.get("rules"),
-                r.get("ground_s"),
                 r.get("rss_mb"),
                 note,
             ]
         )
     header = ["instance", "K", "status", "solved ≤ 60 s", "horizon", "branches", "time (s)"]
-    header += ["atoms", "rules", "one-shot ground (s)", "peak RSS (MB)", "K chosen because"]
+    header += ["atoms", "rules", "peak RSS (MB)", "K chosen because"]
     return (
         "## 1a. Contingent benchmarks offline: strong plans\n\n"
         f"`api.plan_problem(max_horizon={MAX_HORIZON}, max_branch=K, time_limit=60)`, "
         "iterative deepening from horizon 0 in one multi-shot solver. *horizon* is the plan's, "
         "or the last one tried (time-out) or the bound (no-plan); *branches* = leaves of the "
         "plan; *time* is the wall time of `plan_problem` (translation included; the time "
-        "limit bounds solving, not grounding, so it can be overrun). Ground size: a separate "
-        "one-shot `Control` (hapx_base.lp) at that horizon, clingo's "
-        "`statistics['problem']['lp']` after grounding. Peak RSS: the child process "
-        "(`ru_maxrss`) after planning.\n\n" + table(header, rows)
+        "limit bounds solving, not grounding, so it can be overrun). Ground size: atoms and "
+        "rules of the planner's own multi-shot `Control` (`Planner.ctl.statistics['problem']"
+        "['lp']`, accumulated over the slices 0..horizon) at the end of planning. Peak RSS: "
+        "`ru_maxrss` of the instance's child process (`os.wait4`).\n\n" + table(header, rows)
     )
 
 
@@ -392,8 +414,12 @@ def family_jobs(quick: bool) -> list[tuple[str, int, dict]]:
     return out
 
 
+def fixed_n(quick: bool) -> int:
+    return 2 if quick else 4
+
+
 def horizon_jobs(quick: bool) -> list[tuple[str, int, dict]]:
-    n = 2 if quick else 4
+    n = fixed_n(quick)
     horizons = range(4, 7) if quick else range(4, 13)
     out = []
     for family, k, weak in (("flat", n, True), ("doors", n - 1, False)):
@@ -450,7 +476,6 @@ def section_families(args: argparse.Namespace, suffix: str) -> str:
                 r.get("time_s"),
                 r.get("atoms"),
                 r.get("rules"),
-                r.get("ground_s"),
                 r.get("rss_mb"),
             ]
         )
@@ -471,12 +496,12 @@ def section_families(args: argparse.Namespace, suffix: str) -> str:
                 r.get("rss_mb"),
             ]
         )
-    n_fixed = hz[0][2]["k"]
+    n_fixed = fixed_n(args.quick)
     plot_n, plot_h = BENCH / f"scaling{suffix}.png", BENCH / f"horizon{suffix}.png"
     plot(plot_n, "time to the first plan and ground size against N", "N", series, "n")
     plot(plot_h, f"one shot at a fixed horizon, N = {n_fixed}", "horizon", series_h, "h")
     head = ["family", "N", "K", "status", "horizon", "actions", "time to first plan (s)"]
-    head += ["atoms", "rules", "one-shot ground (s)", "peak RSS (MB)"]
+    head += ["atoms", "rules", "peak RSS (MB)"]
     head_h = ["family", "horizon", "status", "solve_models (s)", "atoms", "rules"]
     head_h += ["one-shot ground (s)", "peak RSS (MB)"]
     return (
@@ -487,13 +512,13 @@ def section_families(args: argparse.Namespace, suffix: str) -> str:
         "A plan needs horizon 3N (open, sense, drive per door). "
         "*doors-N*: the benchmark doors domain on N columns x 3 rows, one wall with one open "
         "door (`oneof`); first strong plan, K = N-1 (N leaves). Same measurements as 1a "
-        "(60 s limit, ground size at the plan's or the last tried horizon).\n\n"
-        + table(head, rows)
-        + f"\n\n![growth in N]({plot_n.name})\n\n"
+        "(60 s limit; ground size of the planner's multi-shot solver at the plan's or the last "
+        "tried horizon).\n\n" + table(head, rows) + f"\n\n![growth in N]({plot_n.name})\n\n"
         f"### Horizon at fixed N = {n_fixed}\n\n"
         "`planner.solve_models(facts, horizon, limit=1, consts={max_branch, strong_goals})` "
         "one shot per horizon (no time limit inside; the child is killed after 180 s); "
-        "ground size from a separate one-shot `Control`.\n\n"
+        "ground size from a separate one-shot `Control` (what `clingo hapx_base.lp FACTS "
+        "-c horizon=H` grounds) and its grounding time.\n\n"
         + table(head_h, rows_h)
         + f"\n\n![growth in the horizon]({plot_h.name})"
     )

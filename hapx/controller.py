@@ -111,6 +111,10 @@ class Settings:
     optimize: bool = False
     opt_budget: float = 1.0  # seconds of optimisation per re-plan after the first model
     budget: float = 120.0  # wall clock for the whole run
+    # Seconds of solver time per second an action really takes (Outcome.took): while the
+    # robot acts, the controller extends the horizon by one and keeps a stronger plan
+    # if it finds one (with optimize).  0: no extension (the simulator acts instantly).
+    think: float = 0.0
     from_scratch: bool = False
     exo_mod: int = 10
     max_exo: int = -1
@@ -257,6 +261,7 @@ class Controller:
                 if f"neg({fluent})" in outcome.sensed:
                     branch = child
             step += 1
+            model = self._extend(model, step, branch, max(outcome.took.values(), default=0))
             self._monitor(step)
             model = self._replan(model, step, branch)
             if model is None:
@@ -303,6 +308,25 @@ class Controller:
         ):
             self._plan_event(model, ms)
         return model
+
+    def _extend(self, model: Model, step: int, branch: int, seconds: float) -> Model:
+        """While the robot acts: look one horizon further for a stronger plan."""
+        budget = seconds * self.s.think
+        if budget <= 0 or not self.s.optimize or model.horizon >= self.s.max_horizon:
+            return model
+        saved, self.s.budget = self.s.budget, min(self.s.budget, self._elapsed() + budget)
+        try:
+            status, longer = self._solve(model.horizon + 1)
+        finally:
+            self.s.budget = saved
+        if longer is not None and longer.plan["strength"] > model.plan["strength"] \
+                and longer.reaches_goal_below(step, branch):
+            self._plan_event(longer, budget * 1000)
+            return longer
+        return model
+
+    def _elapsed(self) -> float:
+        return time.perf_counter() - self.start
 
     @staticmethod
     def _agrees(model: Model, step: int, branch: int, new: list[clingo.Symbol]) -> bool:

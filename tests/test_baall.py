@@ -14,7 +14,9 @@ PROBLEM = "domains/baall/problem.pddl"
 
 def run(world: str, **kw) -> list[dict]:
     facts = translate(DOMAIN, PROBLEM)
-    ctl = Controller(facts, SimulatedWorld.from_file(facts, world), Settings(max_actions=1, **kw))
+    # no wall-clock budget to speak of: the horizon bounds the run, a slow machine is no failure
+    settings = Settings(max_actions=1, budget=3600, **kw)
+    ctl = Controller(facts, SimulatedWorld.from_file(facts, world), settings)
     ctl.run()
     return ctl.events
 

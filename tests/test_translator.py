@@ -215,6 +215,17 @@ def test_closed_world_init() -> None:
     assert "fl(seen(p3))." in got
 
 
+def test_closed_world_leaves_out_atoms_nothing_mentions() -> None:
+    domain = """(:types pos)
+       (:constants p1 - pos)
+       (:predicates (at ?p - pos))
+       (:action jump :effect (at p1))"""
+    got = facts(domain, "(:init)", "p2 p3 - pos", closed_init=True)
+    assert [f for f in got if f.startswith(("init(", "fl("))] == [
+        "fl(at(p1)).", "init(neg(at(p1))).",
+    ]
+
+
 def test_closed_world_follows_contingent_requirement() -> None:
     args = (CLOSED_DOMAIN, CLOSED_PROBLEM, "p1 p2 p3 - pos")
     contingent = "(:requirements :strips :contingent)"

@@ -57,6 +57,12 @@ def build_parser() -> Parser:
     pl.add_argument("--branches", type=int, default=7, help="branch ids 0..N (max splits)")
     pl.add_argument("--weak", action="store_true", help="treat strong goals as weak")
     pl.add_argument("--optimize", action="store_true", help="optimise plan quality (quality.lp)")
+    pl.add_argument(
+        "--timed",
+        action="store_true",
+        help="durations and deadlines with clingo-dl (encodings/time.lp): start times, "
+        "makespan (minimised last with --optimize)",
+    )
     pl.add_argument("--json", action="store_true", help="print the SPEC §3 JSON object")
     pl.add_argument(
         "--dot", metavar="FILE", help="write the plan tree as Graphviz (.dot/.png/.svg)"
@@ -152,6 +158,8 @@ def cmd_plan(args: argparse.Namespace, clingo_args: list[str], limit: float | No
     from hapx.api import plan_problem
     from hapx.planner import stderr_progress
 
+    if args.timed:
+        return cmd_plan_timed(args, clingo_args, limit)
     result = plan_problem(
         args.domain,
         args.problem,
@@ -171,6 +179,42 @@ def cmd_plan(args: argparse.Namespace, clingo_args: list[str], limit: float | No
         from hapx.render import plan_tree_text
 
         print(plan_tree_text(result))
+    if args.dot and result.get("status") == "plan":
+        from hapx.render import write_dot
+        from translator import InputError
+
+        try:
+            written = write_dot(result, args.dot)
+        except OSError as err:
+            raise InputError(args.dot, 1, 1, f"cannot write the picture: {err.strerror}") from err
+        if not args.quiet:
+            print(f"hapx: {written.message}", file=sys.stderr)
+    return {"plan": EXIT_OK, "timeout": EXIT_TIMEOUT}.get(result["status"], EXIT_NO_PLAN)
+
+
+def cmd_plan_timed(args: argparse.Namespace, clingo_args: list[str], limit: float | None) -> int:
+    """``plan --timed``: hapx.timed.plan_timed; the text output adds the start times."""
+    from hapx.api import translate
+    from hapx.planner import stderr_progress
+    from hapx.render import plan_tree_text
+    from hapx.timed import plan_timed, start_times_text
+
+    result = plan_timed(
+        translate(args.domain, args.problem, args.closed_init),
+        horizon=args.horizon,
+        max_horizon=args.max_horizon,
+        max_branch=args.branches,
+        weak=args.weak,
+        optimize=args.optimize,
+        options=clingo_args,
+        time_limit=limit,
+        progress=None if args.quiet else stderr_progress,
+    )
+    if args.json:
+        print(json.dumps(result))
+    else:
+        tree = plan_tree_text(result).rstrip("\n")
+        print(tree + "\n" + start_times_text(result), end="")
     if args.dot and result.get("status") == "plan":
         from hapx.render import write_dot
         from translator import InputError

@@ -112,6 +112,8 @@ def ground(task: Task, closed_init: bool | None = None) -> list[str]:
             args = [binding[v] for v, _ in action.params]
             term = atom_term(Atom(action.name, tuple(args)))
             facts.add(f"a({term}).")
+            if action.duration is not None:
+                facts.add(f"duration({term},{action.duration[0]},{action.duration[1]}).")
             if action.exogenous:
                 facts.add(f"ea({term}).")
             for pre in action.pre:
@@ -145,13 +147,21 @@ def ground(task: Task, closed_init: bool | None = None) -> list[str]:
                 if action.exogenous:
                     _check_disjoint(effect_owner, lit_term(effect), term, action)
 
-    facts |= _init_facts(g, closed_init, lit)
     for goal in task.goals:
         if g.is_fluent(goal.lit):
             facts.add(f"{goal.kind}({lit(goal.lit)}).")
         elif not g.holds(goal.lit):
             raise InputError.at(goal.pos, f"goal can never hold: {lit_term(goal.lit)} is "
                                 "static (no action changes it) and false initially")
+    for deadline in task.deadlines:
+        if g.is_fluent(deadline.lit):
+            facts.add(f"deadline({lit(deadline.lit)},{deadline.seconds}).")
+        elif not g.holds(deadline.lit):
+            raise InputError.at(deadline.pos, f"deadline can never be met: "
+                                f"{lit_term(deadline.lit)} is static (no action changes it) "
+                                "and false initially")
+    # closed world: only atoms that an action, a sensor or a goal mentions can matter
+    facts |= _init_facts(g, closed_init, lit, relevant=set(used))
     facts |= {f"fl({atom_term(atom)})." for atom in used}
     return sorted(facts)
 
@@ -165,7 +175,7 @@ def _check_disjoint(owner: dict[str, tuple[str, ActionSchema]], effect: str,
 
 
 def _init_facts(g: Grounder, closed_init: bool | None,
-                lit: Callable[[Lit], str]) -> set[str]:
+                lit: Callable[[Lit], str], relevant: set[Atom]) -> set[str]:
     task = g.task
     closed = ":contingent" in task.requirements if closed_init is None else closed_init
     facts: set[str] = set()
@@ -197,6 +207,6 @@ def _init_facts(g: Grounder, closed_init: bool | None,
                                     f"would need {size} atoms (more than {MAX_CLOSED_ATOMS})")
             for args in itertools.product(*domains):
                 atom = Atom(pred, args)
-                if atom not in listed and atom not in open_atoms:
+                if atom in relevant and atom not in listed and atom not in open_atoms:
                     facts.add(f"init({lit(Lit(atom, False))}).")
     return facts

@@ -18,7 +18,12 @@ RESERVED = frozenset({"and", "or", "not", "when", "oneof", "unknown", "either",
                       "forall", "exists", "imply", "neg"})
 _ASP_CONSTANT = re.compile(r"[a-z][a-zA-Z0-9_]*\Z")
 _ACTION_FIELDS = (":parameters", ":precondition", ":executable", ":effect",
-                  ":observe", ":monitor")
+                  ":observe", ":monitor", ":duration")
+_INTEGER = re.compile(r"\+?[0-9]+\Z")
+_NUMBER = re.compile(r"[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?\Z")
+#: The largest duration or deadline (seconds): sums along a plan's path stay far
+#: below clingo's 32-bit integers.
+MAX_SECONDS = 10_000_000
 
 
 def asp(name: str) -> str:
@@ -56,6 +61,7 @@ class ActionSchema:
     observes: list[Atom]
     exogenous: bool
     pos: Pos
+    duration: tuple[int, int] | None = None  # (min, max) seconds; None: no :duration
 
 
 @dataclass(frozen=True)
@@ -72,6 +78,15 @@ class Goal:
     pos: Pos
 
 
+@dataclass(frozen=True)
+class Deadline:
+    """Literal ``lit`` must be known to hold within ``seconds`` of the start."""
+
+    lit: Lit
+    seconds: int
+    pos: Pos
+
+
 @dataclass
 class Task:
     domain: str = ""
@@ -83,6 +98,7 @@ class Task:
     actions: list[ActionSchema] = field(default_factory=list)
     init: list[InitFact] = field(default_factory=list)
     goals: list[Goal] = field(default_factory=list)
+    deadlines: list[Deadline] = field(default_factory=list)
 
     def is_subtype(self, typ: str, ancestor: str) -> bool:
         while True:
@@ -306,6 +322,7 @@ class Reader:
         effects: list[EffectProp] = []
         observes: list[Atom] = []
         monitors: list[tuple[Atom, Node]] = []
+        duration: tuple[int, int] | None = None
         for key, values in fields:
             if key.name == ":parameters":
                 continue
@@ -320,6 +337,10 @@ class Reader:
                 pre += self._cond(values[0], scope)
             elif key.name == ":observe":
                 observes.append(self._atom(values[0], scope))
+            elif key.name == ":duration":
+                if duration is not None:
+                    raise self.error(key, "duplicate :duration")
+                duration = self._duration(values[0])
             else:
                 monitors.append((self._atom(values[0], scope), values[0]))
         for atom, node in monitors:  # :monitor f == :observe f plus the effect mon_f
@@ -328,7 +349,39 @@ class Reader:
             observes.append(atom)
             effects.append(EffectProp((), Lit(Atom(mon.name, atom.args))))
         self.task.actions.append(ActionSchema(
-            name, tuple(scope.items()), pre, effects, observes, exogenous, self.pos(section)))
+            name, tuple(scope.items()), pre, effects, observes, exogenous, self.pos(section),
+            duration))
+
+    # -- durations and deadlines (seconds) ------------------------------------------
+
+    def _seconds(self, node: Node, what: str) -> int:
+        """A whole number of seconds, 0..MAX_SECONDS."""
+        if not isinstance(node, Symbol):
+            raise self.error(node, f"expected {what} (whole seconds), found a list")
+        text = node.name
+        if not _INTEGER.match(text):
+            if _NUMBER.match(text) and text.startswith("-"):
+                raise self.error(node, f"negative {what} {text}: expected whole seconds >= 0")
+            if _NUMBER.match(text):
+                raise self.error(node, f"non-integer {what} {text}: expected whole seconds")
+            raise self.error(node, f"expected {what} in whole seconds, found '{text}'")
+        value = int(text)
+        if value > MAX_SECONDS:
+            raise self.error(node, f"{what} {text} is too large (at most {MAX_SECONDS} s)")
+        return value
+
+    def _duration(self, node: Node) -> tuple[int, int]:
+        """``:duration D`` or ``:duration (MIN MAX)`` -> (min, max)."""
+        if isinstance(node, Symbol):
+            value = self._seconds(node, "duration")
+            return value, value
+        if len(node.items) != 2:
+            raise self.error(node, "expected :duration D or :duration (MIN MAX)")
+        low = self._seconds(node.items[0], "duration")
+        high = self._seconds(node.items[1], "duration")
+        if low > high:
+            raise self.error(node, f"duration interval ({low} {high}): MIN exceeds MAX")
+        return low, high
 
     # -- conditions, effects, literals ------------------------------------------
 
@@ -399,7 +452,8 @@ class Reader:
     def read_problem(self, nodes: list[Node], file: str) -> None:
         self.file = file
         _, sections = self._define(nodes, "problem")
-        known = (":domain", ":requirements", ":objects", ":init", ":goal", ":maintain")
+        known = (":domain", ":requirements", ":objects", ":init", ":goal", ":maintain",
+                 ":deadline")
         for section in sections:
             if section.head() not in known:
                 raise self.error(section, f"unknown problem section {section.head()} "
@@ -430,6 +484,8 @@ class Reader:
                 if len(section.items) != 2:
                     raise self.error(section, "expected (:maintain COND)")
                 self._goals("mGoal", section.items[1])
+            elif section.head() == ":deadline":
+                self._deadline(section)
             elif section.head() == ":requirements":
                 for item in section.items[1:]:
                     self.task.requirements.add(self._symbol(item, "a requirement").name)
@@ -471,6 +527,14 @@ class Reader:
         if len(values) != 1:
             raise self.error(section, "expected (:goal [weak|strong] COND)")
         self._goals(kind, values[0])
+
+    def _deadline(self, section: SList) -> None:
+        """``(:deadline G S)``: each literal of G known within S seconds."""
+        if len(section.items) != 3:
+            raise self.error(section, "expected (:deadline LITERAL SECONDS)")
+        seconds = self._seconds(section.items[2], "deadline")
+        self.task.deadlines += [Deadline(lit, seconds, lit.pos or self.pos(section))
+                                for lit in self._cond(section.items[1], None)]
 
     def _goals(self, kind: str, node: Node) -> None:
         self.task.goals += [Goal(kind, lit, lit.pos or self.pos(node))

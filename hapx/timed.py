@@ -1,0 +1,320 @@
+"""Timed planning: action durations, deadlines and makespan with clingo-dl.
+
+``plan_timed(facts, ...)`` solves ``hapx_base.lp`` (and ``quality.lp`` with
+``optimize``) together with ``encodings/time.lp`` under clingo-dl 1.5: one fresh
+one-shot solver per horizon, horizons ``min_horizon, ..., max_horizon``
+(iterative deepening, like ``hapx.planner.plan``) or just ``horizon``.  It returns
+the SPEC §3 plan object, extended by
+
+* ``"start"`` on every occurrence: the start time (seconds) of its node;
+* ``"starts"``: ``[{"step", "branch", "start"}]`` for every valid node of the tree;
+* ``"makespan"``: the largest start time (the worst-case time to run the plan);
+* ``"time_bound"``: ``"max"`` (pessimistic durations) or ``"min"`` (optimistic);
+* ``"deadlines"``: ``[{"literal", "seconds", "latest"}]``, ``latest`` the latest
+  start, over the goal leaves, of the first node on the leaf's path that knows
+  the literal (``None`` when the plan has no goal leaf).
+
+Start times are read from clingo-dl's assignment (variables ``s(T,B)``); time.lp
+fixes them exactly (each node starts when its predecessor ends).
+
+Makespan minimisation (``minimize_makespan``, default: on with ``optimize``) is the
+lowest priority, below quality.lp's four criteria: clingo-dl's Python module has no
+``--minimize-variable`` (only its C++ application has), so the optimum is sought by
+bounding.  The first solve finds the optimum of the ASP criteria (clingo's own
+optimisation); then, keeping that cost (``opt-mode=enum,COST``), the program part
+``bound(b)`` with ``&diff{ makespan - 0 } <= b`` is grounded for b = makespan - 1 and
+solved again, until no plan is left.  The last plan is optimal.
+
+clingo-dl's own options (``--propagate=...``, ``--dl-heuristic=...``, ``--rdl``,
+``--shift-constraints``, ``--compute-components``) may be given among ``options``;
+they configure the theory, the rest goes to clingo.
+"""
+
+from __future__ import annotations
+
+import re
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import clingo
+from clingo import ast
+from clingodl import ClingoDLTheory
+
+from hapx.planner import DEFAULT_OPTIONS, encoding_files, no_plan, plan_from_atoms
+
+TIME_BOUNDS = ("max", "min")
+#: clingo-dl's own options (without the leading ``--``); flags take ``no-`` as well.
+DL_OPTIONS = ("propagate", "dl-heuristic", "rdl", "shift-constraints", "compute-components")
+BOUND_PROGRAM = "#program bound(b). &diff{ makespan - 0 } <= b."
+
+
+@dataclass
+class TimedResult:
+    """One horizon's outcome: status and, for a plan, its atoms and DL assignment."""
+
+    status: str  # "plan" | "no-plan" | "timeout"
+    atoms: list[clingo.Symbol] = field(default_factory=list)
+    values: dict[str, int] = field(default_factory=dict)  # str(variable) -> value
+    solves: int = 0
+
+
+def split_dl_options(options: Sequence[str]) -> tuple[list[tuple[str, str]], list[str]]:
+    """Separate clingo-dl's options (as (key, value) for configure) from clingo's."""
+    theory: list[tuple[str, str]] = []
+    rest: list[str] = []
+    for opt in options:
+        name, _, value = opt.removeprefix("--").partition("=")
+        if opt.startswith("--") and name in DL_OPTIONS:
+            theory.append((name, value or "yes"))
+        elif opt.startswith("--no-") and name[3:] in DL_OPTIONS:
+            theory.append((name[3:], "no"))
+        else:
+            rest.append(opt)
+    return theory, rest
+
+
+class TimedSolver:
+    """One clingo-dl solver for one horizon (one shot, plus makespan bounds)."""
+
+    def __init__(
+        self,
+        facts: str,
+        horizon: int,
+        encodings: Sequence[str],
+        consts: dict[str, object] | None = None,
+        options: Sequence[str] = (),
+    ) -> None:
+        theory_options, clingo_options = split_dl_options(options)
+        self.theory = ClingoDLTheory()
+        for key, value in theory_options:
+            self.theory.configure(key, value)
+        args = []
+        for key, value in sorted({"horizon": horizon, **(consts or {})}.items()):
+            args += ["-c", f"{key}={value}"]
+        self.ctl = clingo.Control(
+            [*args, *DEFAULT_OPTIONS, *clingo_options], logger=lambda code, msg: None
+        )
+        self.theory.register(self.ctl)
+        with ast.ProgramBuilder(self.ctl) as builder:
+
+            def add(stm: ast.AST) -> None:
+                self.theory.rewrite_ast(stm, builder.add)
+
+            ast.parse_files(list(encodings), add)
+            ast.parse_string(facts, add)
+            ast.parse_string(BOUND_PROGRAM, add)
+        self.ctl.ground([("base", [])])
+        self.theory.prepare(self.ctl)
+        self.horizon = horizon
+
+    def _solve(self, deadline: float | None) -> tuple[str, TimedResult | None, list[int]]:
+        found: list[tuple[list[clingo.Symbol], dict[str, int], list[int]]] = []
+
+        def on_model(model: clingo.Model) -> None:
+            self.theory.on_model(model)
+            values = {str(k): v for k, v in self.theory.assignment(model.thread_id)}
+            found[:] = [(model.symbols(atoms=True), values, list(model.cost))]
+
+        with self.ctl.solve(on_model=on_model, async_=True) as handle:
+            if deadline is None:
+                handle.wait()
+                finished = True
+            else:
+                finished = handle.wait(max(0.0, deadline - time.perf_counter()))
+            if not finished:
+                handle.cancel()
+            result = handle.get()
+        if found:
+            atoms, values, cost = found[0]
+            return "plan", TimedResult("plan", atoms, values), cost
+        if not finished or result.interrupted:
+            return "timeout", None, []
+        return "no-plan", None, []
+
+    def solve(self, minimize_makespan: bool, deadline: float | None = None) -> TimedResult:
+        """The (best) plan at this horizon; with ``minimize_makespan`` the fastest one."""
+        status, best, cost = self._solve(deadline)
+        if best is None:
+            return TimedResult(status, solves=1)
+        best.solves = 1
+        if not minimize_makespan:
+            return best
+        if cost:  # keep the optimum of the ASP criteria while the makespan shrinks
+            self.ctl.configuration.solve.opt_mode = "enum," + ",".join(map(str, cost))
+        self.ctl.configuration.solve.models = "1"
+        while True:
+            span = makespan_of(best)
+            if span <= 0:
+                return best
+            self.ctl.ground([("bound", [clingo.Number(span - 1)])])
+            self.theory.prepare(self.ctl)
+            status, better, _ = self._solve(deadline)
+            best.solves += 1
+            if better is None:
+                return best
+            better.solves = best.solves
+            best = better
+
+
+def _valid_nodes(atoms: Sequence[clingo.Symbol]) -> list[tuple[int, int]]:
+    return sorted(
+        (a.arguments[0].number, a.arguments[1].number)
+        for a in atoms
+        if a.name == "uBr" and len(a.arguments) == 2
+    )
+
+
+def node_starts(res: TimedResult) -> dict[tuple[int, int], int]:
+    """Start time of every valid node (T,B) of a solved horizon."""
+    return {(t, b): res.values.get(f"s({t},{b})", 0) for t, b in _valid_nodes(res.atoms)}
+
+
+def makespan_of(res: TimedResult) -> int:
+    return max(node_starts(res).values(), default=0)
+
+
+def path_nodes(plan: dict, step: int, branch: int) -> list[tuple[int, int]]:
+    """The nodes (T,B) from the root to node (step, branch) of a plan object."""
+    parent = {(b["step"] + 1, b["child"]): (b["step"], b["parent"]) for b in plan["branches"]}
+    path = [(step, branch)]
+    while path[-1][0] > 0:
+        t, b = path[-1]
+        path.append(parent.get((t, b), (t - 1, b)))
+    return path[::-1]
+
+
+def _deadline_report(plan: dict, atoms: Sequence[clingo.Symbol]) -> list[dict]:
+    starts = {(n["step"], n["branch"]): n["start"] for n in plan["starts"]}
+    known = {(k["literal"], k["step"], k["branch"]) for k in plan["knowledge"]
+             if k["step"] == k["at"]}
+    goal_leaves = [leaf["branch"] for leaf in plan["leaves"] if leaf["goal"]]
+    out = []
+    for atom in sorted(a for a in atoms if a.name == "deadline" and len(a.arguments) == 2):
+        literal, seconds = str(atom.arguments[0]), atom.arguments[1].number
+        firsts = []
+        for leaf in goal_leaves:
+            path = path_nodes(plan, plan["horizon"], leaf)
+            first = next((n for n in path if (literal, *n) in known), None)
+            if first is not None:
+                firsts.append(starts[first])
+        out.append({"literal": literal, "seconds": seconds,
+                    "latest": max(firsts) if firsts else None})
+    return out
+
+
+def timed_plan_object(res: TimedResult, horizon: int, time_bound: str) -> dict:
+    """The SPEC §3 plan object of a solved horizon, with start times and makespan."""
+    plan = plan_from_atoms(res.atoms, horizon)
+    starts = node_starts(res)
+    for occ in plan["occurrences"]:
+        occ["start"] = starts.get((occ["step"], occ["branch"]), 0)
+    plan["starts"] = [{"step": t, "branch": b, "start": s} for (t, b), s in sorted(starts.items())]
+    plan["makespan"] = max(starts.values(), default=0)
+    plan["time_bound"] = time_bound
+    plan["deadlines"] = _deadline_report(plan, res.atoms)
+    return plan
+
+
+_DEADLINE_FACT = re.compile(r"^[ \t]*deadline\((.*),([0-9]+)\)\.[ \t]*$", re.MULTILINE)
+
+
+def _deadline_facts(facts: str) -> list[str]:
+    """``"L within S s"`` for each deadline(L,S) fact (one fact a line, as translated)."""
+    return [f"{m.group(1)} within {m.group(2)} s" for m in _DEADLINE_FACT.finditer(facts)]
+
+
+def plan_timed(
+    facts: str,
+    horizon: int | None = None,
+    max_horizon: int = 12,
+    max_branch: int = 7,
+    *,
+    min_horizon: int = 0,
+    weak: bool = False,
+    optimize: bool = False,
+    minimize_makespan: bool | None = None,
+    time_bound: str = "max",
+    options: Sequence[str] = (),
+    time_limit: float | None = None,
+    progress: Callable[[str], None] | None = None,
+    diagnose: bool = True,
+) -> dict:
+    """Iterative deepening with time: the timed plan of the shortest horizon.
+
+    Returns the plan object described in the module docstring, or ``{"status":
+    "no-plan" | "timeout", "horizon": H, "reason": ...}``.  With ``diagnose`` and
+    deadlines, a failure is checked once more at the last horizon without the
+    deadlines (minimising the makespan), and the reason says whether the deadlines
+    are what rules plans out, and how fast the fastest plan there is.
+    """
+    if time_bound not in TIME_BOUNDS:
+        raise ValueError(f"time_bound must be one of {TIME_BOUNDS}, not {time_bound!r}")
+    if minimize_makespan is None:
+        minimize_makespan = optimize
+    names = ["hapx_base", "quality", "time"] if optimize else ["hapx_base", "time"]
+    encodings = encoding_files(names)
+    consts = {"max_branch": max_branch, "strong_goals": 0 if weak else 1,
+              "time_bound": time_bound}
+    start = time.perf_counter()
+    deadline = None if time_limit is None else start + time_limit
+    horizons = [horizon] if horizon is not None else list(range(min_horizon, max_horizon + 1))
+    last = None
+    for h in horizons:
+        if deadline is not None and time.perf_counter() >= deadline:
+            return {**no_plan("timeout", h), "reason": f"time limit reached before horizon {h}"}
+        t0 = time.perf_counter()
+        res = TimedSolver(facts, h, encodings, consts, options).solve(minimize_makespan, deadline)
+        ms = (time.perf_counter() - t0) * 1000
+        if progress:
+            progress(f"horizon {h}: {res.status} ({ms / 1000:.2f} s, {res.solves} solve"
+                     f"{'s' if res.solves != 1 else ''}, timed)")
+        if res.status == "plan":
+            plan = timed_plan_object(res, h, time_bound)
+            plan["ms"] = round((time.perf_counter() - start) * 1000, 1)
+            return plan
+        if res.status == "timeout":
+            return {**no_plan("timeout", h), "reason": f"time limit reached at horizon {h}"}
+        last = h
+    span = f"horizon {last}" if len(horizons) == 1 else f"horizons {horizons[0]}..{last}"
+    result = {**no_plan("no-plan", last), "reason": f"no plan at {span}"}
+    deadlines = _deadline_facts(facts)
+    if deadlines:
+        result["reason"] += (f" meets the deadline{'s' if len(deadlines) > 1 else ''}: "
+                             f"{', '.join(deadlines)} (durations: {time_bound})")
+        if diagnose and last is not None:
+            free = _DEADLINE_FACT.sub("", facts)
+            check = TimedSolver(free, last, encodings, consts, options).solve(True, deadline)
+            if check.status == "plan":
+                result["reason"] += (f"; without the deadlines the fastest plan at horizon "
+                                     f"{last} takes {makespan_of(check)} s")
+            elif check.status == "no-plan":
+                result["reason"] += f"; there is no plan at horizon {last} even without them"
+    return result
+
+
+def start_times_text(plan: dict) -> str:
+    """A "start times" section for the text output: each node's start and actions."""
+    if plan.get("status") != "plan":
+        reason = plan.get("reason")
+        return f"{reason}\n" if reason else ""
+    actions: dict[tuple[int, int], list[str]] = {}
+    for occ in plan["occurrences"]:
+        actions.setdefault((occ["step"], occ["branch"]), []).append(occ["action"])
+    lines = [f"start times (durations: {plan['time_bound']}, makespan {plan['makespan']} s):"]
+    width = len(str(plan["makespan"]))
+    for node in plan["starts"]:
+        key = (node["step"], node["branch"])
+        if key in actions:
+            lines.append(f"  t={node['start']:>{width}} s  step {node['step']} [b{node['branch']}]"
+                         f"  {', '.join(sorted(actions[key]))}")
+    leaves = {leaf["branch"]: leaf["goal"] for leaf in plan["leaves"]}
+    for node in plan["starts"]:
+        if node["step"] == plan["horizon"]:
+            what = "GOAL" if leaves.get(node["branch"]) else "no goal"
+            lines.append(f"  t={node['start']:>{width}} s  step {node['step']} "
+                         f"[b{node['branch']}]  {what}")
+    for d in plan["deadlines"]:
+        met = "no goal leaf" if d["latest"] is None else f"known by {d['latest']} s"
+        lines.append(f"  deadline {d['literal']} within {d['seconds']} s: {met}")
+    return "\n".join(lines) + "\n"
