@@ -140,9 +140,12 @@ idsUsed(T,0,N)     :- idsUsed(T-1,max_branch,N), not splitAt(T-1,max_branch), ti
 :- splitAt(T,B), idsUsed(T,B,max_branch), time(T).
 
 %*! nextBr(T,B,B1)
-Sensing at step T in branch B created the child branch B1.
+Sensing at step T in branch B created the child branch B1.  A child's id is always
+larger than its parent's (the parent's own creation is among the N splits before),
+so N >= B: redundant for the solver, but it spares the grounder every (parent, child)
+pair with child <= parent, which halves the inherited knowledge.
 *%
-nextBr(T,B,N+1) :- splitAt(T,B), idsUsed(T,B,N), N < max_branch, time(T).
+nextBr(T,B,N+1) :- splitAt(T,B), idsUsed(T,B,N), N < max_branch, N >= B, time(T).
 
 %*! sRes(L,T,B)
 L is the (projected) result of sensing at step T in branch B; a real sensing result
