@@ -30,6 +30,7 @@ def plan_problem(
     horizon: int | None = None,
     max_horizon: int = 12,
     max_branch: int = 7,
+    max_actions: int = 0,
     weak: bool = False,
     optimize: bool = False,
     options: Sequence[str] = (),
@@ -43,6 +44,7 @@ def plan_problem(
         horizon=horizon,
         max_horizon=max_horizon,
         max_branch=max_branch,
+        max_actions=max_actions,
         weak=weak,
         optimize=optimize,
         options=options,
@@ -57,6 +59,7 @@ def plan_facts(
     horizon: int | None = None,
     max_horizon: int = 12,
     max_branch: int = 7,
+    max_actions: int = 0,
     weak: bool = False,
     optimize: bool = False,
     options: Sequence[str] = (),
@@ -67,7 +70,8 @@ def plan_facts(
     names = ["hapx_base"]
     if optimize:
         names.append("quality")
-    consts = {"max_branch": max_branch, "strong_goals": 0 if weak else 1}
+    consts = {"max_branch": max_branch, "max_actions": max_actions,
+              "strong_goals": 0 if weak else 1}
     return planner.plan(
         facts,
         horizon=horizon,

@@ -56,6 +56,8 @@ def build_parser() -> Parser:
     g.add_argument("--max-horizon", type=int, default=12, help="iterative deepening bound")
     pl.add_argument("--branches", type=int, default=7, help="branch ids 0..N (max splits)")
     pl.add_argument("--weak", action="store_true", help="treat strong goals as weak")
+    pl.add_argument("--concurrency", type=int, default=0,
+                    help="at most N actions per step (0: no limit)")
     pl.add_argument("--optimize", action="store_true", help="optimise plan quality (quality.lp)")
     pl.add_argument(
         "--timed",
@@ -167,6 +169,7 @@ def cmd_plan(args: argparse.Namespace, clingo_args: list[str], limit: float | No
         horizon=args.horizon,
         max_horizon=args.max_horizon,
         max_branch=args.branches,
+        max_actions=args.concurrency,
         weak=args.weak,
         optimize=args.optimize,
         options=clingo_args,
@@ -204,6 +207,7 @@ def cmd_plan_timed(args: argparse.Namespace, clingo_args: list[str], limit: floa
         horizon=args.horizon,
         max_horizon=args.max_horizon,
         max_branch=args.branches,
+        max_actions=args.concurrency,
         weak=args.weak,
         optimize=args.optimize,
         options=clingo_args,
