@@ -106,7 +106,7 @@ def _term(value: object) -> clingo.Symbol:
 @dataclass
 class Settings:
     max_horizon: int = 20
-    max_branch: int = 7
+    max_branch: int = 4  # weak plans are paths: ids for the splits on one path suffice
     max_actions: int = 0
     optimize: bool = False
     opt_budget: float = 1.0  # seconds of optimisation per re-plan after the first model
@@ -209,6 +209,16 @@ class Controller:
                 return status, model, horizon
         return "no-plan", None, self.s.max_horizon
 
+    def _plan_growing(self, low: int, retry_low: int) -> tuple[str, Model | None, int]:
+        """``_plan_from(low)``; when that finds nothing, perhaps the branch ids ran out:
+        try again from ``retry_low`` with a solver that has twice as many (up to 16)."""
+        status, model, horizon = self._plan_from(low)
+        while model is None and status == "no-plan" and self.consts["max_branch"] < 16:
+            self.consts["max_branch"] *= 2
+            self.planner = None
+            status, model, horizon = self._plan_from(retry_low)
+        return status, model, horizon
+
     # -- events ---------------------------------------------------------------------
     def emit(self, event: Event) -> None:
         self.events.append(event)
@@ -224,7 +234,7 @@ class Controller:
     def run(self) -> Event:
         t0 = time.perf_counter()
         self._monitor(0)
-        status, model, horizon = self._plan_from(0)
+        status, model, horizon = self._plan_growing(0, 0)
         if model is None:
             return self._fail(
                 f"no plan up to horizon {self.s.max_horizon}"
@@ -289,7 +299,7 @@ class Controller:
         status, model = self._solve(old.horizon)
         horizon = old.horizon
         if model is None and status == "no-plan":
-            status, model, horizon = self._plan_from(old.horizon + 1)
+            status, model, horizon = self._plan_growing(old.horizon + 1, old.horizon)
         ms = (time.perf_counter() - start) * 1000
         self.replan_ms.append(ms)
         self.decision_ms.append(ms)

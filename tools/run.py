@@ -84,7 +84,8 @@ def build_parser() -> Parser:
     problem_args(on)
     on.add_argument("--world", required=True, help="world file: true/1, happens/2 facts")
     on.add_argument("--max-horizon", type=int, default=20)
-    on.add_argument("--branches", type=int, default=7, help="branch ids 0..N (max splits)")
+    on.add_argument("--branches", type=int, default=4,
+                    help="branch ids 0..N (splits on the path; default 4)")
     on.add_argument(
         "--concurrency", type=int, default=0, help="at most N own actions per step (0: no limit)"
     )
