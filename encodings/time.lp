@@ -13,7 +13,13 @@ Integer variables: s(T,B)       start time (seconds) of the valid node (T,B); s(
                    makespan     at least the start of every valid node
 Call (one shot):   python -m clingodl encodings/hapx_base.lp encodings/time.lp FACTS \
                        -c horizon=N [-c time_bound=min]
-                   (hapx.timed.plan_timed, `run.py plan --timed`, also minimises makespan)
+                   From Python: hapx.timed.plan_timed, `run.py plan --timed`.
+
+Makespan.  The variable makespan is only bounded from below here.  Minimising it is
+the lowest priority (@0, below quality.lp's four): clingo-dl's Python module has no
+--minimize-variable, so hapx.timed bounds it, `&diff{ makespan - 0 } <= b` for
+b = the last makespan - 1, keeping quality.lp's optimum, until no plan is left
+(`plan --timed --optimize`).
 
 Schedule.  The actions of a node run together and the node takes as long as its
 longest action; an action without a duration takes 0 seconds, so a problem without
@@ -28,7 +34,8 @@ Deadlines.  deadline(L,S): in every goal leaf (wGoal(horizon,B)), the first node
 the leaf's path at which L is known to hold (knows(L,T,T,B')) starts at most S seconds
 after the start; a goal leaf where L was never known violates the deadline (for a
 goal literal that cannot happen).  Leaves that miss the goal are not bound (a weak
-plan's failure branches may be slow).
+plan's failure branches may be slow); a leaf that reaches the goal too late is not
+turned into a failure leaf: it rules the plan out.
 
 Incremental grounding.  As in hapx_base.lp: every rule that depends on time has one
 atom time(K), K the step of its head; the rules that mention `horizon` are goal checks.

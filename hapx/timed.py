@@ -18,8 +18,8 @@ Start times are read from clingo-dl's assignment (variables ``s(T,B)``); time.lp
 fixes them exactly (each node starts when its predecessor ends).
 
 Makespan minimisation (``minimize_makespan``, default: on with ``optimize``) is the
-lowest priority, below quality.lp's four criteria: clingo-dl's Python module has no
-``--minimize-variable`` (only its C++ application has), so the optimum is sought by
+lowest priority, below quality.lp's four criteria.  clingo-dl's Python module
+(1.5.0) offers no ``--minimize-variable`` option, so the optimum is sought by
 bounding.  The first solve finds the optimum of the ASP criteria (clingo's own
 optimisation); then, keeping that cost (``opt-mode=enum,COST``), the program part
 ``bound(b)`` with ``&diff{ makespan - 0 } <= b`` is grounded for b = makespan - 1 and
@@ -57,6 +57,18 @@ class TimedResult:
     atoms: list[clingo.Symbol] = field(default_factory=list)
     values: dict[str, int] = field(default_factory=dict)  # str(variable) -> value
     solves: int = 0
+    nodes: list[tuple[int, int]] = field(default_factory=list)  # valid nodes (T,B)
+    deadlines: list[tuple[str, int]] = field(default_factory=list)  # deadline(L,S) facts
+
+    def __post_init__(self) -> None:
+        for a in self.atoms:  # one pass: symbol names are C calls
+            name = a.name
+            if name == "uBr" and len(a.arguments) == 2:
+                self.nodes.append((a.arguments[0].number, a.arguments[1].number))
+            elif name == "deadline" and len(a.arguments) == 2:
+                self.deadlines.append((str(a.arguments[0]), a.arguments[1].number))
+        self.nodes.sort()
+        self.deadlines.sort()
 
 
 def split_dl_options(options: Sequence[str]) -> tuple[list[tuple[str, str]], list[str]]:
@@ -157,17 +169,9 @@ class TimedSolver:
             best = better
 
 
-def _valid_nodes(atoms: Sequence[clingo.Symbol]) -> list[tuple[int, int]]:
-    return sorted(
-        (a.arguments[0].number, a.arguments[1].number)
-        for a in atoms
-        if a.name == "uBr" and len(a.arguments) == 2
-    )
-
-
 def node_starts(res: TimedResult) -> dict[tuple[int, int], int]:
     """Start time of every valid node (T,B) of a solved horizon."""
-    return {(t, b): res.values.get(f"s({t},{b})", 0) for t, b in _valid_nodes(res.atoms)}
+    return {(t, b): res.values.get(f"s({t},{b})", 0) for t, b in res.nodes}
 
 
 def makespan_of(res: TimedResult) -> int:
@@ -184,14 +188,13 @@ def path_nodes(plan: dict, step: int, branch: int) -> list[tuple[int, int]]:
     return path[::-1]
 
 
-def _deadline_report(plan: dict, atoms: Sequence[clingo.Symbol]) -> list[dict]:
+def _deadline_report(plan: dict, deadlines: Sequence[tuple[str, int]]) -> list[dict]:
     starts = {(n["step"], n["branch"]): n["start"] for n in plan["starts"]}
     known = {(k["literal"], k["step"], k["branch"]) for k in plan["knowledge"]
              if k["step"] == k["at"]}
     goal_leaves = [leaf["branch"] for leaf in plan["leaves"] if leaf["goal"]]
     out = []
-    for atom in sorted(a for a in atoms if a.name == "deadline" and len(a.arguments) == 2):
-        literal, seconds = str(atom.arguments[0]), atom.arguments[1].number
+    for literal, seconds in deadlines:
         firsts = []
         for leaf in goal_leaves:
             path = path_nodes(plan, plan["horizon"], leaf)
@@ -212,7 +215,7 @@ def timed_plan_object(res: TimedResult, horizon: int, time_bound: str) -> dict:
     plan["starts"] = [{"step": t, "branch": b, "start": s} for (t, b), s in sorted(starts.items())]
     plan["makespan"] = max(starts.values(), default=0)
     plan["time_bound"] = time_bound
-    plan["deadlines"] = _deadline_report(plan, res.atoms)
+    plan["deadlines"] = _deadline_report(plan, res.deadlines)
     return plan
 
 
@@ -231,6 +234,7 @@ def plan_timed(
     max_branch: int = 7,
     *,
     min_horizon: int = 0,
+    max_actions: int = 0,
     weak: bool = False,
     optimize: bool = False,
     minimize_makespan: bool | None = None,
@@ -254,8 +258,8 @@ def plan_timed(
         minimize_makespan = optimize
     names = ["hapx_base", "quality", "time"] if optimize else ["hapx_base", "time"]
     encodings = encoding_files(names)
-    consts = {"max_branch": max_branch, "strong_goals": 0 if weak else 1,
-              "time_bound": time_bound}
+    consts = {"max_branch": max_branch, "max_actions": max_actions,
+              "strong_goals": 0 if weak else 1, "time_bound": time_bound}
     start = time.perf_counter()
     deadline = None if time_limit is None else start + time_limit
     horizons = [horizon] if horizon is not None else list(range(min_horizon, max_horizon + 1))
@@ -284,7 +288,8 @@ def plan_timed(
                              f"{', '.join(deadlines)} (durations: {time_bound})")
         if diagnose and last is not None:
             free = _DEADLINE_FACT.sub("", facts)
-            check = TimedSolver(free, last, encodings, consts, options).solve(True, deadline)
+            plain = encoding_files(["hapx_base", "time"])  # the fastest, quality aside
+            check = TimedSolver(free, last, plain, consts, options).solve(True, deadline)
             if check.status == "plan":
                 result["reason"] += (f"; without the deadlines the fastest plan at horizon "
                                      f"{last} takes {makespan_of(check)} s")
