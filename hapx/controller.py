@@ -78,11 +78,8 @@ class Model:
         return any(leaf["goal"] and leaf["branch"] in below for leaf in self.plan["leaves"])
 
     def plan_children(self) -> list[tuple[int, int, int]]:
-        return [
-            (a.arguments[0].number, a.arguments[1].number, a.arguments[2].number)
-            for a in self.atoms
-            if a.match("nextBr", 3)
-        ]
+        """(step, parent, child) of every split, from the plan."""
+        return [(b["step"], b["parent"], b["child"]) for b in self.plan["branches"]]
 
     def path_actions(self, step: int, branch: int) -> list[tuple[int, str]]:
         """The actions the plan projects from (step, branch) on, staying in ``branch``."""
