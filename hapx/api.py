@@ -11,6 +11,7 @@ Errors in the input raise ``translator.InputError`` (file, line, column, message
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
+from typing import Any
 
 from hapx import planner
 
@@ -22,35 +23,10 @@ def translate(domain: str, problem: str, closed_init: bool | None = None) -> str
     return translate_files(domain, problem, closed_init=closed_init).program
 
 
-def plan_problem(
-    domain: str,
-    problem: str,
-    *,
-    closed_init: bool | None = None,
-    horizon: int | None = None,
-    max_horizon: int = 12,
-    max_branch: int = 7,
-    max_actions: int = 0,
-    weak: bool = False,
-    optimize: bool = False,
-    options: Sequence[str] = (),
-    time_limit: float | None = None,
-    progress: Callable[[str], None] | None = None,
-) -> dict:
-    """Translate and plan; returns the SPEC §3 plan object."""
-    facts = translate(domain, problem, closed_init)
-    return plan_facts(
-        facts,
-        horizon=horizon,
-        max_horizon=max_horizon,
-        max_branch=max_branch,
-        max_actions=max_actions,
-        weak=weak,
-        optimize=optimize,
-        options=options,
-        time_limit=time_limit,
-        progress=progress,
-    )
+def plan_problem(domain: str, problem: str, *, closed_init: bool | None = None,
+                 **options: Any) -> dict:
+    """Translate and plan (``options`` as for ``plan_facts``); the SPEC §3 plan object."""
+    return plan_facts(translate(domain, problem, closed_init), **options)
 
 
 def plan_facts(

@@ -16,6 +16,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from tests.door import DOOR
 from tests.reference import Problem, check_plan, failure_message, postdictive
 from tests.strategies import GenProblem, problems
 
@@ -160,16 +161,6 @@ def test_reference_judges_any_plan_dict(pp) -> None:
 
 # -- the door example, every answer set ---------------------------------------
 
-DOOR = """
-fl(open(d1)). fl(ab_doopen(d1)).
-a(doopen(d1)). a(senseopen(d1)).
-hasEP(doopen(d1),ep(doopen(d1),0)).
-hasCond(ep(doopen(d1),0),neg(ab_doopen(d1))).
-hasEff(ep(doopen(d1),0),open(d1)).
-hasKP(senseopen(d1),open(d1)).
-init(neg(open(d1))).
-goal(open(d1)).
-"""
 
 
 @needs_planner

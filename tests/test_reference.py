@@ -4,18 +4,8 @@ from __future__ import annotations
 
 import pytest
 
+from tests.door import DOOR
 from tests.reference import Problem, assert_sound, check_plan, worlds_of
-
-DOOR = """
-fl(open(d1)). fl(ab_doopen(d1)).
-a(doopen(d1)). a(senseopen(d1)).
-hasEP(doopen(d1),ep(doopen(d1),0)).
-hasCond(ep(doopen(d1),0),neg(ab_doopen(d1))).
-hasEff(ep(doopen(d1),0),open(d1)).
-hasKP(senseopen(d1),open(d1)).
-init(neg(open(d1))).
-goal(open(d1)).
-"""
 
 
 def k(lit: str, t: int, t1: int, b: int) -> dict:

@@ -158,53 +158,17 @@ def cmd_translate(args: argparse.Namespace) -> int:
 
 
 def cmd_plan(args: argparse.Namespace, clingo_args: list[str], limit: float | None) -> int:
-    from hapx.api import plan_problem
-    from hapx.planner import stderr_progress
-
-    if args.timed:
-        return cmd_plan_timed(args, clingo_args, limit)
-    result = plan_problem(
-        args.domain,
-        args.problem,
-        closed_init=args.closed_init,
-        horizon=args.horizon,
-        max_horizon=args.max_horizon,
-        max_branch=args.branches,
-        max_actions=args.concurrency,
-        weak=args.weak,
-        optimize=args.optimize,
-        options=clingo_args,
-        time_limit=limit,
-        progress=None if args.quiet else stderr_progress,
-    )
-    if args.json:
-        print(json.dumps(result))
-    else:
-        from hapx.render import plan_tree_text
-
-        print(plan_tree_text(result))
-    if args.dot and result.get("status") == "plan":
-        from hapx.render import write_dot
-        from translator import InputError
-
-        try:
-            written = write_dot(result, args.dot)
-        except OSError as err:
-            raise InputError(args.dot, 1, 1, f"cannot write the picture: {err.strerror}") from err
-        if not args.quiet:
-            print(f"hapx: {written.message}", file=sys.stderr)
-    return {"plan": EXIT_OK, "timeout": EXIT_TIMEOUT}.get(result["status"], EXIT_NO_PLAN)
-
-
-def cmd_plan_timed(args: argparse.Namespace, clingo_args: list[str], limit: float | None) -> int:
-    """``plan --timed``: hapx.timed.plan_timed; the text output adds the start times."""
-    from hapx.api import translate
+    """``plan``; with ``--timed`` hapx.timed.plan_timed, whose text adds the start times."""
+    from hapx.api import plan_facts, translate
     from hapx.planner import stderr_progress
     from hapx.render import plan_tree_text
-    from hapx.timed import plan_timed, start_times_text
 
-    result = plan_timed(
-        translate(args.domain, args.problem, args.closed_init),
+    facts = translate(args.domain, args.problem, args.closed_init)
+    solve = plan_facts
+    if args.timed:
+        from hapx.timed import plan_timed as solve
+    result = solve(
+        facts,
         horizon=args.horizon,
         max_horizon=args.max_horizon,
         max_branch=args.branches,
@@ -217,9 +181,12 @@ def cmd_plan_timed(args: argparse.Namespace, clingo_args: list[str], limit: floa
     )
     if args.json:
         print(json.dumps(result))
+    elif args.timed:
+        from hapx.timed import start_times_text
+
+        print(plan_tree_text(result).rstrip("\n") + "\n" + start_times_text(result), end="")
     else:
-        tree = plan_tree_text(result).rstrip("\n")
-        print(tree + "\n" + start_times_text(result), end="")
+        print(plan_tree_text(result))
     if args.dot and result.get("status") == "plan":
         from hapx.render import write_dot
         from translator import InputError
