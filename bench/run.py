@@ -83,14 +83,38 @@ def emit(**fields: object) -> None:
 
 
 def lp_size(ctl: object) -> dict[str, int]:
-    """Atoms and rules grounded so far: clingo's ``statistics['problem']['lp']``
-    (accumulated over all steps of a multi-shot solver; exists once solving started)."""
+    """Atoms and rules grounded so far: clingo's ``statistics['problem']['lp']`` (accumulated
+    over all steps of a multi-shot solver; filled once solving has started)."""
     lp = ctl.statistics["problem"]["lp"]
     return {"atoms": int(lp["atoms"]), "rules": int(lp["rules"])}
 
 
+class GroundCount:
+    """A clingo observer: the rules and distinct atoms the grounder outputs, and whether
+    it output a contradiction (an empty integrity constraint: no plan, found by grounding)."""
+
+    def __init__(self) -> None:
+        self.rules = 0
+        self.atoms: set[int] = set()
+        self.contradiction = False
+
+    def rule(self, choice: bool, head: list[int], body: list[int]) -> None:
+        self.rules += 1
+        self.atoms.update(head)
+        self.atoms.update(abs(lit) for lit in body)
+        self.contradiction |= not (choice or head or body)
+
+    def weight_rule(self, choice: bool, head: list[int], lower: int, body: list) -> None:
+        self.rules += 1
+        self.atoms.update(head)
+        self.atoms.update(abs(lit) for lit, _ in body)
+
+
 def one_shot_size(facts: str, horizon: int, consts: dict[str, int]) -> dict:
-    """The ground size of the one-shot program at ``horizon`` (a separate Control)."""
+    """The ground size of the one-shot program at ``horizon`` (a separate Control).
+
+    Counted by an observer: clasp's lp statistics are not reliable here (0 atoms once the
+    program is found inconsistent while it is read in, and inflated near that point)."""
     import clingo
 
     from hapx import planner
@@ -98,13 +122,17 @@ def one_shot_size(facts: str, horizon: int, consts: dict[str, int]) -> dict:
     start = time.perf_counter()
     args = [f"-c{k}={v}" for k, v in {"horizon": horizon, **consts}.items()]
     ctl = clingo.Control(args, logger=lambda code, msg: None)
+    count = GroundCount()
+    ctl.register_observer(count)
     ctl.load(str(planner.BASE))
     ctl.add("base", [], facts)
     ctl.ground([("base", [])])
-    with ctl.solve(async_=True) as handle:  # the statistics are filled once solving starts
-        handle.cancel()
-        handle.get()
-    return {**lp_size(ctl), "ground_s": time.perf_counter() - start}
+    return {
+        "atoms": len(count.atoms),
+        "rules": count.rules,
+        "ground_s": time.perf_counter() - start,
+        "grounder_unsat": count.contradiction,
+    }
 
 
 @contextmanager
@@ -157,15 +185,15 @@ def job_plan(domain: str, problem: str, k: int, max_horizon: int, weak: bool = F
 
 
 def job_horizon(domain: str, problem: str, k: int, horizon: int, weak: bool) -> None:
-    """One shot at a fixed horizon (``planner.solve_models``), then its ground size."""
+    """The one-shot ground size at a fixed horizon, then ``planner.solve_models`` there."""
     from hapx import api, planner
 
     facts = api.translate(domain, problem)
     consts = plan_consts(k, weak)
+    emit(**one_shot_size(facts, horizon, consts))
     start = time.perf_counter()
     models = planner.solve_models(facts, horizon, limit=1, consts=consts)
     emit(status="plan" if models else "no-plan", time_s=time.perf_counter() - start)
-    emit(**one_shot_size(facts, horizon, consts))
 
 
 def job_online(
@@ -310,7 +338,7 @@ def table(header: list[str], rows: list[list[object]]) -> str:
 
 
 def instances(quick: bool) -> list[Path]:
-    names = ["blocks2", "localize5"] if quick else sorted(BRANCHES)
+    names = ["blocks2", "blocks3"] if quick else sorted(BRANCHES)
     return [CONTINGENT / n for n in names]
 
 
@@ -400,7 +428,7 @@ def section_online(args: argparse.Namespace) -> str:
 
 def family_jobs(quick: bool) -> list[tuple[str, int, dict]]:
     """(family, N, job) for the growth in N."""
-    flats = [2, 4] if quick else [2, 4, 8, 16, 32]
+    flats = [2] if quick else [2, 4, 8, 16, 32]
     grids = [2, 3] if quick else [2, 3, 4, 5]
     out = []
     for n in flats:
@@ -439,7 +467,7 @@ def plot(path: Path, title: str, xlabel: str, series: dict[str, list[dict]], x: 
     for name, rows in series.items():
         xs = [r[x] for r in rows]
         done = [(r[x], r["time_s"]) for r in rows if r.get("status") == "plan"]
-        cut = [(r[x], r.get("time_s") or TIME_LIMIT) for r in rows if r.get("status") != "plan"]
+        cut = [(r[x], r.get("time_s") or r["wall_s"]) for r in rows if r.get("status") != "plan"]
         line = ax_t.plot(*zip(*done, strict=True), "o-", label=f"{name}: plan")[0] if done else None
         if cut:
             color = line.get_color() if line else None
@@ -488,7 +516,7 @@ def section_families(args: argparse.Namespace, suffix: str) -> str:
             [
                 family,
                 h,
-                outcome(r),
+                outcome(r) + (" (grounder)" if r.get("grounder_unsat") else ""),
                 r.get("time_s"),
                 r.get("atoms"),
                 r.get("rules"),
@@ -517,8 +545,12 @@ def section_families(args: argparse.Namespace, suffix: str) -> str:
         f"### Horizon at fixed N = {n_fixed}\n\n"
         "`planner.solve_models(facts, horizon, limit=1, consts={max_branch, strong_goals})` "
         "one shot per horizon (no time limit inside; the child is killed after 180 s); "
-        "ground size from a separate one-shot `Control` (what `clingo hapx_base.lp FACTS "
-        "-c horizon=H` grounds) and its grounding time.\n\n"
+        "before it, the ground size of the same one-shot program (what `clingo hapx_base.lp "
+        "FACTS -c horizon=H` grounds) in a separate `Control`, counted by an observer "
+        "(rules, distinct atoms) since clasp's lp statistics are unreliable for programs "
+        "that are inconsistent already when read in: *(grounder)* marks horizons where the "
+        "grounder itself outputs a contradiction (the goal is not even reachable in its "
+        "over-approximation).\n\n"
         + table(head_h, rows_h)
         + f"\n\n![growth in the horizon]({plot_h.name})"
     )
@@ -581,6 +613,10 @@ def section_case(args: argparse.Namespace) -> str:
     )
 
 
+def load_average() -> str:
+    return " / ".join(f"{x:.2f}" for x in os.getloadavg())
+
+
 def machine() -> str:
     def sh(*cmd: str) -> str:
         try:
@@ -598,7 +634,6 @@ def machine() -> str:
         ),
         platform.processor(),
     )
-    load = " / ".join(f"{x:.2f}" for x in os.getloadavg())
     return "\n".join(
         [
             f"- date: {time.strftime('%Y-%m-%d %H:%M:%S %Z')}",
@@ -606,7 +641,7 @@ def machine() -> str:
             f"- `uname -a`: `{sh('uname', '-a')}`",
             f"- CPU: {cpu}, {os.cpu_count()} cores",
             f"- Python {platform.python_version()}, clingo {clingo.__version__}",
-            f"- load average at the start (1/5/15 min): {load}",
+            f"- load average at the start (1/5/15 min): {load_average()}",
         ]
     )
 
@@ -641,7 +676,7 @@ def main(argv: list[str] | None = None) -> int:
     timing = table(["section", "wall time (s)"], [*spent, ("total", total)])
     parts.append(
         f"## Where the time went\n\n{args.jobs} child process(es) at a time in sections 1-2, "
-        f"section 3 alone.\n\n{timing}"
+        f"section 3 alone; load average at the end: {load_average()}.\n\n{timing}"
     )
     print(timing)
     out = BENCH / f"RESULTS{suffix}.md"
