@@ -38,3 +38,11 @@ def test_broken_door_fails_and_says_why() -> None:
     assert events[-1]["event"] == "failed"
     assert {"event": "postdicted", "literal": "ab_doopen(d1)", "step": 0} in events
     assert {"event": "sensed", "literal": "neg(open(d1))", "step": 1} in events
+
+
+def test_with_optimize_the_controller_acts_on_the_optimal_plan() -> None:
+    """quality.lp online: the plan event carries the optimum (2 actions, strength 50)."""
+    events = run("", optimize=True, opt_budget=30)
+    plans = [e for e in events if e["event"] == "plan"]
+    assert plans[0]["actions"] == 2 and plans[0]["strength"] == 50, plans
+    assert events[-1] == {"event": "goal", "step": 2}
