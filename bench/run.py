@@ -43,7 +43,7 @@ CONTINGENT = families.CONTINGENT
 BAALL = ROOT / "domains" / "baall"
 sys.path.insert(0, str(ROOT))  # hapx, imported where it is used
 
-TIME_LIMIT = 60.0  # seconds per offline instance and per online run (SPEC budget)
+TIME_LIMIT = 60.0  # seconds per offline instance and budget of every online run
 MAX_HORIZON = 20
 SEEDS = 3  # sampled true initial states per instance
 MEMORY_LIMIT = 8 << 30  # address space of a child: a runaway grounding fails, not the box
