@@ -55,18 +55,10 @@ class Model:
 
     def children(self, step: int, branch: int) -> list[tuple[int, str]]:
         """(child, fluent) of the split at node (step, branch), if any."""
-        fluent = {
-            (a.arguments[0].number, a.arguments[1].number): str(a.arguments[2])
-            for a in self.atoms
-            if a.match("split", 3)
-        }.get((step, branch))
         return [
-            (a.arguments[2].number, fluent)
-            for a in self.atoms
-            if a.match("nextBr", 3)
-            and a.arguments[0].number == step
-            and a.arguments[1].number == branch
-            and fluent is not None
+            (b["child"], b["literal"][4:-1])  # the child's literal is neg(F)
+            for b in self.plan["branches"]
+            if b["step"] == step and b["parent"] == branch and b["literal"]
         ]
 
     def reaches_goal_below(self, step: int, branch: int) -> bool:
@@ -365,27 +357,15 @@ class Controller:
 
     def _report(self, model: Model, step: int, branch: int, reported: set[str]) -> None:
         """Postdicted abnormalities and abduced exogenous actions, once each."""
+        from hapx.explain import abnormality_knowledge, earliest_steps
+
+        known = abnormality_knowledge(model.atoms, step, {branch})
+        for (lit, _), earliest in sorted(earliest_steps(known).items()):
+            if earliest < step and lit not in reported:
+                reported.add(lit)
+                self.emit({"event": "postdicted", "literal": lit, "step": earliest})
         for atom in model.atoms:
-            if (
-                atom.match("knows", 4)
-                and atom.arguments[2].number == step
-                and atom.arguments[3].number == branch
-                and atom.arguments[1].number < step
-            ):
-                lit = atom.arguments[0]
-                fluent = lit.arguments[0] if lit.match("neg", 1) else lit
-                if fluent.name.startswith("ab_") and str(lit) not in reported:
-                    earliest = min(
-                        a.arguments[1].number
-                        for a in model.atoms
-                        if a.match("knows", 4)
-                        and a.arguments[0] == lit
-                        and a.arguments[2].number == step
-                        and a.arguments[3].number == branch
-                    )
-                    reported.add(str(lit))
-                    self.emit({"event": "postdicted", "literal": str(lit), "step": earliest})
-            elif atom.match("exoHappened", 3):
+            if atom.match("exoHappened", 3):
                 key = f"exo:{atom}"
                 if key not in reported:
                     reported.add(key)

@@ -56,6 +56,29 @@ def read_narrative(text: str, name: str = "<narrative>") -> tuple[str, int]:
     return text, last
 
 
+def abnormality_knowledge(atoms: list[clingo.Symbol], at: int,
+                          branches: set[int]) -> set[tuple[str, int, int]]:
+    """(literal, step, branch) of every knows(L,step,at,branch) about an ab_ fluent."""
+    found = set()
+    for a in atoms:
+        if a.match("knows", 4) and a.arguments[2].number == at \
+                and a.arguments[3].number in branches:
+            lit = a.arguments[0]
+            fluent = lit.arguments[0] if lit.match("neg", 1) else lit
+            if fluent.name.startswith("ab_"):
+                found.add((str(lit), a.arguments[1].number, a.arguments[3].number))
+    return found
+
+
+def earliest_steps(known: set[tuple[str, int, int]]) -> dict[tuple[str, int], int]:
+    """(literal, branch) -> the earliest step it is known to have held."""
+    earliest: dict[tuple[str, int], int] = {}
+    for lit, step, branch in known:
+        key = (lit, branch)
+        earliest[key] = min(step, earliest.get(key, step))
+    return earliest
+
+
 def without_goals(facts: str) -> str:
     """The facts without goal/1 and sGoal/1: nothing needs to be planned."""
     kept: list[str] = []
@@ -92,23 +115,13 @@ def explain(facts: str, narrative: str, horizon: int, max_branch: int = 7,
     for atoms in optimal:
         leaves = {a.arguments[1].number for a in atoms
                   if a.match("uBr", 2) and a.arguments[0].number == horizon}
-        found = set()
-        for a in atoms:
-            if a.match("knows", 4) and a.arguments[2].number == horizon \
-                    and a.arguments[3].number in leaves:
-                lit = a.arguments[0]
-                fluent = lit.arguments[0] if lit.match("neg", 1) else lit
-                if fluent.name.startswith("ab_"):
-                    found.add((str(lit), a.arguments[1].number, a.arguments[3].number))
+        found = abnormality_knowledge(atoms, horizon, leaves)
         postdicted = found if postdicted is None else postdicted & found
         expl = sorted((str(a.arguments[0]), a.arguments[1].number, a.arguments[2].number)
                       for a in atoms if a.match("exoHappened", 3))
         if expl not in explanations:
             explanations.append(expl)
-    earliest: dict[tuple[str, int], int] = {}
-    for lit, step, branch in postdicted or set():
-        key = (lit, branch)
-        earliest[key] = min(step, earliest.get(key, step))
+    earliest = earliest_steps(postdicted or set())
     return {
         "status": "explained",
         "horizon": horizon,
