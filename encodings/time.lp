@@ -7,6 +7,7 @@ Input predicates:  duration/3, deadline/2   (translator: duration(A,Min,Max) sec
                    ground action A; deadline(L,S): L known to hold within S seconds)
 Used predicates:   uBr/2, nextBr/3, occ/3, knows/4, wGoal/2, time/1   (hapx_base.lp)
 Output predicates: actDur/2, nodeDur/3, pred/3, kSeen/3, firstKnown/3
+Externals (online): measured/2 (set by the part took(t,b,d)), relaxDeadlines
 Integer variables: s(T,B)       start time (seconds) of the valid node (T,B); s(0,0) = 0
                    dk(L,T,B)    start of the first node on (T,B)'s path where L is known
                                 (for deadline literals, only where L was known so far)
@@ -75,12 +76,21 @@ pred(T,B,B) :- uBr(T,B), uBr(T0,B), T0 = T-1, time(T), T > 0.
 pred(T,B,P) :- nextBr(T0,P,B), T0 = T-1, uBr(T,B), time(T), T > 0.
 
 %# Start times ----------------------------------------------------------------------
+%*! measured(T,B)
+Online: node (T,B) was executed and the world said how long it really took; the part
+took(T,B,D) below (grounded by the controller) makes it true and fixes the real
+duration in place of nodeDur.  False by default: offline nothing is measured.
+*%
+#external measured(T,B) : br(B), time(T).
+
 % s(0,0) = 0.
 &diff{ s(0,0) - 0 } <= 0 :- time(0).
 &diff{ 0 - s(0,0) } <= 0 :- time(0).
 % s(T,B) = s(T-1,P) + D: the node starts when its predecessor ends.
-&diff{ s(T0,P) - s(T,B) } <= ND :- pred(T,B,P), T0 = T-1, nodeDur(T0,P,D), ND = -D, time(T).
-&diff{ s(T,B) - s(T0,P) } <= D  :- pred(T,B,P), T0 = T-1, nodeDur(T0,P,D), time(T).
+&diff{ s(T0,P) - s(T,B) } <= ND :- pred(T,B,P), T0 = T-1, nodeDur(T0,P,D), ND = -D,
+                                   not measured(T0,P), time(T).
+&diff{ s(T,B) - s(T0,P) } <= D  :- pred(T,B,P), T0 = T-1, nodeDur(T0,P,D),
+                                   not measured(T0,P), time(T).
 % makespan >= every start (the leaves' starts are the largest).
 &diff{ s(T,B) - makespan } <= 0 :- uBr(T,B), time(T).
 
@@ -101,8 +111,24 @@ firstKnown(L,T,B) :- deadline(L,_), knows(L,T,T,B), not seenBefore(L,T,B), time(
 &diff{ s(T,B) - dk(L,T,B) } <= 0 :- firstKnown(L,T,B), time(T).
 &diff{ dk(L,T0,P) - dk(L,T,B) } <= 0 :- seenBefore(L,T,B), pred(T,B,P), T0 = T-1, time(T).
 
+%*! relaxDeadlines
+Online: the controller switches this external on to ask whether a plan exists when
+the deadlines are ignored (to tell "the deadline cannot be met" from "no plan").
+*%
+#external relaxDeadlines.
+
 % Goal check: every goal leaf met L by S.
-&diff{ dk(L,horizon,B) - 0 } <= S :- deadline(L,S), wGoal(horizon,B), kSeen(L,horizon,B).
-:- deadline(L,_), wGoal(horizon,B), not kSeen(L,horizon,B).
+&diff{ dk(L,horizon,B) - 0 } <= S :- deadline(L,S), wGoal(horizon,B), kSeen(L,horizon,B),
+                                     not relaxDeadlines.
+:- deadline(L,_), wGoal(horizon,B), not kSeen(L,horizon,B), not relaxDeadlines.
 
 #show nodeDur/3.
+
+%# Online: measured durations (seed rule 5, for time) --------------------------------------
+% The controller grounds took(t,b,d) once the executed node (t,b) is over and took d
+% seconds: every successor of (t,b) starts exactly d seconds after it.  Not grounded in
+% one shot (clingo grounds only base); the spec tests ground it as a `parts` entry.
+#program took(t,b,d).
+measured(t,b).
+&diff{ s(T,B) - s(t,b) } <= d  :- pred(T,B,b), T = t+1.
+&diff{ s(t,b) - s(T,B) } <= ND :- pred(T,B,b), T = t+1, ND = -d.

@@ -23,8 +23,9 @@ def translate(domain: str, problem: str, closed_init: bool | None = None) -> str
     return translate_files(domain, problem, closed_init=closed_init).program
 
 
-def plan_problem(domain: str, problem: str, *, closed_init: bool | None = None,
-                 **options: Any) -> dict:
+def plan_problem(
+    domain: str, problem: str, *, closed_init: bool | None = None, **options: Any
+) -> dict:
     """Translate and plan (``options`` as for ``plan_facts``); the SPEC §3 plan object."""
     return plan_facts(translate(domain, problem, closed_init), **options)
 
@@ -46,8 +47,11 @@ def plan_facts(
     names = ["hapx_base"]
     if optimize:
         names.append("quality")
-    consts = {"max_branch": max_branch, "max_actions": max_actions,
-              "strong_goals": 0 if weak else 1}
+    consts = {
+        "max_branch": max_branch,
+        "max_actions": max_actions,
+        "strong_goals": 0 if weak else 1,
+    }
     return planner.plan(
         facts,
         horizon=horizon,

@@ -53,6 +53,17 @@ class Model:
             and str(a.arguments[0]) not in exogenous
         )
 
+    def node_duration(self, step: int, branch: int) -> int:
+        """Seconds the node (step, branch) takes by the plan (time.lp's nodeDur; 0)."""
+        for a in self.atoms:
+            if (
+                a.match("nodeDur", 3)
+                and a.arguments[0].number == step
+                and a.arguments[1].number == branch
+            ):
+                return a.arguments[2].number
+        return 0
+
     def children(self, step: int, branch: int) -> list[tuple[int, str]]:
         """(child, fluent) of the split at node (step, branch), if any."""
         return [
@@ -107,6 +118,9 @@ class Settings:
     from_scratch: bool = False
     exo_mod: int = 10
     max_exo: int = -1
+    # Durations and deadlines (encodings/time.lp, clingo-dl): None = when the problem
+    # has duration/3 or deadline/2 facts.  Planning uses the longest durations.
+    timed: bool | None = None
     options: Sequence[str] = ()
 
 
@@ -122,7 +136,10 @@ class Controller:
         self.world = world
         self.s = settings or Settings()
         self.on_event = on_event or (lambda e: None)
+        self.exogenous, self.deadlines, has_durations = self._read_problem(facts)
+        self.timed = bool(self.deadlines or has_durations) if self.s.timed is None else self.s.timed
         names = ["hapx_base", "online", "explain"] + (["quality"] if self.s.optimize else [])
+        names += ["time"] if self.timed else []
         self.encodings = encoding_files(names)
         self.consts = {
             "max_branch": self.s.max_branch,
@@ -133,7 +150,12 @@ class Controller:
             "max_exo": self.s.max_exo,
         }
         self.narrative: list[clingo.Symbol] = []
-        self.exogenous = self._exogenous_actions(facts)
+        # time: (step, branch, seconds) of every executed node, the robot's clock (the
+        # sum of the real durations so far) and the start time of every lived node
+        self.took: list[tuple[int, int, int]] = []
+        self.took_grounded = 0  # how many of self.took the current solver has
+        self.clock = 0
+        self.started: dict[tuple[int, int], int] = {}
         self.replan_ms: list[float] = []  # solve time of every re-plan after an event
         self.decision_ms: list[float] = []  # time from every event to the next decision
         self.pending: list[clingo.Symbol] = []  # narrative since the last solve
@@ -146,32 +168,47 @@ class Controller:
 
     # -- solver ---------------------------------------------------------------------
     @staticmethod
-    def _exogenous_actions(facts: str) -> set[str]:
+    def _read_problem(facts: str) -> tuple[set[str], list[tuple[clingo.Symbol, int]], bool]:
+        """Exogenous actions, deadlines (literal, seconds), whether there are durations."""
         ctl = clingo.Control(logger=lambda c, m: None)
         ctl.add("base", [], facts)
         ctl.ground([("base", [])])
-        return {str(a.symbol.arguments[0]) for a in ctl.symbolic_atoms.by_signature("ea", 1)}
+        atoms = ctl.symbolic_atoms
+        exo = {str(a.symbol.arguments[0]) for a in atoms.by_signature("ea", 1)}
+        deadlines = sorted(
+            (a.symbol.arguments[0], a.symbol.arguments[1].number)
+            for a in atoms.by_signature("deadline", 2)
+        )
+        return exo, deadlines, any(True for _ in atoms.by_signature("duration", 3))
 
     def _new_planner(self) -> Planner:
-        return Planner(self.facts, self.encodings, self.consts, self.s.options)
+        self.took_grounded = 0
+        return Planner(self.facts, self.encodings, self.consts, self.s.options, theory=self.timed)
 
     def _remaining(self) -> float:
         return self.s.budget - (time.perf_counter() - self.start)
 
-    def _solve(self, horizon: int) -> tuple[str, Model | None]:
-        """Solve at ``horizon`` with the narrative so far."""
+    def _solve(self, horizon: int, relax: bool = False) -> tuple[str, Model | None]:
+        """Solve at ``horizon`` with the narrative so far (``relax``: ignore deadlines)."""
         if self.s.from_scratch or self.planner is None:
             self.planner = self._new_planner()
         planner = self.planner
         planner.extend(horizon)
         for atom in self.narrative:
             planner.ctl.assign_external(atom, True)
+        for t, b, d in self.took[self.took_grounded :]:
+            planner.ground_part("took", [t, b, d])
+        self.took_grounded = len(self.took)
+        if self.timed:
+            planner.ctl.assign_external(clingo.Function("relaxDeadlines"), relax)
         planner.set_horizon(horizon)
+        planner.prepare()
         best: list[list[clingo.Symbol]] = []
         first_at: list[float] = []
 
         def on_model(model: clingo.Model) -> None:
             best[:] = [model.symbols(atoms=True)]
+            planner.read_model(model)
             if not first_at:
                 first_at.append(time.perf_counter())
 
@@ -190,10 +227,10 @@ class Controller:
             return "timeout", None
         return "no-plan", None
 
-    def _plan_from(self, low: int) -> tuple[str, Model | None, int]:
+    def _plan_from(self, low: int, relax: bool = False) -> tuple[str, Model | None, int]:
         """The first horizon >= low with a plan, as in iterative deepening."""
         for horizon in range(low, self.s.max_horizon + 1):
-            status, model = self._solve(horizon)
+            status, model = self._solve(horizon, relax)
             if status != "no-plan":
                 return status, model, horizon
         return "no-plan", None, self.s.max_horizon
@@ -225,10 +262,10 @@ class Controller:
         self._monitor(0)
         status, model, horizon = self._plan_growing(0, 0)
         if model is None:
+            if status != "no-plan":
+                return self._fail("time budget exhausted while planning")
             return self._fail(
-                f"no plan up to horizon {self.s.max_horizon}"
-                if status == "no-plan"
-                else "time budget exhausted while planning"
+                self._deadline_reason(0, 0, 0) or f"no plan up to horizon {self.s.max_horizon}"
             )
         self._plan_event(model, (time.perf_counter() - t0) * 1000)
         self.model = model
@@ -241,6 +278,7 @@ class Controller:
             if step >= model.horizon:
                 return self._fail(f"horizon {model.horizon} reached without the goal")
             actions = model.actions_at(step, branch, self.exogenous)
+            self.started[(step, branch)] = self.clock
             for action in actions:
                 self._feed(
                     clingo.Function(
@@ -248,10 +286,22 @@ class Controller:
                         [clingo.parse_term(action), clingo.Number(step), clingo.Number(branch)],
                     )
                 )
-                self.emit({"event": "exec", "action": action, "step": step, "branch": branch})
+                event = {"event": "exec", "action": action, "step": step, "branch": branch}
+                if self.timed:
+                    event["start"] = self.clock
+                self.emit(event)
             if not actions:
                 self._feed(clingo.Function("idle", [clingo.Number(step), clingo.Number(branch)]))
             outcome = self.world.execute(step, actions)
+            seconds = max(outcome.took.values(), default=0)
+            self.took.append((step, branch, seconds))  # time.lp's part took(t,b,d)
+            self.clock += seconds
+            if self.timed:
+                planned = model.node_duration(step, branch)
+                if planned != seconds:
+                    self.emit(
+                        {"event": "took", "step": step, "seconds": seconds, "planned": planned}
+                    )
             for lit in outcome.sensed:
                 self._feed(clingo.Function("sensed", [clingo.parse_term(lit), clingo.Number(step)]))
                 self.emit({"event": "sensed", "literal": lit, "step": step})
@@ -260,7 +310,7 @@ class Controller:
                 if f"neg({fluent})" in outcome.sensed:
                     branch = child
             step += 1
-            model = self._extend(model, step, branch, max(outcome.took.values(), default=0))
+            model = self._extend(model, step, branch, seconds)
             self._monitor(step)
             model = self._replan(model, step, branch)
             if model is None:
@@ -282,6 +332,11 @@ class Controller:
         new narrative, with a longer horizon if the old one fails."""
         start = time.perf_counter()
         pending, self.pending = self.pending, []
+        missed = self._missed(old, step)
+        if missed:
+            self.decision_ms.append((time.perf_counter() - start) * 1000)
+            self._fail(missed)
+            return None
         if self._agrees(old, step, branch, pending):
             self.decision_ms.append((time.perf_counter() - start) * 1000)
             return old
@@ -293,19 +348,18 @@ class Controller:
         self.replan_ms.append(ms)
         self.decision_ms.append(ms)
         if model is None:
-            reason = (
-                "time budget exhausted"
-                if status == "timeout"
-                else f"no plan from step {step} up to horizon {self.s.max_horizon}"
-            )
+            reason = "time budget exhausted"
             if status == "no-plan":
                 self._explain_failure(step, branch)
+                reason = self._deadline_reason(step, branch, old.horizon) or (
+                    f"no plan from step {step} up to horizon {self.s.max_horizon}"
+                )
             self._fail(reason)
             return None
         if horizon != old.horizon or model.path_actions(step, branch) != old.path_actions(
             step, branch
         ):
-            self._plan_event(model, ms)
+            self._plan_event(model, ms, step, branch)
         return model
 
     def _extend(self, model: Model, step: int, branch: int, seconds: float) -> Model:
@@ -318,19 +372,24 @@ class Controller:
             status, longer = self._solve(model.horizon + 1)
         finally:
             self.s.budget = saved
-        if longer is not None and longer.plan["strength"] > model.plan["strength"] \
-                and longer.reaches_goal_below(step, branch):
-            self._plan_event(longer, budget * 1000)
+        if (
+            longer is not None
+            and longer.plan["strength"] > model.plan["strength"]
+            and longer.reaches_goal_below(step, branch)
+        ):
+            self._plan_event(longer, budget * 1000, step, branch)
             return longer
         return model
 
     def _elapsed(self) -> float:
         return time.perf_counter() - self.start
 
-    @staticmethod
-    def _agrees(model: Model, step: int, branch: int, new: list[clingo.Symbol]) -> bool:
-        """The model projected every new sensing result and still reaches the goal
-        below the current node (so re-solving would find this plan again)."""
+    def _agrees(self, model: Model, step: int, branch: int, new: list[clingo.Symbol]) -> bool:
+        """The model projected every new sensing result, still reaches the goal below
+        the current node and, with the real durations so far, still meets every
+        deadline (so re-solving would find this plan again)."""
+        if self.deadlines and not self._meets_deadlines(model, step, branch):
+            return False
         for atom in new:
             if atom.match("sensed", 2):
                 lit, at = atom.arguments[0], atom.arguments[1].number
@@ -341,19 +400,116 @@ class Controller:
                     return False
         return model.reaches_goal_below(step, branch)
 
-    def _plan_event(self, model: Model, ms: float) -> None:
-        p = model.plan
-        self.emit(
-            {
-                "event": "plan",
-                "horizon": model.horizon,
-                "strength": p["strength"],
-                "ms": round(ms, 1),
-                "m_value": p["m_value"],
-                "exogenous": p["exogenous"],
-                "actions": p["actions"],
-            }
+    # -- time -----------------------------------------------------------------------
+    def arrivals(self, model: Model, step: int, branch: int) -> list[dict]:
+        """Per deadline(L,S): the latest time, over the goal leaves below the current
+        node (step, branch), at which L becomes known (``latest``; None without such a
+        leaf): the robot's clock now, plus the nominal durations (time.lp's nodeDur)
+        of the nodes still to run on the leaf's path; a time of the past where L was
+        already known on the lived path."""
+        dur: dict[tuple[int, int], int] = {}
+        valid: set[tuple[int, int]] = set()
+        parent: dict[tuple[int, int], int] = {}
+        for a in model.atoms:
+            if a.match("nodeDur", 3):
+                dur[(a.arguments[0].number, a.arguments[1].number)] = a.arguments[2].number
+            elif a.match("uBr", 2):
+                valid.add((a.arguments[0].number, a.arguments[1].number))
+            elif a.match("nextBr", 3):
+                parent[(a.arguments[0].number + 1, a.arguments[2].number)] = a.arguments[1].number
+        paths = []
+        for leaf in model.plan["leaves"]:
+            if not leaf["goal"]:
+                continue
+            node, path = (model.horizon, leaf["branch"]), []
+            while node[0] >= step:
+                path.append(node)
+                t, b = node
+                node = (t - 1, b) if (t - 1, b) in valid else (t - 1, parent.get((t, b), -1))
+            if path and path[-1] == (step, branch):
+                paths.append(path[::-1])
+        out = []
+        for lit, seconds in self.deadlines:
+            past = [
+                self.started[(t, b)]
+                for (t, b) in self.path
+                if t < step and model.has("knows", lit, t, t, b)
+            ]
+            latest = None
+            for path in paths:
+                at, clock = None, self.clock
+                for t, b in path:
+                    if model.has("knows", lit, t, t, b):
+                        at = clock
+                        break
+                    clock += dur.get((t, b), 0)
+                if past:
+                    at = min(past)
+                if at is None:  # a goal leaf where L never becomes known
+                    latest = None
+                    break
+                latest = at if latest is None else max(latest, at)
+            out.append({"literal": str(lit), "seconds": seconds, "latest": latest})
+        return out
+
+    def _missed(self, model: Model, step: int) -> str | None:
+        """A deadline already past: its literal was not known on the lived path in time
+        and the clock is beyond it (no plan can help).  The reason, or None."""
+        late = []
+        for lit, seconds in self.deadlines:
+            if self.clock <= seconds:
+                continue
+            if any(
+                t < step and self.started[(t, b)] <= seconds and model.has("knows", lit, t, t, b)
+                for t, b in self.path
+            ):
+                continue
+            late.append(f"{lit} within {seconds} s")
+        if not late:
+            return None
+        return f"deadline missed: {'; '.join(late)}; clock {self.clock} s at step {step}"
+
+    def _meets_deadlines(self, model: Model, step: int, branch: int) -> bool:
+        return all(
+            d["latest"] is not None and d["latest"] <= d["seconds"]
+            for d in self.arrivals(model, step, branch)
         )
+
+    def _deadline_reason(self, step: int, branch: int, low: int) -> str | None:
+        """When no plan meets the deadlines: is it the deadlines?  (A plan that ignores
+        them, time.lp's relaxDeadlines, exists.)  The reason, or None."""
+        if not (self.timed and self.deadlines):
+            return None
+        status, relaxed, horizon = self._plan_from(low, relax=True)
+        if relaxed is None:
+            return None
+        late = [
+            f"{d['literal']} within {d['seconds']} s (a plan that ignores it: "
+            + ("never known" if d["latest"] is None else f"known at {d['latest']} s")
+            + ")"
+            for d in self.arrivals(relaxed, step, branch)
+            if d["latest"] is None or d["latest"] > d["seconds"]
+        ] or [f"{lit} within {s} s" for lit, s in self.deadlines]
+        return (
+            f"deadline unreachable on every plan up to horizon {self.s.max_horizon}: "
+            + "; ".join(late)
+            + f"; clock {self.clock} s at step {step}"
+        )
+
+    def _plan_event(self, model: Model, ms: float, step: int = 0, branch: int = 0) -> None:
+        p = model.plan
+        event = {
+            "event": "plan",
+            "horizon": model.horizon,
+            "strength": p["strength"],
+            "ms": round(ms, 1),
+            "m_value": p["m_value"],
+            "exogenous": p["exogenous"],
+            "actions": p["actions"],
+        }
+        if self.timed and self.deadlines:
+            event["deadlines"] = self.arrivals(model, step, branch)
+        self.emit(event)
 
     def _report(self, model: Model, step: int, branch: int, reported: set[str]) -> None:
         """Postdicted abnormalities and abduced exogenous actions, once each."""
@@ -382,8 +538,9 @@ class Controller:
         from hapx.explain import explain
 
         narrative = "".join(f"{a}." for a in self.narrative)
-        result = explain(self.facts, narrative, step, self.s.max_branch, self.s.max_exo,
-                         self.s.exo_mod)
+        result = explain(
+            self.facts, narrative, step, self.s.max_branch, self.s.max_exo, self.s.exo_mod
+        )
         for p in result["postdicted"]:
             if p["branch"] == branch:
                 self.emit({"event": "postdicted", "literal": p["literal"], "step": p["step"]})

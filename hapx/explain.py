@@ -56,13 +56,17 @@ def read_narrative(text: str, name: str = "<narrative>") -> tuple[str, int]:
     return text, last
 
 
-def abnormality_knowledge(atoms: list[clingo.Symbol], at: int,
-                          branches: set[int]) -> set[tuple[str, int, int]]:
+def abnormality_knowledge(
+    atoms: list[clingo.Symbol], at: int, branches: set[int]
+) -> set[tuple[str, int, int]]:
     """(literal, step, branch) of every knows(L,step,at,branch) about an ab_ fluent."""
     found = set()
     for a in atoms:
-        if a.match("knows", 4) and a.arguments[2].number == at \
-                and a.arguments[3].number in branches:
+        if (
+            a.match("knows", 4)
+            and a.arguments[2].number == at
+            and a.arguments[3].number in branches
+        ):
             lit = a.arguments[0]
             fluent = lit.arguments[0] if lit.match("neg", 1) else lit
             if fluent.name.startswith("ab_"):
@@ -88,8 +92,11 @@ def without_goals(facts: str) -> str:
             return
         head = getattr(stm, "head", None)
         sym = getattr(getattr(head, "atom", None), "symbol", None)
-        if sym is not None and sym.ast_type == ast.ASTType.Function \
-                and (sym.name, len(sym.arguments)) in (("goal", 1), ("sGoal", 1)):
+        if (
+            sym is not None
+            and sym.ast_type == ast.ASTType.Function
+            and (sym.name, len(sym.arguments)) in (("goal", 1), ("sGoal", 1))
+        ):
             return
         kept.append(str(stm))
 
@@ -97,49 +104,66 @@ def without_goals(facts: str) -> str:
     return "\n".join(kept) + "\n"
 
 
-def explain(facts: str, narrative: str, horizon: int, max_branch: int = 7,
-            max_exo: int = -1, exo_mod: int = 10) -> dict:
+def explain(
+    facts: str,
+    narrative: str,
+    horizon: int,
+    max_branch: int = 7,
+    max_exo: int = -1,
+    exo_mod: int = 10,
+) -> dict:
     """Postdictions and optimal explanations of a narrative up to ``horizon``."""
     facts = without_goals(facts)
     names = ["hapx_base", "online", "explain", "quality"]
-    consts = {"max_branch": max_branch, "strong_goals": 0, "max_exo": max_exo,
-              "exo_mod": exo_mod}
-    models = solve_raw(facts + "\n" + narrative, horizon, encoding_files(names), consts,
-                       ["--opt-mode=optN"])
+    consts = {"max_branch": max_branch, "strong_goals": 0, "max_exo": max_exo, "exo_mod": exo_mod}
+    models = solve_raw(
+        facts + "\n" + narrative, horizon, encoding_files(names), consts, ["--opt-mode=optN"]
+    )
     optimal = [atoms for atoms, is_opt in models if is_opt] or [m for m, _ in models[-1:]]
     if not optimal:
-        return {"status": "inconsistent", "horizon": horizon, "postdicted": [],
-                "explanations": []}
+        return {"status": "inconsistent", "horizon": horizon, "postdicted": [], "explanations": []}
     postdicted = None
     explanations = []
     for atoms in optimal:
-        leaves = {a.arguments[1].number for a in atoms
-                  if a.match("uBr", 2) and a.arguments[0].number == horizon}
+        leaves = {
+            a.arguments[1].number
+            for a in atoms
+            if a.match("uBr", 2) and a.arguments[0].number == horizon
+        }
         found = abnormality_knowledge(atoms, horizon, leaves)
         postdicted = found if postdicted is None else postdicted & found
-        expl = sorted((str(a.arguments[0]), a.arguments[1].number, a.arguments[2].number)
-                      for a in atoms if a.match("exoHappened", 3))
+        expl = sorted(
+            (str(a.arguments[0]), a.arguments[1].number, a.arguments[2].number)
+            for a in atoms
+            if a.match("exoHappened", 3)
+        )
         if expl not in explanations:
             explanations.append(expl)
     earliest = earliest_steps(postdicted or set())
     return {
         "status": "explained",
         "horizon": horizon,
-        "postdicted": [{"literal": lit, "step": step, "branch": branch}
-                       for (lit, branch), step in sorted(earliest.items())],
-        "explanations": [[{"action": a, "step": t, "branch": b} for a, t, b in e]
-                         for e in explanations],
+        "postdicted": [
+            {"literal": lit, "step": step, "branch": branch}
+            for (lit, branch), step in sorted(earliest.items())
+        ],
+        "explanations": [
+            [{"action": a, "step": t, "branch": b} for a, t, b in e] for e in explanations
+        ],
     }
 
 
 def explanation_text(result: dict) -> str:
     if result["status"] != "explained":
-        return (f"no explanation: the narrative contradicts the domain up to step "
-                f"{result['horizon']} (with the allowed number of exogenous actions)")
+        return (
+            f"no explanation: the narrative contradicts the domain up to step "
+            f"{result['horizon']} (with the allowed number of exogenous actions)"
+        )
     lines = [f"narrative up to step {result['horizon']}"]
     for p in result["postdicted"]:
-        lines.append(f"postdicted  {p['literal']} (held from step {p['step']} on,"
-                     f" branch {p['branch']})")
+        lines.append(
+            f"postdicted  {p['literal']} (held from step {p['step']} on, branch {p['branch']})"
+        )
     if not result["postdicted"]:
         lines.append("postdicted  no abnormality")
     for i, e in enumerate(result["explanations"], 1):

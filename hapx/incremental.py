@@ -13,6 +13,8 @@ look at a later step than K.  That makes the incremental form mechanical:
   with ``horizon`` replaced by ``t`` and the body extended by the external
   ``query(t)``, exactly like clingo's ``examples/clingo/multishot/tohE.lp``;
 * the fact ``time(0..horizon)`` and ``#const horizon`` are dropped;
+* a part of the file's own (``#program took(t,b,d).``, for the controller to ground
+  on demand) is kept as it is, after the three parts;
 * everything else stays in ``#program base.``.
 
 The result is ordinary ASP text: ``incremental_program(files)`` feeds the runner,
@@ -89,7 +91,15 @@ def _mentions_horizon(stm: ast.AST) -> bool:
 
 def split_parts(files: Sequence[str]) -> tuple[list[str], list[str], list[str]]:
     """Return the statements of base, step(t) and check(t), as ASP text."""
+    base, step, check, _ = _split(files)
+    return base, step, check
+
+
+def _split(files: Sequence[str]) -> tuple[list[str], list[str], list[str], list[str]]:
+    """base, step(t), check(t) and the files' own parts (with their #program lines)."""
     base: list[str] = []
+    own: list[str] = []
+    in_own = False
     step: list[str] = []
     check: list[str] = []
     base_rules: list[ast.AST] = []
@@ -100,12 +110,21 @@ def split_parts(files: Sequence[str]) -> tuple[list[str], list[str], list[str]]:
         return ast.Function(loc, name, [], False)
 
     def on_statement(stm: ast.AST) -> None:
-        nonlocal loc
+        nonlocal loc, in_own
         loc = stm.location
         kind = stm.ast_type
         if kind == ast.ASTType.Program:
-            if stm.name != "base":
-                raise EncodingError(f"{loc.begin.filename}: unexpected #program {stm.name}")
+            if stm.name in ("step", "check"):
+                raise EncodingError(
+                    f"{loc.begin.filename}:{loc.begin.line}: #program {stm.name} is reserved"
+                    " for the incremental form"
+                )
+            in_own = stm.name != "base"
+            if in_own:
+                own.append(str(stm))
+            return
+        if in_own:
+            own.append(str(stm))
             return
         if kind == ast.ASTType.Definition and stm.name == HORIZON:
             return
@@ -161,9 +180,11 @@ def split_parts(files: Sequence[str]) -> tuple[list[str], list[str], list[str]]:
         base.append(keyed(ast.SymbolicTerm(loc, Number(0))))
         step.append(keyed(param("t")))
 
-    ast.parse_files(list(files), on_statement)
+    for path in files:  # one file at a time: a file's own part ends with the file
+        in_own = False
+        ast.parse_files([path], on_statement)
     _check_keys(base_rules, step_heads)
-    return base, step, check
+    return base, step, check, own
 
 
 def _signatures(node: ast.AST, out: set[tuple[str, int]]) -> None:
@@ -199,7 +220,7 @@ def _check_keys(base_rules: list[ast.AST], step_heads: set[tuple[str, int]]) -> 
 
 def incremental_program(files: Sequence[str], incmode: bool = False) -> str:
     """The multi-shot program: parts base, step(t) (t >= 1) and check(t)."""
-    base, step, check = split_parts(files)
+    base, step, check, own = _split(files)
     out = []
     if incmode:
         out.append("#include <incmode>.")
@@ -210,4 +231,5 @@ def incremental_program(files: Sequence[str], incmode: bool = False) -> str:
     out.append("#program check(t).")
     out.append(f"#external {QUERY}(t).")
     out += check
+    out += own
     return "\n".join(out) + "\n"

@@ -153,7 +153,13 @@ class SolveResult:
 
 
 class Planner:
-    """One multi-shot clingo solver, extended one time slice at a time."""
+    """One multi-shot clingo solver, extended one time slice at a time.
+
+    With ``theory=True`` the solver is clingo-dl's (``encodings/time.lp`` among the
+    encodings): the program goes through ``ClingoDLTheory.rewrite_ast``, the theory
+    is prepared before every solve, and ``values`` holds the difference-logic
+    assignment (``str(variable) -> int``) of the last model.
+    """
 
     def __init__(
         self,
@@ -162,18 +168,47 @@ class Planner:
         consts: dict[str, object] | None = None,
         options: Sequence[str] = (),
         extra_program: str = "",
+        theory: bool = False,
     ) -> None:
         from hapx.incremental import incremental_program
 
         self.ctl = clingo.Control(
             [*_consts(consts or {}), *_options(options)], logger=lambda c, m: None
         )
-        self.ctl.add("base", [], incremental_program(list(encodings or encoding_files())))
-        self.ctl.add("base", [], facts)
-        if extra_program:
-            self.ctl.add("base", [], extra_program)
+        program = incremental_program(list(encodings or encoding_files()))
+        self.theory = None
+        if theory:
+            from clingo import ast
+            from clingodl import ClingoDLTheory
+
+            self.theory = ClingoDLTheory()
+            self.theory.register(self.ctl)
+            with ast.ProgramBuilder(self.ctl) as builder:
+                for text in (program, facts, extra_program):
+                    ast.parse_string(text, lambda stm: self.theory.rewrite_ast(stm, builder.add))
+        else:
+            self.ctl.add("base", [], program)
+            self.ctl.add("base", [], facts)
+            if extra_program:
+                self.ctl.add("base", [], extra_program)
         self.grounded = -1  # last step whose slice is ground
         self.query: int | None = None
+        self.values: dict[str, int] = {}
+
+    def ground_part(self, name: str, args: Sequence[int]) -> None:
+        """Ground a part of the encodings' own (e.g. time.lp's ``took(t,b,d)``)."""
+        self.ctl.ground([(name, [clingo.Number(a) for a in args])])
+
+    def prepare(self) -> None:
+        """Call before solving (clingo-dl reads the theory atoms ground so far)."""
+        if self.theory is not None:
+            self.theory.prepare(self.ctl)
+
+    def read_model(self, model: clingo.Model) -> None:
+        """In ``on_model``: keep the difference-logic assignment of ``model``."""
+        if self.theory is not None:
+            self.theory.on_model(model)
+            self.values = {str(k): v for k, v in self.theory.assignment(model.thread_id)}
 
     def extend(self, horizon: int) -> None:
         """Ground the slices up to ``horizon``."""
@@ -202,9 +237,11 @@ class Planner:
         start = time.perf_counter()
         self.set_horizon(horizon)
         found: list[list[clingo.Symbol]] = []
+        self.prepare()
 
         def keep(model: clingo.Model) -> None:
             found[:] = [model.symbols(atoms=True)]
+            self.read_model(model)
             if on_model:
                 on_model(model)
 

@@ -78,9 +78,7 @@ def plan_tree(plan: dict[str, Any]) -> Node | None:
         actions[(occ["step"], occ["branch"])].append(occ["action"])
     splits: dict[tuple[int, int], list[tuple[int, str]]] = defaultdict(list)
     for split in plan.get("branches", []):
-        splits[(split["step"], split["parent"])].append(
-            (split["child"], split["literal"])
-        )
+        splits[(split["step"], split["parent"])].append((split["child"], split["literal"]))
     goals = {leaf["branch"]: bool(leaf["goal"]) for leaf in plan.get("leaves", [])}
     horizon = plan.get("horizon")
     if horizon is None:
@@ -104,15 +102,11 @@ def plan_tree(plan: dict[str, Any]) -> Node | None:
                 stay = " & ".join(complement(lit) for _, lit in children)
                 node.outcomes.append((stay, branch_from(branch, node.step + 1, below)))
                 for child, literal in children:
-                    node.outcomes.append(
-                        (literal, branch_from(child, node.step + 1, below))
-                    )
+                    node.outcomes.append((literal, branch_from(child, node.step + 1, below)))
                 del path[i + 1 :]
                 break
         else:
-            path.append(
-                Node(max(horizon, start), branch, goal=goals.get(branch, False))
-            )
+            path.append(Node(max(horizon, start), branch, goal=goals.get(branch, False)))
         for node, successor in itertools.pairwise(path):
             node.next = successor
         return path[0]
@@ -136,18 +130,12 @@ def postdictions(plan: dict[str, Any], branch: int) -> list[tuple[str, int, int]
     for k in plan.get("knowledge", []):
         if k["branch"] != branch:
             continue
-        fluent = (
-            complement(k["literal"])
-            if k["literal"].startswith("neg(")
-            else k["literal"]
-        )
+        fluent = complement(k["literal"]) if k["literal"].startswith("neg(") else k["literal"]
         if not fluent.startswith(POSTDICTED_PREFIX):
             continue
         key = (k["literal"], k["step"])
         first_known[key] = min(first_known.get(key, k["at"]), k["at"])
-    return sorted(
-        (literal, step, at) for (literal, step), at in first_known.items() if at > step
-    )
+    return sorted((literal, step, at) for (literal, step), at in first_known.items() if at > step)
 
 
 def _summary(plan: dict[str, Any]) -> str:
@@ -185,9 +173,7 @@ def plan_tree_text(plan: dict[str, Any]) -> str:
     if root is None:
         status = plan.get("status", "no-plan")
         horizon = plan.get("horizon")
-        return f"no plan ({status}" + (
-            f", horizon {horizon})" if horizon is not None else ")"
-        )
+        return f"no plan ({status}" + (f", horizon {horizon})" if horizon is not None else ")")
     lines = [f"plan: {_summary(plan)}"]
     width = len(str(plan.get("horizon", 0)))
 
@@ -198,14 +184,10 @@ def plan_tree_text(plan: dict[str, Any]) -> str:
                 text = "GOAL" if n.goal else "no goal"
                 found = postdictions(plan, n.branch)
                 if found:
-                    text += "  postdicted: " + ", ".join(
-                        f"{lit}@{t}" for lit, t, _ in found
-                    )
+                    text += "  postdicted: " + ", ".join(f"{lit}@{t}" for lit, t, _ in found)
                 lines.append(head + text)
             else:
-                lines.append(
-                    head + (", ".join(n.actions) if n.actions else "(no action)")
-                )
+                lines.append(head + (", ".join(n.actions) if n.actions else "(no action)"))
             for literal, sub in n.outcomes:
                 lines.append(f"{indent}  if {literal}:")
                 emit(sub, indent + "    ")
@@ -213,9 +195,7 @@ def plan_tree_text(plan: dict[str, Any]) -> str:
     emit(root, "")
     unreached = _unreached(plan, root)
     if unreached:
-        lines.append(
-            "not reached from branch 0: " + ", ".join(f"b{b}" for b in unreached)
-        )
+        lines.append("not reached from branch 0: " + ", ".join(f"b{b}" for b in unreached))
     return "\n".join(lines) + "\n"
 
 
@@ -260,9 +240,7 @@ def plan_graph(plan: dict[str, Any]) -> graphviz.Digraph:
                         color="red3",
                     )
             else:
-                dot.node(
-                    _node_id(n), "\\n".join([label, *(n.actions or ["(no action)"])])
-                )
+                dot.node(_node_id(n), "\\n".join([label, *(n.actions or ["(no action)"])]))
             if n.next is not None:
                 dot.edge(_node_id(n), _node_id(n.next))
             for literal, sub in n.outcomes:
@@ -305,8 +283,7 @@ def write_dot(plan: dict[str, Any], path: str | Path) -> Written:
         return Written(
             fallback,
             "dot",
-            f"Graphviz 'dot' is not installed: wrote DOT source to {fallback}"
-            f" instead of {path}",
+            f"Graphviz 'dot' is not installed: wrote DOT source to {fallback} instead of {path}",
         )
     path.write_text(plan_dot(plan), encoding="utf-8")
     return Written(path, "dot", f"wrote DOT source to {path}")

@@ -6,12 +6,19 @@ from __future__ import annotations
 def story_line(event: dict) -> str:
     kind = event.get("event")
     if kind == "plan":
-        return (
+        line = (
             f"plan     horizon {event['horizon']}, strength {event['strength']}%, "
             f"{event.get('actions', '?')} actions, found in {event['ms']:.0f} ms"
         )
+        for d in event.get("deadlines", []):
+            by = "never" if d["latest"] is None else f"by {d['latest']} s"
+            line += f"; deadline {d['literal']} within {d['seconds']} s: {by}"
+        return line
     if kind == "exec":
-        return f"step {event['step']:>2}  do {event['action']}   (branch {event['branch']})"
+        at = f"   t={event['start']} s" if "start" in event else ""
+        return f"step {event['step']:>2}  do {event['action']}   (branch {event['branch']}){at}"
+    if kind == "took":
+        return f"step {event['step']:>2}  took {event['seconds']} s (planned {event['planned']} s)"
     if kind == "sensed":
         return f"step {event['step']:>2}  sensed {event['literal']}"
     if kind == "postdicted":

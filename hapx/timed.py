@@ -190,8 +190,9 @@ def path_nodes(plan: dict, step: int, branch: int) -> list[tuple[int, int]]:
 
 def _deadline_report(plan: dict, deadlines: Sequence[tuple[str, int]]) -> list[dict]:
     starts = {(n["step"], n["branch"]): n["start"] for n in plan["starts"]}
-    known = {(k["literal"], k["step"], k["branch"]) for k in plan["knowledge"]
-             if k["step"] == k["at"]}
+    known = {
+        (k["literal"], k["step"], k["branch"]) for k in plan["knowledge"] if k["step"] == k["at"]
+    }
     goal_leaves = [leaf["branch"] for leaf in plan["leaves"] if leaf["goal"]]
     out = []
     for literal, seconds in deadlines:
@@ -201,8 +202,9 @@ def _deadline_report(plan: dict, deadlines: Sequence[tuple[str, int]]) -> list[d
             first = next((n for n in path if (literal, *n) in known), None)
             if first is not None:
                 firsts.append(starts[first])
-        out.append({"literal": literal, "seconds": seconds,
-                    "latest": max(firsts) if firsts else None})
+        out.append(
+            {"literal": literal, "seconds": seconds, "latest": max(firsts) if firsts else None}
+        )
     return out
 
 
@@ -258,8 +260,12 @@ def plan_timed(
         minimize_makespan = optimize
     names = ["hapx_base", "quality", "time"] if optimize else ["hapx_base", "time"]
     encodings = encoding_files(names)
-    consts = {"max_branch": max_branch, "max_actions": max_actions,
-              "strong_goals": 0 if weak else 1, "time_bound": time_bound}
+    consts = {
+        "max_branch": max_branch,
+        "max_actions": max_actions,
+        "strong_goals": 0 if weak else 1,
+        "time_bound": time_bound,
+    }
     start = time.perf_counter()
     deadline = None if time_limit is None else start + time_limit
     horizons = [horizon] if horizon is not None else list(range(min_horizon, max_horizon + 1))
@@ -271,8 +277,10 @@ def plan_timed(
         res = TimedSolver(facts, h, encodings, consts, options).solve(minimize_makespan, deadline)
         ms = (time.perf_counter() - t0) * 1000
         if progress:
-            progress(f"horizon {h}: {res.status} ({ms / 1000:.2f} s, {res.solves} solve"
-                     f"{'s' if res.solves != 1 else ''}, timed)")
+            progress(
+                f"horizon {h}: {res.status} ({ms / 1000:.2f} s, {res.solves} solve"
+                f"{'s' if res.solves != 1 else ''}, timed)"
+            )
         if res.status == "plan":
             plan = timed_plan_object(res, h, time_bound)
             plan["ms"] = round((time.perf_counter() - start) * 1000, 1)
@@ -284,15 +292,19 @@ def plan_timed(
     result = {**no_plan("no-plan", last), "reason": f"no plan at {span}"}
     deadlines = _deadline_facts(facts)
     if deadlines:
-        result["reason"] += (f" meets the deadline{'s' if len(deadlines) > 1 else ''}: "
-                             f"{', '.join(deadlines)} (durations: {time_bound})")
+        result["reason"] += (
+            f" meets the deadline{'s' if len(deadlines) > 1 else ''}: "
+            f"{', '.join(deadlines)} (durations: {time_bound})"
+        )
         if diagnose and last is not None:
             free = _DEADLINE_FACT.sub("", facts)
             plain = encoding_files(["hapx_base", "time"])  # the fastest, quality aside
             check = TimedSolver(free, last, plain, consts, options).solve(True, deadline)
             if check.status == "plan":
-                result["reason"] += (f"; without the deadlines the fastest plan at horizon "
-                                     f"{last} takes {makespan_of(check)} s")
+                result["reason"] += (
+                    f"; without the deadlines the fastest plan at horizon "
+                    f"{last} takes {makespan_of(check)} s"
+                )
             elif check.status == "no-plan":
                 result["reason"] += f"; there is no plan at horizon {last} even without them"
     return result
@@ -311,14 +323,17 @@ def start_times_text(plan: dict) -> str:
     for node in plan["starts"]:
         key = (node["step"], node["branch"])
         if key in actions:
-            lines.append(f"  t={node['start']:>{width}} s  step {node['step']} [b{node['branch']}]"
-                         f"  {', '.join(sorted(actions[key]))}")
+            lines.append(
+                f"  t={node['start']:>{width}} s  step {node['step']} [b{node['branch']}]"
+                f"  {', '.join(sorted(actions[key]))}"
+            )
     leaves = {leaf["branch"]: leaf["goal"] for leaf in plan["leaves"]}
     for node in plan["starts"]:
         if node["step"] == plan["horizon"]:
             what = "GOAL" if leaves.get(node["branch"]) else "no goal"
-            lines.append(f"  t={node['start']:>{width}} s  step {node['step']} "
-                         f"[b{node['branch']}]  {what}")
+            lines.append(
+                f"  t={node['start']:>{width}} s  step {node['step']} [b{node['branch']}]  {what}"
+            )
     for d in plan["deadlines"]:
         met = "no goal leaf" if d["latest"] is None else f"known by {d['latest']} s"
         lines.append(f"  deadline {d['literal']} within {d['seconds']} s: {met}")

@@ -119,6 +119,7 @@ class _Problem:
         self.pre: dict[Symbol, list[Symbol]] = {}
         self.kp: dict[Symbol, list[Symbol]] = {}
         self.init: list[Symbol] = []
+        self.duration: dict[Symbol, int] = {}  # action -> nominal seconds (the Max)
         self.oneof: dict[Symbol, list[Symbol]] = {}
         self.orclause: dict[Symbol, list[Symbol]] = {}
         pairs = {
@@ -143,6 +144,12 @@ class _Problem:
                 self.exogenous.add(args[0])
             elif sym.name == "init" and len(args) == 1:
                 self.init.append(args[0])
+            elif (
+                sym.name == "duration"
+                and len(args) == 3
+                and args[2].type == clingo.SymbolType.Number
+            ):
+                self.duration[args[0]] = args[2].number
             elif sym.name in pairs and len(args) == 2:
                 pairs[sym.name].setdefault(args[0], []).append(args[1])
         self.exogenous &= self.actions
@@ -231,8 +238,11 @@ def _parse_world(text: str, file: str) -> list[_Fact]:
 class SimulatedWorld:
     """A deterministic world simulated from the problem's facts and a world file.
 
-    ``durations`` optionally gives the nominal duration (seconds) of actions, keyed by the
-    printed action; ``took(A,T,S)`` world facts override it; the default is 1.
+    How long an executed action really takes (``Outcome.took``, seconds): ``took(A,T,S)``
+    of the world file; otherwise ``durations`` (keyed by the printed action), if given;
+    otherwise the problem's ``:duration`` (the longest, MAX, of an interval); otherwise
+    1 second when the problem has no durations at all and 0 when it has some (an action
+    without ``:duration`` takes no time, as in encodings/time.lp).
     Failed actions (preconditions false in the true state) have no effect and sense nothing.
     Exogenous actions of the world file take effect like executed actions (their
     conditional effects evaluated at their step; preconditions, if any, must hold).
@@ -394,7 +404,8 @@ class SimulatedWorld:
             if (act, step) in self._took:
                 out.took[name] = self._took[(act, step)]
             else:
-                out.took[name] = int(self._durations.get(name, 1))
+                default = p.duration.get(act, 0 if p.duration else 1)
+                out.took[name] = int(self._durations.get(name, default))
             if all(_holds(lit, state) for lit in p.pre.get(act, [])):
                 effective.append(act)
             else:
