@@ -274,7 +274,10 @@ class Controller:
         while True:
             self.path.append((step, branch))
             if model.has("wGoal", step, branch):
-                return self._finish({"event": "goal", "step": step})
+                goal: Event = {"event": "goal", "step": step}
+                if self.timed:
+                    goal["start"] = self.clock
+                return self._finish(goal)
             if step >= model.horizon:
                 return self._fail(f"horizon {model.horizon} reached without the goal")
             actions = model.actions_at(step, branch, self.exogenous)

@@ -26,7 +26,8 @@ def story_line(event: dict) -> str:
     if kind == "explained":
         return f"         explained: {event['action']} happened at step {event['step']}"
     if kind == "goal":
-        return f"step {event['step']:>2}  GOAL reached"
+        at = f" at t={event['start']} s" if "start" in event else ""
+        return f"step {event['step']:>2}  GOAL reached{at}"
     if kind == "failed":
         return f"FAILED   {event['reason']}"
     return str(event)

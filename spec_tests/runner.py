@@ -70,8 +70,12 @@ PROGRAM_KEYS = frozenset(
         "horizon",
         "consts",
         "options",
+        "theory",
+        "parts",
     }
 )
+#: ``theory = "dl"``: solve with clingo-dl (``&diff`` atoms, encodings/time.lp).
+THEORIES = ("dl",)
 CASE_KEYS = PROGRAM_KEYS | {"name", "note", "expect"}
 FILE_KEYS = frozenset({"case", "defaults"})
 
@@ -139,6 +143,8 @@ class Case:
     horizon: int | None = None
     consts: dict[str, int | str] = field(default_factory=dict)
     options: tuple[str, ...] = ()
+    theory: str | None = None
+    parts: tuple[tuple[str, tuple[int, ...]], ...] = ()
     note: str = ""
 
     @property
@@ -208,9 +214,7 @@ def parse_file(path: str | Path) -> list[Case | CaseError]:
         label = name if isinstance(name, str) and name else f"#{number}"
         try:
             if label in seen:
-                raise CaseError(
-                    path, label, "another case in this file has the same name"
-                )
+                raise CaseError(path, label, "another case in this file has the same name")
             seen.add(label)
             entries.append(_parse_case(path, label, raw, defaults))
         except CaseError as exc:
@@ -232,9 +236,7 @@ def _parse_case(path: Path, label: str, raw: Any, defaults: dict[str, Any]) -> C
 
     raw_expects = raw.get("expect")
     if not isinstance(raw_expects, list) or not raw_expects:
-        raise CaseError(
-            path, label, "no [[case.expect]] entries: a case must expect something"
-        )
+        raise CaseError(path, label, "no [[case.expect]] entries: a case must expect something")
     expects = tuple(_parse_expect(path, label, i, e) for i, e in enumerate(raw_expects))
     if fields.get("domain") is None and fields.get("problem") is not None:
         raise CaseError(path, label, "problem given without domain")
@@ -250,9 +252,7 @@ def _parse_expect(path: Path, label: str, index: int, raw: Any) -> Expect:
     quantifier = raw.get("in")
     if quantifier not in QUANTIFIERS:
         known = ", ".join(QUANTIFIERS)
-        raise CaseError(
-            path, label, f"{where}: in = {quantifier!r} is not one of: {known}"
-        )
+        raise CaseError(path, label, f"{where}: in = {quantifier!r} is not one of: {known}")
     allowed = QUANTIFIERS[quantifier]
     _check_keys(path, label, f'{where} (in = "{quantifier}")', raw, allowed | {"in"})
 
@@ -260,16 +260,12 @@ def _parse_expect(path: Path, label: str, index: int, raw: Any) -> Expect:
     if not isinstance(atoms, list) or not all(isinstance(a, str) for a in atoms):
         raise CaseError(path, label, f"{where}: atoms must be a list of strings")
     if quantifier in ("all", "some", "none", "optimal") and not atoms:
-        raise CaseError(
-            path, label, f'{where}: in = "{quantifier}" needs atoms = [...]'
-        )
+        raise CaseError(path, label, f'{where}: in = "{quantifier}" needs atoms = [...]')
     count = raw.get("count")
     if quantifier == "exactly" and (
         not isinstance(count, int) or isinstance(count, bool) or count < 0
     ):
-        raise CaseError(
-            path, label, f'{where}: in = "exactly" needs count = N (N >= 0)'
-        )
+        raise CaseError(path, label, f'{where}: in = "exactly" needs count = N (N >= 0)')
     return Expect(
         index=index,
         quantifier=quantifier,
@@ -283,17 +279,13 @@ def _parse_atom(path: Path, label: str, where: str, text: str) -> Symbol:
         symbol = clingo.parse_term(text)
     except RuntimeError as exc:
         reason = str(exc).strip().splitlines()[0].removeprefix("<string>:")
-        raise CaseError(
-            path, label, f"{where}: atom {text!r} does not parse: {reason}"
-        ) from None
+        raise CaseError(path, label, f"{where}: atom {text!r} does not parse: {reason}") from None
     if symbol.type != SymbolType.Function:
         raise CaseError(path, label, f"{where}: {text!r} is not an atom")
     return symbol
 
 
-def _program_fields(
-    path: Path, label: str | None, raw: dict[str, Any]
-) -> dict[str, Any]:
+def _program_fields(path: Path, label: str | None, raw: dict[str, Any]) -> dict[str, Any]:
     """The program-setting keys of a case or of ``[defaults]``, type-checked."""
     out: dict[str, Any] = {}
 
@@ -308,9 +300,7 @@ def _program_fields(
     for key in ("encodings", "options"):
         if key in raw:
             value = raw[key]
-            if not isinstance(value, list) or not all(
-                isinstance(v, str) for v in value
-            ):
+            if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
                 raise fail(f"{key} must be a list of strings")
             out[key] = tuple(value)
     if "horizon" in raw:
@@ -318,6 +308,21 @@ def _program_fields(
         if not isinstance(value, int) or isinstance(value, bool) or value < 0:
             raise fail("horizon must be an integer >= 0")
         out["horizon"] = value
+    if "theory" in raw:
+        if raw["theory"] not in THEORIES:
+            raise fail(f"theory must be one of {', '.join(map(repr, THEORIES))}")
+        out["theory"] = raw["theory"]
+    if "parts" in raw:
+        value = raw["parts"]
+        if not isinstance(value, list) or not all(
+            isinstance(p, list)
+            and p
+            and isinstance(p[0], str)
+            and all(isinstance(a, int) and not isinstance(a, bool) for a in p[1:])
+            for p in value
+        ):
+            raise fail('parts must be a list of ["name", integer, ...], e.g. [["took", 0, 0, 50]]')
+        out["parts"] = tuple((p[0], tuple(p[1:])) for p in value)
     if "closed_init" in raw:
         if not isinstance(raw["closed_init"], bool):
             raise fail("closed_init must be true or false")
@@ -375,9 +380,7 @@ class AnswerSet:
     def contains(self, symbol: Symbol) -> bool:
         return symbol in self.atoms
 
-    def symbols(
-        self, atoms: bool = False, shown: bool = False, **_: bool
-    ) -> list[Symbol]:
+    def symbols(self, atoms: bool = False, shown: bool = False, **_: bool) -> list[Symbol]:
         chosen: set[Symbol] = set()
         if atoms:
             chosen |= self.atoms
@@ -414,8 +417,7 @@ def _translate(domain: Path, problem: Path, closed_init: bool | None) -> str:
         from translator import InputError, translate_files
     except ImportError as exc:
         raise CaseRunError(
-            "the case names a domain, but the translator package cannot be imported: "
-            f"{exc}"
+            f"the case names a domain, but the translator package cannot be imported: {exc}"
         ) from None
     try:
         return translate_files(domain, problem, closed_init=closed_init).program
@@ -449,9 +451,7 @@ def solve(case: Case, root: Path = ROOT) -> Solution:
 
     def failed(stage: str, exc: Exception) -> CaseRunError:
         said = "\n".join("  " + line for m in messages for line in m.splitlines())
-        return CaseRunError(
-            f"{case.id}: {stage} failed: {exc}" + (f"\n{said}" if said else "")
-        )
+        return CaseRunError(f"{case.id}: {stage} failed: {exc}" + (f"\n{said}" if said else ""))
 
     files = [root / e for e in case.encodings]
     for file in files:
@@ -462,24 +462,47 @@ def solve(case: Case, root: Path = ROOT) -> Solution:
         ctl = clingo.Control(case.clingo_arguments(), logger=logger, message_limit=50)
     except RuntimeError as exc:
         raise failed(f"clingo options {case.clingo_arguments()}", exc) from None
+    theory = None
     try:
-        for file in files:
-            ctl.load(str(file))
-        ctl.add("base", [], text)
+        if case.theory == "dl":
+            from clingo import ast
+            from clingodl import ClingoDLTheory
+
+            theory = ClingoDLTheory()
+            theory.register(ctl)
+            with ast.ProgramBuilder(ctl) as builder:
+                ast.parse_files(
+                    [str(f) for f in files], lambda stm: theory.rewrite_ast(stm, builder.add)
+                )
+                ast.parse_string(text, lambda stm: theory.rewrite_ast(stm, builder.add))
+        else:
+            for file in files:
+                ctl.load(str(file))
+            ctl.add("base", [], text)
     except RuntimeError as exc:
         raise failed("parsing", exc) from None
     try:
-        ctl.ground([("base", [])])
+        parts = [(name, [clingo.Number(a) for a in args]) for name, args in case.parts]
+        ctl.ground([("base", []), *parts])
+        if theory is not None:
+            theory.prepare(ctl)
     except RuntimeError as exc:
         raise failed("grounding", exc) from None
 
     answer_sets: list[AnswerSet] = []
 
     def on_model(model: clingo.Model) -> None:
+        values: list[Symbol] = []
+        if theory is not None:  # the difference-logic assignment, as atoms dl(X,V)
+            theory.on_model(model)
+            values = [
+                clingo.Function("dl", [key, clingo.Number(value)])
+                for key, value in theory.assignment(model.thread_id)
+            ]
         answer_sets.append(
             AnswerSet(
                 number=len(answer_sets) + 1,
-                atoms=frozenset(model.symbols(atoms=True)),
+                atoms=frozenset([*model.symbols(atoms=True), *values]),
                 shown=tuple(model.symbols(shown=True)),
                 cost=tuple(model.cost),
                 optimality_proven=model.optimality_proven,
@@ -487,6 +510,8 @@ def solve(case: Case, root: Path = ROOT) -> Solution:
         )
 
     signatures = {(name, arity) for name, arity, _ in ctl.symbolic_atoms.signatures}
+    if theory is not None:
+        signatures.add(("dl", 2))  # the assignment, added to each answer set
     result = ctl.solve(on_model=on_model)
     assert isinstance(result, clingo.SolveResult)
     return Solution(answer_sets, messages, signatures, result)
@@ -568,14 +593,10 @@ def report(case: Case, solution: Solution, failures: Sequence[Expect]) -> str:
         lines += ["    " + line for line in _hints(expect, solution)]
     errors = sorted({a for m in models for a in m.atoms if a.match("error", 1)})
     if errors:
-        lines.append(
-            "  error/1 atoms in the answer sets: " + ", ".join(map(str, errors))
-        )
+        lines.append("  error/1 atoms in the answer sets: " + ", ".join(map(str, errors)))
     if solution.messages:
         lines.append("  clingo said:")
-        lines += [
-            "    " + line for m in solution.messages[:10] for line in m.splitlines()
-        ]
+        lines += ["    " + line for m in solution.messages[:10] for line in m.splitlines()]
     lines.append("  call: " + call_line(case))
     return "\n".join(lines)
 
@@ -583,11 +604,13 @@ def report(case: Case, solution: Solution, failures: Sequence[Expect]) -> str:
 def call_line(case: Case) -> str:
     """The case's clingo call as a shell line (inline facts shown as a placeholder)."""
     inputs = list(case.encodings)
+    solver = "python -m clingodl" if case.theory == "dl" else "clingo"
     if case.domain is not None:
         inputs.append(f"<translation of {case.domain} {case.problem}>")
     if case.facts.strip() or case.narrative.strip():
         inputs.append("<the case's facts and narrative>")
-    return " ".join(["clingo", *inputs, *case.clingo_arguments()])
+    parts = [f"(parts: {', '.join(f'{n}{a}' for n, a in case.parts)})"] if case.parts else []
+    return " ".join([solver, *inputs, *case.clingo_arguments(), *parts])
 
 
 def _explain(expect: Expect, models: list[AnswerSet]) -> list[str]:
@@ -603,11 +626,7 @@ def _explain(expect: Expect, models: list[AnswerSet]) -> list[str]:
         return _capped(out)
 
     if expect.quantifier in ("all", "none", "sat") and not models:
-        why = (
-            ' (an empty "all" would hold vacuously)'
-            if expect.quantifier == "all"
-            else ""
-        )
+        why = ' (an empty "all" would hold vacuously)' if expect.quantifier == "all" else ""
         return [f"there is no answer set{why}"]
     match expect.quantifier:
         case "all":
@@ -621,9 +640,7 @@ def _explain(expect: Expect, models: list[AnswerSet]) -> list[str]:
             out = ["no answer set contains all of them together"]
             if nowhere:
                 out.append(f"in no answer set at all: {atoms(nowhere)}")
-            closest = sorted(
-                models, key=lambda m: sum(a not in m.atoms for a in expect.atoms)
-            )
+            closest = sorted(models, key=lambda m: sum(a not in m.atoms for a in expect.atoms))
             return [*out, "closest:", *("  " + line for line in lacking(closest[:3]))]
         case "none":
             out = []
@@ -644,9 +661,7 @@ def _explain(expect: Expect, models: list[AnswerSet]) -> list[str]:
         case "unsat":
             out = [f"expected no answer set, found {len(models)}"]
             first = models[0]
-            out.append(
-                f"{first.title()} shows: {atoms(first.shown) or '(nothing shown)'}"
-            )
+            out.append(f"{first.title()} shows: {atoms(first.shown) or '(nothing shown)'}")
             return out
         case "optimal":
             optimal = [m for m in models if m.optimality_proven]
@@ -664,10 +679,7 @@ def _hints(expect: Expect, solution: Solution) -> list[str]:
     out = []
     for name, arity in sorted({(a.name, len(a.arguments)) for a in expect.atoms}):
         if (name, arity) not in solution.signatures:
-            out.append(
-                f"hint: no {name}/{arity} atom in the ground program"
-                " (typo? never derived?)"
-            )
+            out.append(f"hint: no {name}/{arity} atom in the ground program (typo? never derived?)")
     return out
 
 

@@ -29,9 +29,7 @@ def failure_of(tmp_path: Path, text: str) -> str:
     return str(failure.value)
 
 
-def expect(
-    quantifier: str, atoms: list[str] | None = None, count: int | None = None
-) -> str:
+def expect(quantifier: str, atoms: list[str] | None = None, count: int | None = None) -> str:
     lines = ["[[case.expect]]", f'in = "{quantifier}"']
     if atoms is not None:
         lines.append("atoms = [" + ", ".join(f'"{a}"' for a in atoms) + "]")
@@ -134,6 +132,9 @@ def test_a_syntax_error_in_the_facts_is_a_clear_failure(tmp_path: Path) -> None:
         (CHOICE, ["no [[case.expect]] entries"]),
         (CHOICE + 'horizon = "2"\n' + expect("sat"), ["horizon must be an integer"]),
         (CHOICE + expect("sat") + CHOICE + expect("sat"), ["same name"]),
+        (CHOICE + 'theory = "lp"\n' + expect("sat"), ["theory must be one of 'dl'"]),
+        (CHOICE + 'parts = ["took"]\n' + expect("sat"), ["parts must be a list of"]),
+        (CHOICE + 'parts = [["took", "0"]]\n' + expect("sat"), ["parts must be a list of"]),
         ("[[case]\nname = 'x'\n", ["TOML syntax error"]),
         ("title = 'x'\n", ["unknown key 'title' in file"]),
     ],
@@ -167,3 +168,23 @@ def test_defaults_fill_in_and_cases_override(tmp_path: Path) -> None:
     assert a.facts == "p." and b.facts == "q." and b.horizon == 1
     check_case(a)
     check_case(b)
+
+
+# -- clingo-dl and program parts ------------------------------------------------
+
+DL = """
+[[case]]
+name = "dl"
+encodings = []
+theory = "dl"
+facts = "&diff{ x - 0 } <= 3 :- p. &diff{ 0 - x } <= -3 :- p. #program more(k). p :- k = 1."
+"""
+
+
+def test_dl_values_are_atoms_and_parts_are_ground(tmp_path: Path) -> None:
+    [case] = cases_from(tmp_path, DL + 'parts = [["more", 1]]\n' + expect("all", ["dl(x,3)"]))
+    check_case(case)
+    # without the part, p is false and x is free (0 in clingo-dl's assignment)
+    message = failure_of(tmp_path, DL + expect("all", ["dl(x,3)"]))
+    assert "lacks: dl(x,3)" in message
+    assert "python -m clingodl" in message
