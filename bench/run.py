@@ -9,7 +9,8 @@ Sections (``--only`` picks some, ``--quick`` runs a small subset as a smoke test
   against 3 sampled true initial states;
 * ``families``: wheelchair flats and doors grids of growing size (bench/families.py),
   and the horizon at a fixed size;
-* ``case``:     the baall case study, incremental controller against ``from_scratch``.
+* ``case``:     the baall case study, incremental controller against ``from_scratch``;
+* ``time``:     the timed case study (baall_timed), with and without encodings/time.lp.
 
 Every measurement runs in a child process (``run.py --one JSON``, one JSON object a line
 on stdout) with a hard time limit, so that peak memory is per instance and a crash or a
@@ -205,6 +206,7 @@ def job_online(
     budget: float,
     max_actions: int = 0,
     from_scratch: bool = False,
+    timed: bool | None = None,
 ) -> None:
     """One run of the online controller against a simulated world."""
     from hapx import api
@@ -218,6 +220,7 @@ def job_online(
         max_actions=max_actions,
         budget=budget,
         from_scratch=from_scratch,
+        timed=timed,
     )
     start = time.perf_counter()
     ctl = Controller(facts, SimulatedWorld(facts, world), settings)
@@ -232,6 +235,8 @@ def job_online(
         first_plan_ms=plans[0]["ms"] if plans else None,
         horizons=[e["horizon"] for e in plans],
         time_s=time.perf_counter() - start,
+        arrived=final.get("start"),
+        timed=ctl.timed,
     )
 
 
@@ -613,6 +618,61 @@ def section_case(args: argparse.Namespace) -> str:
     )
 
 
+def section_time(args: argparse.Namespace) -> str:
+    """The timed case study: the same problem and world with and without time.lp."""
+    timed_dir = ROOT / "domains" / "baall_timed"
+    base = {"job": "online", "domain": str(timed_dir / "domain.pddl")}
+    base |= {"problem": str(timed_dir / "story.pddl"), "world": (BAALL / "world.lp").read_text()}
+    base |= {"k": 7, "max_horizon": 20, "max_actions": 1, "budget": 300.0}
+    runs = {
+        mode: run_child(base | {"timed": mode == "timed"}, 420) for mode in ("untimed", "timed")
+    }  # one after the other
+    rows, stats = [], {}
+    for mode, r in runs.items():
+        rep = latency(r.get("replan_ms", []))
+        stats[mode] = {"first": r.get("first_plan_ms"), "rm": rep[0], "rw": rep[1]}
+        stats[mode] |= {"total": r.get("time_s")}
+        status = r.get("error") or r.get("killed") or ("goal" if r.get("goal") else "failed")
+        rows.append(
+            [
+                mode,
+                status,
+                len(r.get("actions", [])),
+                r.get("horizons"),
+                r.get("arrived"),
+                r.get("first_plan_ms"),
+                rep[0],
+                rep[1],
+                r.get("time_s"),
+            ]
+        )
+    ratio = ["ratio timed / untimed", None, None, None, None]
+    for key in ("first", "rm", "rw", "total"):
+        a, b = stats["untimed"][key], stats["timed"][key]
+        ratio.append(f"{b / a:.2f}x" if a and b else None)
+    rows.append(ratio)
+    head = [
+        "controller",
+        "result",
+        "actions",
+        "plan horizons",
+        "arrived (s)",
+        "first plan (ms)",
+        "re-plan median (ms)",
+        "re-plan worst (ms)",
+        "total (s)",
+    ]
+    return (
+        "## 4. Online case study with time: baall_timed\n\n"
+        "domains/baall_timed/story.pddl (durations; deadline: in the bathroom within 100 s) "
+        "with domains/baall/world.lp (d1 broken, d3 closed by Mary), "
+        "`Settings(max_actions=1, budget=300)`: `timed=False` (plain clingo, durations "
+        "ignored) against `timed=True` (encodings/time.lp in the same multi-shot solver, "
+        "clingo-dl), one after the other.  *arrived* is the robot's clock at the goal "
+        "(the sum of the real durations).\n\n" + table(head, rows)
+    )
+
+
 def load_average() -> str:
     return " / ".join(f"{x:.2f}" for x in os.getloadavg())
 
@@ -646,7 +706,7 @@ def machine() -> str:
     )
 
 
-SECTIONS = ("offline", "online", "families", "case")
+SECTIONS = ("offline", "online", "families", "case", "time")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -676,7 +736,7 @@ def main(argv: list[str] | None = None) -> int:
     timing = table(["section", "wall time (s)"], [*spent, ("total", total)])
     parts.append(
         f"## Where the time went\n\n{args.jobs} child process(es) at a time in sections 1-2, "
-        f"section 3 alone; load average at the end: {load_average()}.\n\n{timing}"
+        f"sections 3-4 alone; load average at the end: {load_average()}.\n\n{timing}"
     )
     print(timing)
     out = BENCH / f"RESULTS{suffix}.md"
