@@ -167,6 +167,11 @@ def _unreached(plan: dict[str, Any], root: Node) -> list[int]:
     return sorted(mentioned - reached)
 
 
+def _starts(plan: dict[str, Any]) -> dict[tuple[int, int], int]:
+    """Start time (seconds) of every node of a timed plan (``plan --timed``); else {}."""
+    return {(n["step"], n["branch"]): n["start"] for n in plan.get("starts", [])}
+
+
 def plan_tree_text(plan: dict[str, Any]) -> str:
     """The plan as an indented tree, one line per step and branch (module docstring)."""
     root = plan_tree(plan)
@@ -176,15 +181,22 @@ def plan_tree_text(plan: dict[str, Any]) -> str:
         return f"no plan ({status}" + (f", horizon {horizon})" if horizon is not None else ")")
     lines = [f"plan: {_summary(plan)}"]
     width = len(str(plan.get("horizon", 0)))
+    starts = _starts(plan)
 
     def emit(node: Node, indent: str) -> None:
         for n in _chain(node):
-            head = f"{indent}step {n.step:>{width}} [b{n.branch}]  "
+            at = starts.get((n.step, n.branch))
+            clock = f" t={at} s" if at is not None else ""
+            head = f"{indent}step {n.step:>{width}} [b{n.branch}]{clock}  "
             if n.is_leaf:
                 text = "GOAL" if n.goal else "no goal"
-                found = postdictions(plan, n.branch)
-                if found:
-                    text += "  postdicted: " + ", ".join(f"{lit}@{t}" for lit, t, _ in found)
+                earliest: dict[str, int] = {}  # each literal once, at its earliest step
+                for lit, t, _ in postdictions(plan, n.branch):
+                    earliest[lit] = min(earliest.get(lit, t), t)
+                if earliest:
+                    text += "  postdicted: " + ", ".join(
+                        f"{lit}@{t}" for lit, t in sorted(earliest.items())
+                    )
                 lines.append(head + text)
             else:
                 lines.append(head + (", ".join(n.actions) if n.actions else "(no action)"))
@@ -215,11 +227,18 @@ def plan_graph(plan: dict[str, Any]) -> graphviz.Digraph:
     if root is None:
         dot.node("none", plan_tree_text(plan).strip(), shape="plaintext")
         return dot
-    dot.attr(label=f"plan: {_summary(plan)}", labelloc="t")
+    title = f"plan: {_summary(plan)}"
+    if plan.get("makespan") is not None:
+        title += f", makespan {plan['makespan']} s"
+    dot.attr(label=title, labelloc="t")
+
+    starts = _starts(plan)
 
     def add(node: Node) -> None:
         for n in _chain(node):
             label = f"step {n.step}, b{n.branch}"
+            if (n.step, n.branch) in starts:
+                label += f", t={starts[(n.step, n.branch)]} s"
             if n.is_leaf:
                 if n.goal:
                     dot.node(
