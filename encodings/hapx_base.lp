@@ -45,6 +45,16 @@ sought).  Used for fast weak planning online; 0: no restriction.
 *%
 #const weak_path = 0.
 
+%*! past_window
+How far back knowledge about the past reaches: knows(L,T,T1,B) (and app/4) only for
+T1 - T <= past_window; -1 (default): no bound, the seed's h-approximation.  A bound
+makes the ground program linear instead of quadratic in the horizon.  It only drops
+knowledge, so it stays sound; it loses postdiction that reaches further back than
+the window (a sensing result about T+W+1 cannot explain an action at T).  Needs
+past_window >= 1 (sensing results are knowledge about the step before).
+*%
+#const past_window = -1.
+
 %*! max_actions
 Concurrency limit: at most max_actions of the agent's own actions per node; 0: no limit.
 *%
@@ -59,6 +69,14 @@ time(0..horizon).
 br(0..max_branch).
 % A negative max_branch would let sensing split without a negative branch: no plan.
 :- max_branch < 0.
+
+%*! recall(T,T1)
+At step T1 knowledge about step T is kept (T <= T1, within past_window).
+*%
+recall(T,T1) :- time(T1), T = 0..T1, past_window < 0.
+recall(T,T1) :- time(T1), T = T1-past_window..T1, T >= 0, past_window >= 0.
+% past_window = 0 would make sensing useless (its result is about the step before).
+:- past_window = 0.
 
 %# Literals ----------------------------------------------------------------------
 %*! compl(L,LC)
@@ -99,8 +117,9 @@ the branch's own actions, and, for a child, those of its ancestors up to the spl
 (the child shares its parent's history, SPEC §4).
 *%
 app(E,T,T1,B)  :- apply(E,T,B), T1 = T+1, uBr(T1,B), time(T1).
-app(E,T,T1,B)  :- app(E,T,T1-1,B), uBr(T1,B), time(T1), T1 > 0.
-app(E,T,T1,B1) :- app(E,T,T1-1,B), nextBr(T1-1,B,B1), uBr(T1,B1), time(T1), T1 > 0.
+app(E,T,T1,B)  :- app(E,T,T1-1,B), uBr(T1,B), recall(T,T1), time(T1), T1 > 0.
+app(E,T,T1,B1) :- app(E,T,T1-1,B), nextBr(T1-1,B,B1), uBr(T1,B1), recall(T,T1), time(T1),
+                  T1 > 0.
 app(E,T,T1,B1) :- apply(E,T,B), T1 = T+1, nextBr(T,B,B1), uBr(T1,B1), time(T1).
 
 %# Executability and concurrency ------------------------------------------------------
@@ -166,16 +185,39 @@ knows(L,0,0,0) :- init(L).
 knows(LC,0,T1,B) :- oneof(G,L), knows(L,0,T1,B), oneof(G,L2), L2 != L, compl(L2,LC),
                     time(T1).
 % ... and when all other members are known false, the remaining one holds (oneof, or).
-knows(L,0,T1,B) :- oneof(G,L), uBr(T1,B), time(T1),
+knows(L,0,T1,B) :- oneof(G,L), uBr(T1,B), recall(0,T1), time(T1),
                    knows(LC,0,T1,B) : oneof(G,L2), L2 != L, compl(L2,LC).
-knows(L,0,T1,B) :- orClause(G,L), uBr(T1,B), time(T1),
+knows(L,0,T1,B) :- orClause(G,L), uBr(T1,B), recall(0,T1), time(T1),
                    knows(LC,0,T1,B) : orClause(G,L2), L2 != L, compl(L2,LC).
 
+%*! staticGroup(G)
+No action (own or exogenous) has an effect on a fluent of the oneof/or group G: the
+group's constraint holds at every step, not only at step 0.
+*%
+changes(F) :- hasEff(_,F), fl(F).
+changes(F) :- hasEff(_,neg(F)), fl(F).
+groupFl(G,F) :- oneof(G,F), fl(F).
+groupFl(G,F) :- oneof(G,neg(F)), fl(F).
+groupFl(G,F) :- orClause(G,F), fl(F).
+groupFl(G,F) :- orClause(G,neg(F)), fl(F).
+staticGroup(G) :- groupFl(G,_), not changes(F) : groupFl(G,F).
+
+% - the same about the present, for static groups (so that a bounded past_window
+%   loses nothing here: what is learnt late about a static fluent need not travel
+%   back to step 0) ----
+knows(LC,T1,T1,B) :- oneof(G,L), staticGroup(G), knows(L,T1,T1,B), oneof(G,L2), L2 != L,
+                     compl(L2,LC), time(T1), T1 > 0.
+knows(L,T1,T1,B) :- oneof(G,L), staticGroup(G), uBr(T1,B), time(T1), T1 > 0,
+                    knows(LC,T1,T1,B) : oneof(G,L2), L2 != L, compl(L2,LC).
+knows(L,T1,T1,B) :- orClause(G,L), staticGroup(G), uBr(T1,B), time(T1), T1 > 0,
+                    knows(LC,T1,T1,B) : orClause(G,L2), L2 != L, compl(L2,LC).
+
 % - knowledge is never forgotten (persistence, T3) ----
-knows(L,T,T1,B) :- knows(L,T,T1-1,B), uBr(T1,B), time(T1), T1 > 0.
+knows(L,T,T1,B) :- knows(L,T,T1-1,B), uBr(T1,B), recall(T,T1), time(T1), T1 > 0.
 
 % - a child branch inherits its parent's knowledge at the split (T9) ----
-knows(L,T,T1,B1) :- knows(L,T,T1-1,B), nextBr(T1-1,B,B1), uBr(T1,B1), time(T1), T1 > 0.
+knows(L,T,T1,B1) :- knows(L,T,T1-1,B), nextBr(T1-1,B,B1), uBr(T1,B1), recall(T,T1),
+                    time(T1), T1 > 0.
 
 % - sensing results are known one step after sensing (T8) ----
 knows(L,T,T1,B) :- sRes(L,T,B), T1 = T+1, uBr(T1,B), time(T1).
@@ -193,7 +235,7 @@ knows(L,T+1,T1,B) :- knows(L,T,T1,B), T < T1, time(T1),
 
 % - backward inertia (T5): L held at T if it holds at T+1 and every applied EP with
 %   effect L is known not to fire at T ----
-knows(L,T,T1,B) :- knows(L,T2,T1,B), T = T2-1, T >= 0, time(T1),
+knows(L,T,T1,B) :- knows(L,T2,T1,B), T = T2-1, recall(T,T1), time(T1),
                    kNotFire(E,T,T1,B) : app(E,T,T1,B), hasEff(E,L).
 
 % - causation (T6a): an applied EP whose conditions are all known makes its effect

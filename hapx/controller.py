@@ -103,6 +103,10 @@ def _term(value: object) -> clingo.Symbol:
     return clingo.parse_term(str(value))
 
 
+#: Branch ids kept free beyond the current branch when re-planning (Controller._spare_ids).
+SPARE_IDS = 2
+
+
 @dataclass
 class Settings:
     max_horizon: int = 20
@@ -235,6 +239,16 @@ class Controller:
                 return status, model, horizon
         return "no-plan", None, self.s.max_horizon
 
+    def _spare_ids(self, branch: int) -> None:
+        """Keep SPARE_IDS branch ids free for the splits still to come.  Child ids grow
+        along a path, so the current branch id is about the number of ids the lived
+        path has used; without spare ids every horizon up to max_horizon would be
+        searched in vain before the ids are doubled (_plan_growing)."""
+        need = branch + SPARE_IDS
+        if self.consts["max_branch"] < need:
+            self.consts["max_branch"] = max(2 * self.consts["max_branch"], need)
+            self.planner = None  # a new solver with more ids: re-grounded once
+
     def _plan_growing(self, low: int, retry_low: int) -> tuple[str, Model | None, int]:
         """``_plan_from(low)``; when that finds nothing, perhaps the branch ids ran out:
         try again from ``retry_low`` with a solver that has twice as many (up to 16)."""
@@ -343,6 +357,7 @@ class Controller:
         if self._agrees(old, step, branch, pending):
             self.decision_ms.append((time.perf_counter() - start) * 1000)
             return old
+        self._spare_ids(branch)
         status, model = self._solve(old.horizon)
         horizon = old.horizon
         if model is None and status == "no-plan":

@@ -164,7 +164,7 @@ def _split(files: Sequence[str]) -> tuple[list[str], list[str], list[str], list[
             base_rules.append(stm)
             return
         if head is not None:
-            _signatures(head, step_heads)
+            _head_signatures(head, step_heads)
         elif kind == ast.ASTType.External:
             _signatures(stm.atom, step_heads)
         key = body[times[0]].atom.symbol.arguments[0]
@@ -185,6 +185,20 @@ def _split(files: Sequence[str]) -> tuple[list[str], list[str], list[str], list[
         ast.parse_files([path], on_statement)
     _check_keys(base_rules, step_heads)
     return base, step, check, own
+
+
+def _head_signatures(head: ast.AST, out: set[tuple[str, int]]) -> None:
+    """The predicates a rule head defines: not those of a choice's conditions."""
+    kind = head.ast_type
+    if kind == ast.ASTType.Aggregate:  # { a(X) : cond(X) }
+        for elem in head.elements:
+            _signatures(elem.literal, out)
+    elif kind == ast.ASTType.Disjunction:
+        for elem in head.elements:
+            _signatures(elem.literal, out)
+    elif kind == ast.ASTType.Literal:
+        _signatures(head, out)
+    # theory atoms (&diff{...}) and #false define no predicate
 
 
 def _signatures(node: ast.AST, out: set[tuple[str, int]]) -> None:

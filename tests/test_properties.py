@@ -33,11 +33,11 @@ HORIZONS = (1, 2, 3)
 MODELS = 5  # answer sets judged per horizon
 
 
-def judge_all(gp: GenProblem, stats: dict | None = None) -> None:
+def judge_all(gp: GenProblem, stats: dict | None = None, consts: dict | None = None) -> None:
     problem = Problem.from_facts(gp.facts)
     assert problem.worlds(), "generator made an inconsistent initial state"
     for h in HORIZONS:
-        for plan in solve_models(gp.facts, h, limit=MODELS):
+        for plan in solve_models(gp.facts, h, limit=MODELS, consts=consts):
             report = check_plan(problem, plan)
             if report.violations:
                 raise AssertionError(
@@ -66,6 +66,19 @@ def judge_all(gp: GenProblem, stats: dict | None = None) -> None:
 @given(problems())
 def test_planner_is_sound(gp: GenProblem) -> None:
     judge_all(gp)
+
+
+@needs_planner
+@settings(
+    max_examples=100,
+    deadline=None,
+    database=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much],
+)
+@given(problems(), st.sampled_from([1, 2]))
+def test_planner_is_sound_with_a_past_window(gp: GenProblem, window: int) -> None:
+    """-c past_window=W drops knowledge about steps more than W back: still sound."""
+    judge_all(gp, consts={"past_window": window})
 
 
 @needs_planner
