@@ -10,7 +10,8 @@ Sections (``--only`` picks some, ``--quick`` runs a small subset as a smoke test
 * ``families``: wheelchair flats and doors grids of growing size (bench/families.py),
   and the horizon at a fixed size;
 * ``case``:     the baall case study, incremental controller against ``from_scratch``;
-* ``time``:     the timed case study (baall_timed), with and without encodings/time.lp.
+* ``time``:     the timed case study (baall_timed), with and without encodings/time.lp;
+* ``configs``:  clingo's configurations and parallel mode on the case study's re-plan.
 
 Every measurement runs in a child process (``run.py --one JSON``, one JSON object a line
 on stdout) with a hard time limit, so that peak memory is per instance and a crash or a
@@ -47,6 +48,8 @@ sys.path.insert(0, str(ROOT))  # hapx, imported where it is used
 TIME_LIMIT = 60.0  # seconds per offline instance and budget of every online run
 MAX_HORIZON = 20
 SEEDS = 3  # sampled true initial states per instance
+WINDOWS = (-1, 3)  # past_window: unbounded (the seed's) and 3 steps back
+ONLINE_K = 4  # the controller's own default (it grows the ids when it needs more)
 MEMORY_LIMIT = 8 << 30  # address space of a child: a runaway grounding fails, not the box
 
 # max_branch K per contingent instance: a strong plan needs one leaf per initial case
@@ -160,7 +163,13 @@ def plan_consts(k: int, weak: bool) -> dict[str, int]:
     return {"max_branch": k, "strong_goals": 0 if weak else 1}
 
 
-def job_plan(domain: str, problem: str, k: int, max_horizon: int, weak: bool = False) -> None:
+def window_options(window: int) -> list[str]:
+    return [] if window == -1 else ["-c", f"past_window={window}"]
+
+
+def job_plan(
+    domain: str, problem: str, k: int, max_horizon: int, weak: bool = False, window: int = -1
+) -> None:
     """Iterative deepening to the first plan; the ground size is the planner's own."""
     from hapx import api
 
@@ -173,6 +182,7 @@ def job_plan(domain: str, problem: str, k: int, max_horizon: int, weak: bool = F
             max_branch=k,
             weak=weak,
             time_limit=TIME_LIMIT,
+            options=window_options(window),
         )
     size = lp_size(made[-1].ctl) if made and made[-1].query is not None else {}
     emit(
@@ -183,6 +193,32 @@ def job_plan(domain: str, problem: str, k: int, max_horizon: int, weak: bool = F
         time_s=time.perf_counter() - start,
         **size,
     )
+
+
+def job_size(domain: str, problem: str, k: int, horizon: int, weak: bool, window: int) -> None:
+    """Only the one-shot ground size at a fixed horizon."""
+    from hapx import api
+
+    facts = api.translate(domain, problem)
+    emit(**one_shot_size(facts, horizon, plan_consts(k, weak) | {"past_window": window}))
+
+
+def job_config(domain: str, problem: str, narrative: str, horizon: int, options: list) -> None:
+    """One shot with a narrative (what a re-plan solves), first model, given clingo options."""
+    from hapx import api, planner
+
+    facts = api.translate(domain, problem) + narrative
+    consts = {"max_branch": 7, "strong_goals": 0, "max_actions": 1}
+    start = time.perf_counter()
+    found = planner.solve_raw(
+        facts,
+        horizon,
+        planner.encoding_files(["hapx_base", "online", "explain"]),
+        consts,
+        options,
+        limit=1,
+    )
+    emit(status="plan" if found else "no-plan", time_s=time.perf_counter() - start)
 
 
 def job_horizon(domain: str, problem: str, k: int, horizon: int, weak: bool) -> None:
@@ -207,6 +243,7 @@ def job_online(
     max_actions: int = 0,
     from_scratch: bool = False,
     timed: bool | None = None,
+    window: int = -1,
 ) -> None:
     """One run of the online controller against a simulated world."""
     from hapx import api
@@ -221,6 +258,7 @@ def job_online(
         budget=budget,
         from_scratch=from_scratch,
         timed=timed,
+        past_window=window,
     )
     start = time.perf_counter()
     ctl = Controller(facts, SimulatedWorld(facts, world), settings)
@@ -243,6 +281,8 @@ def job_online(
 JOBS: dict[str, Callable[..., None]] = {
     "plan": job_plan,
     "horizon": job_horizon,
+    "size": job_size,
+    "config": job_config,
     "online": job_online,
 }
 
@@ -349,19 +389,23 @@ def instances(quick: bool) -> list[Path]:
 
 def section_offline(args: argparse.Namespace) -> str:
     dirs = instances(args.quick)
-    jobs = []
+    jobs, keys = [], []
     for d in dirs:
         k = BRANCHES[d.name][0]
         spec = {"job": "plan", "domain": str(d / "domain.pddl"), "problem": str(d / "problem.pddl")}
-        jobs.append(({**spec, "k": k, "max_horizon": MAX_HORIZON}, TIME_LIMIT + 120))
+        for w in WINDOWS:
+            job = {**spec, "k": k, "max_horizon": MAX_HORIZON, "window": w}
+            jobs.append((job, TIME_LIMIT + 120))
+            keys.append((d, w))
     rows = []
-    for d, r in zip(dirs, parallel(jobs, args.jobs), strict=True):
+    for (d, w), r in zip(keys, parallel(jobs, args.jobs), strict=True):
         k, note = BRANCHES[d.name]
         solved = r.get("status") == "plan" and r.get("time_s", 1e9) <= TIME_LIMIT
         rows.append(
             [
                 d.name,
                 k,
+                w,
                 outcome(r),
                 "yes" if solved else "no",
                 r.get("horizon"),
@@ -373,12 +417,15 @@ def section_offline(args: argparse.Namespace) -> str:
                 note,
             ]
         )
-    header = ["instance", "K", "status", "solved ≤ 60 s", "horizon", "branches", "time (s)"]
+    header = ["instance", "K", "W", "status", "solved ≤ 60 s", "horizon", "branches"]
+    header += ["time (s)"]
     header += ["atoms", "rules", "peak RSS (MB)", "K chosen because"]
     return (
         "## 1a. Contingent benchmarks offline: strong plans\n\n"
         f"`api.plan_problem(max_horizon={MAX_HORIZON}, max_branch=K, time_limit=60)`, "
-        "iterative deepening from horizon 0 in one multi-shot solver. *horizon* is the plan's, "
+        "iterative deepening from horizon 0 in one multi-shot solver, once with knowledge about "
+        "the whole past (W = -1, the seed's) and once with `-c past_window=3` (W = 3). "
+        "*horizon* is the plan's, "
         "or the last one tried (time-out) or the bound (no-plan); *branches* = leaves of the "
         "plan; *time* is the wall time of `plan_problem` (translation included; the time "
         "limit bounds solving, not grounding, so it can be overrun). Ground size: atoms and "
@@ -398,17 +445,21 @@ def section_online(args: argparse.Namespace) -> str:
         facts = api.translate(domain, problem)
         for i, state in enumerate(sample_states(facts, 1 if args.quick else SEEDS)):
             world = "".join(f"true({f}).\n" for f in state)
-            job = {"job": "online", "domain": domain, "problem": problem, "world": world}
-            job |= {"k": BRANCHES[d.name][0], "max_horizon": MAX_HORIZON, "budget": TIME_LIMIT}
-            jobs.append((job, TIME_LIMIT + 120))
-            keys.append((d.name, i + 1, len(state)))
+            for w in WINDOWS:
+                job = {"job": "online", "domain": domain, "problem": problem, "world": world}
+                job |= {"k": ONLINE_K, "max_horizon": MAX_HORIZON, "budget": TIME_LIMIT}
+                jobs.append((job | {"window": w}, TIME_LIMIT + 120))
+                keys.append((d.name, i + 1, len(state), w))
     rows = []
-    for (name, i, ntrue), r in zip(keys, parallel(jobs, args.jobs), strict=True):
+    goals: dict[tuple[str, int], list[bool]] = {}
+    for (name, i, ntrue, w), r in zip(keys, parallel(jobs, args.jobs), strict=True):
         status = r.get("error") or r.get("killed") or ("goal" if r.get("goal") else "failed")
+        goals.setdefault((name, w), []).append(status == "goal")
         rows.append(
             [
                 name,
                 i,
+                w,
                 ntrue,
                 status,
                 r.get("reason") or None,
@@ -418,16 +469,25 @@ def section_online(args: argparse.Namespace) -> str:
                 r.get("time_s"),
             ]
         )
-    header = ["instance", "state", "true fluents", "result", "reason", "actions executed"]
+    summary = [
+        [name, *(f"{sum(goals[(name, w)])}/{len(goals[(name, w)])}" for w in WINDOWS)]
+        for name in dict.fromkeys(n for n, _ in goals)
+    ]
+    header = ["instance", "state", "W", "true fluents", "result", "reason", "actions executed"]
     header += ["re-plans", "first plan (s)", "total (s)"]
     return (
         "## 1b. Contingent benchmarks online: weak planning and re-planning\n\n"
-        f"`Controller` with `Settings(max_horizon={MAX_HORIZON}, max_branch=K, budget=60)` "
-        "(K as in 1a) against a `SimulatedWorld` per sampled true initial state. States: "
+        f"`Controller` with `Settings(max_horizon={MAX_HORIZON}, max_branch={ONLINE_K}, "
+        "budget=60, past_window=W)` (the controller's own branch ids: it keeps 2 spare ones "
+        "and doubles them when no plan is found) against a `SimulatedWorld` per sampled true "
+        "initial state, W = -1 and W = 3. States: "
         "random models (clasp `--rand-freq=1 --sign-def=rnd`, seeds 1, 2, ...; distinct "
         "ones kept) of a program that picks exactly one literal of every `oneof`, at least "
         "one of every `orClause`, respects `init`, and leaves the other fluents free. "
-        "*re-plans* = `len(controller.replan_ms)`.\n\n" + table(header, rows)
+        "*re-plans* = `len(controller.replan_ms)`.\n\n"
+        + table(["instance", *(f"goal reached, W = {w}" for w in WINDOWS)], summary)
+        + "\n\n"
+        + table(header, rows)
     )
 
 
@@ -436,14 +496,31 @@ def family_jobs(quick: bool) -> list[tuple[str, int, dict]]:
     flats = [2] if quick else [2, 4, 8, 16, 32]
     grids = [2, 3] if quick else [2, 3, 4, 5]
     out = []
-    for n in flats:
-        paths = families.flat(n, GENERATED / f"flat-{n}")
-        job = {"job": "plan", "domain": paths["domain"], "problem": paths["problem"]}
-        out.append(("flat", n, job | {"k": n, "max_horizon": 3 * n + 2, "weak": True}))
+    for w in WINDOWS:
+        for n in flats:
+            paths = families.flat(n, GENERATED / f"flat-{n}")
+            job = {"job": "plan", "domain": paths["domain"], "problem": paths["problem"]}
+            job |= {"k": n, "max_horizon": 3 * n + 2, "weak": True, "window": w}
+            out.append(("flat" if w == -1 else f"flat W={w}", n, job))
     for n in grids:
         paths = families.doors(n, GENERATED / f"doors-{n}")
         job = {"job": "plan", "domain": paths["domain"], "problem": paths["problem"]}
         out.append(("doors", n, job | {"k": max(n - 1, 1), "max_horizon": 2 * n + 4}))
+    return out
+
+
+SIZE_HORIZON = 12
+
+
+def size_jobs(quick: bool) -> list[tuple[str, int, dict]]:
+    """(series, N, job): the one-shot ground size of flat-N at horizon 12, K = 4."""
+    out = []
+    for w in WINDOWS:
+        for n in [2, 4] if quick else [2, 4, 8, 16, 32]:
+            paths = families.flat(n, GENERATED / f"flat-{n}")
+            job = {"job": "size", "domain": paths["domain"], "problem": paths["problem"]}
+            job |= {"k": 4, "horizon": SIZE_HORIZON, "weak": True, "window": w}
+            out.append((f"flat W={w}", n, job))
     return out
 
 
@@ -503,6 +580,7 @@ def section_families(args: argparse.Namespace, suffix: str) -> str:
                 family,
                 n,
                 job["k"],
+                job.get("window", -1),
                 outcome(r),
                 r.get("horizon"),
                 r.get("actions"),
@@ -512,6 +590,28 @@ def section_families(args: argparse.Namespace, suffix: str) -> str:
                 r.get("rss_mb"),
             ]
         )
+    sz = size_jobs(args.quick)
+    res_s = parallel([(job, 600) for _, _, job in sz], args.jobs)
+    by_n: dict[int, dict[str, dict]] = {}
+    for (series_name, n, _job), r in zip(sz, res_s, strict=True):
+        by_n.setdefault(n, {})[series_name] = r
+    names_s = list(dict.fromkeys(name for name, _, _ in sz))
+    rows_s = []
+    for n, got in sorted(by_n.items()):
+        row: list[object] = [n]
+        for name in names_s:
+            row += [got.get(name, {}).get("rules"), got.get(name, {}).get("ground_s")]
+        rows_s.append(row)
+    first = {name: by_n[min(by_n)][name].get("rules") for name in names_s}
+    ratio_row: list[object] = ["rules per N, last / first"]
+    n0, n1 = min(by_n), max(by_n)
+    for name in names_s:
+        a, b = first[name], by_n[n1][name].get("rules")
+        ratio_row += [f"{(b / n1) / (a / n0):.2f}" if a and b else None, None]
+    rows_s.append(ratio_row)
+    head_s = ["N"]
+    for name in names_s:
+        head_s += [f"{name}: rules", f"{name}: ground (s)"]
     hz = horizon_jobs(args.quick)
     res_h = parallel([(job, TIME_LIMIT + 120) for _, _, job in hz], args.jobs)
     rows_h, series_h = [], {}
@@ -533,7 +633,7 @@ def section_families(args: argparse.Namespace, suffix: str) -> str:
     plot_n, plot_h = BENCH / f"scaling{suffix}.png", BENCH / f"horizon{suffix}.png"
     plot(plot_n, "time to the first plan and ground size against N", "N", series, "n")
     plot(plot_h, f"one shot at a fixed horizon, N = {n_fixed}", "horizon", series_h, "h")
-    head = ["family", "N", "K", "status", "horizon", "actions", "time to first plan (s)"]
+    head = ["family", "N", "K", "W", "status", "horizon", "actions", "time to first plan (s)"]
     head += ["atoms", "rules", "peak RSS (MB)"]
     head_h = ["family", "horizon", "status", "solve_models (s)", "atoms", "rules"]
     head_h += ["one-shot ground (s)", "peak RSS (MB)"]
@@ -557,7 +657,11 @@ def section_families(args: argparse.Namespace, suffix: str) -> str:
         "grounder itself outputs a contradiction (the goal is not even reachable in its "
         "over-approximation).\n\n"
         + table(head_h, rows_h)
-        + f"\n\n![growth in the horizon]({plot_h.name})"
+        + f"\n\n![growth in the horizon]({plot_h.name})\n\n"
+        f"### Ground size against N at a fixed horizon ({SIZE_HORIZON})\n\n"
+        f"flat-N one shot at horizon {SIZE_HORIZON}, K = 4, weak, counted as above; the last "
+        "row divides rules per N at the largest N by rules per N at the smallest (1.00: "
+        "linear in N).\n\n" + table(head_s, rows_s)
     )
 
 
@@ -574,6 +678,7 @@ def section_case(args: argparse.Namespace) -> str:
         mode: run_child(base | {"from_scratch": mode == "from scratch"}, 420)
         for mode in ("incremental", "from scratch")
     }  # one after the other, nothing else running: these are latencies
+    runs["incremental, W = 3"] = run_child(base | {"window": 3}, 420)
     stats: dict[str, dict[str, float | None]] = {}
     rows = []
     for mode, r in runs.items():
@@ -597,12 +702,13 @@ def section_case(args: argparse.Namespace) -> str:
                 r.get("rss_mb"),
             ]
         )
-    inc, scr = stats["incremental"], stats["from scratch"]
-    ratio = ["ratio scratch / incremental", None, None, None, None]
-    for key in ("first", "dm", "dw", "rm", "rw", "total"):
-        a, b = inc[key], scr[key]
-        ratio.append(f"{b / a:.1f}x" if a and b else None)
-    rows.append([*ratio, None])
+    scr = stats["from scratch"]
+    for mode in ("incremental", "incremental, W = 3"):
+        ratio = [f"ratio scratch / {mode}", None, None, None, None]
+        for key in ("first", "dm", "dw", "rm", "rw", "total"):
+            a, b = stats[mode][key], scr[key]
+            ratio.append(f"{b / a:.1f}x" if a and b else None)
+        rows.append([*ratio, None])
     same = runs["incremental"].get("actions") == runs["from scratch"].get("actions")
     head = ["controller", "result", "actions", "events", "re-plans", "first plan (ms)"]
     head += ["decision median (ms)", "decision worst (ms)", "re-plan median (ms)"]
@@ -611,8 +717,9 @@ def section_case(args: argparse.Namespace) -> str:
         "## 3. Online case study: baall\n\n"
         f"domains/baall with {world.relative_to(ROOT)}, `Settings(max_actions=1, "
         "budget=300)`, the incremental controller (one multi-shot solver) against "
-        "`from_scratch=True` (re-ground and re-solve after every event), one after the "
-        "other. *decision* = `controller.decision_ms` (every event to the next decision, "
+        "`from_scratch=True` (re-ground and re-solve after every event), and the incremental "
+        "one with `past_window=3`, one after the other. *decision* = "
+        "`controller.decision_ms` (every event to the next decision, "
         "kept plans included); *re-plan* = `controller.replan_ms` (real re-solves only). "
         f"Both runs executed the same actions: {'yes' if same else 'NO'}.\n\n" + table(head, rows)
     )
@@ -673,6 +780,44 @@ def section_time(args: argparse.Namespace) -> str:
     )
 
 
+CONFIGS = [
+    ("tweety (default)", []),
+    ("trendy", ["--configuration=trendy"]),
+    ("jumpy", ["--configuration=jumpy"]),
+    ("handy", ["--configuration=handy"]),
+    ("crafty", ["--configuration=crafty"]),
+    ("parallel portfolio, 2 threads", ["--parallel-mode=2"]),
+    ("parallel, 2 threads, split", ["--parallel-mode=2,split"]),
+]
+
+
+def section_configs(args: argparse.Namespace) -> str:
+    """clingo's configurations and parallel mode on the case study's hardest re-plan."""
+    base = {"job": "config", "domain": str(BAALL / "domain.pddl")}
+    base |= {"problem": str(BAALL / "problem.pddl")}
+    base |= {"narrative": (BAALL / "narrative.lp").read_text(), "horizon": 13}
+    configs = CONFIGS[:2] if args.quick else CONFIGS
+    rows = []
+    results = {}
+    for name, options in configs:  # one after the other: the parallel ones use both cores
+        r = run_child(base | {"options": options}, 200)
+        results[name] = r
+        rows.append([name, " ".join(options) or "–", outcome(r), r.get("time_s"), r.get("rss_mb")])
+    ref = results[configs[0][0]].get("time_s")
+    for row in rows:
+        row.append(f"{ref / row[3]:.2f}x" if ref and row[3] else None)
+    head = ["configuration", "clingo options", "status", "time to first model (s)"]
+    head += ["peak RSS (MB)", "speed-up vs default"]
+    return (
+        "## 5. clingo configurations and parallel mode\n\n"
+        "The case study's last re-plan (d1 failed, d3 closed by Mary), one shot: domains/baall "
+        "with domains/baall/narrative.lp, hapx_base + online + explain, horizon 13, K = 7, "
+        "`max_actions=1`, `--heuristic=Domain` (the runner's default) plus the options "
+        "below; time to the first model, translation included, one after the other "
+        "(killed after 200 s).\n\n" + table(head, rows)
+    )
+
+
 def load_average() -> str:
     return " / ".join(f"{x:.2f}" for x in os.getloadavg())
 
@@ -706,7 +851,7 @@ def machine() -> str:
     )
 
 
-SECTIONS = ("offline", "online", "families", "case", "time")
+SECTIONS = ("offline", "online", "families", "case", "time", "configs")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -736,7 +881,7 @@ def main(argv: list[str] | None = None) -> int:
     timing = table(["section", "wall time (s)"], [*spent, ("total", total)])
     parts.append(
         f"## Where the time went\n\n{args.jobs} child process(es) at a time in sections 1-2, "
-        f"sections 3-4 alone; load average at the end: {load_average()}.\n\n{timing}"
+        f"sections 3-5 alone; load average at the end: {load_average()}.\n\n{timing}"
     )
     print(timing)
     out = BENCH / f"RESULTS{suffix}.md"

@@ -125,6 +125,8 @@ class Settings:
     # Durations and deadlines (encodings/time.lp, clingo-dl): None = when the problem
     # has duration/3 or deadline/2 facts.  Planning uses the longest durations.
     timed: bool | None = None
+    # Knowledge about at most past_window steps back (hapx_base.lp); -1: no bound.
+    past_window: int = -1
     options: Sequence[str] = ()
 
 
@@ -152,6 +154,7 @@ class Controller:
             "weak_path": 0 if self.s.optimize else 1,
             "exo_mod": self.s.exo_mod,
             "max_exo": self.s.max_exo,
+            "past_window": self.s.past_window,
         }
         self.narrative: list[clingo.Symbol] = []
         # time: (step, branch, seconds) of every executed node, the robot's clock (the

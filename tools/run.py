@@ -59,6 +59,8 @@ def build_parser() -> Parser:
     pl.add_argument("--concurrency", type=int, default=0,
                     help="at most N actions per step (0: no limit)")
     pl.add_argument("--optimize", action="store_true", help="optimise plan quality (quality.lp)")
+    pl.add_argument("--past-window", type=int, default=-1, metavar="W",
+                    help="knowledge about at most W steps back (-1: no bound, the seed's)")
     pl.add_argument(
         "--timed",
         action="store_true",
@@ -90,6 +92,8 @@ def build_parser() -> Parser:
         "--concurrency", type=int, default=0, help="at most N own actions per step (0: no limit)"
     )
     on.add_argument("--optimize", action="store_true", help="choose plans by quality.lp")
+    on.add_argument("--past-window", type=int, default=-1, metavar="W",
+                    help="knowledge about at most W steps back (-1: no bound, the seed's)")
     on.add_argument(
         "--opt-budget",
         type=float,
@@ -135,6 +139,16 @@ def check_numbers(args: argparse.Namespace) -> None:
         if value is not None and value < low:
             flag = "--" + name.replace("_", "-")
             raise UsageError(f"run.py: error: {flag} {value}: expected a number >= {low}")
+    window = getattr(args, "past_window", -1)
+    if window == 0 or window < -1:
+        raise UsageError(
+            f"run.py: error: --past-window {window}: expected -1 (no bound) or a number >= 1"
+        )
+
+
+def window_options(args: argparse.Namespace) -> list[str]:
+    """``-c past_window=W`` for clingo, unless unbounded (the encodings' default)."""
+    return [] if args.past_window == -1 else ["-c", f"past_window={args.past_window}"]
 
 
 def write_output(path: str, text: str) -> None:
@@ -175,7 +189,7 @@ def cmd_plan(args: argparse.Namespace, clingo_args: list[str], limit: float | No
         max_actions=args.concurrency,
         weak=args.weak,
         optimize=args.optimize,
-        options=clingo_args,
+        options=[*clingo_args, *window_options(args)],
         time_limit=limit,
         progress=None if args.quiet else stderr_progress,
     )
@@ -234,6 +248,7 @@ def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | 
         opt_budget=args.opt_budget,
         budget=limit if limit is not None else args.budget,
         from_scratch=args.from_scratch,
+        past_window=args.past_window,
         options=clingo_args,
     )
 
