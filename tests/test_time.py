@@ -175,6 +175,14 @@ def test_cli_timed_plan_text_and_json(tmp_path: Path) -> None:
     plan = json.loads(subprocess.run([*args, "--json"], capture_output=True, text=True,
                                      timeout=60).stdout)
     assert plan["makespan"] == 6 and plan["occurrences"][2]["start"] == 4
+    # the tree and the Graphviz picture carry the start times too
+    assert "step 2 [b0] t=4 s  dash(c,g)" in text.stdout
+    assert "step 3 [b0] t=6 s  GOAL" in text.stdout
+    dot = subprocess.run([*args, "--dot", str(tmp_path / "p.dot")], capture_output=True,
+                         text=True, timeout=60)
+    assert dot.returncode == 0, dot.stderr
+    source = (tmp_path / "p.dot").read_text()
+    assert "step 2, b0, t=4 s" in source and "makespan 6 s" in source
 
 
 # -- (c) schedules along every branch, random durations -----------------------------------
