@@ -679,6 +679,7 @@ def section_case(args: argparse.Namespace) -> str:
         for mode in ("incremental", "from scratch")
     }  # one after the other, nothing else running: these are latencies
     runs["incremental, W = 3"] = run_child(base | {"window": 3}, 420)
+    runs["from scratch, W = 3"] = run_child(base | {"window": 3, "from_scratch": True}, 420)
     stats: dict[str, dict[str, float | None]] = {}
     rows = []
     for mode, r in runs.items():
@@ -702,14 +703,16 @@ def section_case(args: argparse.Namespace) -> str:
                 r.get("rss_mb"),
             ]
         )
-    scr = stats["from scratch"]
-    for mode in ("incremental", "incremental, W = 3"):
-        ratio = [f"ratio scratch / {mode}", None, None, None, None]
+    for inc, scr in (
+        ("incremental", "from scratch"),
+        ("incremental, W = 3", "from scratch, W = 3"),
+    ):
+        ratio = [f"ratio {scr} / {inc}", None, None, None, None]
         for key in ("first", "dm", "dw", "rm", "rw", "total"):
-            a, b = stats[mode][key], scr[key]
+            a, b = stats[inc][key], stats[scr][key]
             ratio.append(f"{b / a:.1f}x" if a and b else None)
         rows.append([*ratio, None])
-    same = runs["incremental"].get("actions") == runs["from scratch"].get("actions")
+    same = len({str(r.get("actions")) for r in runs.values()}) == 1
     head = ["controller", "result", "actions", "events", "re-plans", "first plan (ms)"]
     head += ["decision median (ms)", "decision worst (ms)", "re-plan median (ms)"]
     head += ["re-plan worst (ms)", "total (s)", "peak RSS (MB)"]
@@ -717,11 +720,11 @@ def section_case(args: argparse.Namespace) -> str:
         "## 3. Online case study: baall\n\n"
         f"domains/baall with {world.relative_to(ROOT)}, `Settings(max_actions=1, "
         "budget=300)`, the incremental controller (one multi-shot solver) against "
-        "`from_scratch=True` (re-ground and re-solve after every event), and the incremental "
-        "one with `past_window=3`, one after the other. *decision* = "
+        "`from_scratch=True` (re-ground and re-solve after every event), then both again with "
+        "`past_window=3`, one after the other. *decision* = "
         "`controller.decision_ms` (every event to the next decision, "
         "kept plans included); *re-plan* = `controller.replan_ms` (real re-solves only). "
-        f"Both runs executed the same actions: {'yes' if same else 'NO'}.\n\n" + table(head, rows)
+        f"All runs executed the same actions: {'yes' if same else 'NO'}.\n\n" + table(head, rows)
     )
 
 
