@@ -22,7 +22,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 BAALL_DOMAIN = ROOT / "domains" / "baall" / "domain.pddl"
-CONTINGENT = Path("/work/shared/benchmarks/contingent")
+CONTINGENT = ROOT.parent / "shared" / "benchmarks" / "contingent"  # ../shared, as in the brief
 DOORS_DOMAIN = CONTINGENT / "doors5" / "domain.pddl"
 
 
