@@ -15,6 +15,7 @@ simulator.  Events (SPEC §3) go to a callback as dictionaries.
 
 from __future__ import annotations
 
+import functools
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -53,16 +54,18 @@ class Model:
             and str(a.arguments[0]) not in exogenous
         )
 
+    @functools.cached_property
+    def durations(self) -> dict[tuple[int, int], int]:
+        """Seconds each node (step, branch) takes by the plan (time.lp's nodeDur)."""
+        return {
+            (a.arguments[0].number, a.arguments[1].number): a.arguments[2].number
+            for a in self.atoms
+            if a.match("nodeDur", 3)
+        }
+
     def node_duration(self, step: int, branch: int) -> int:
-        """Seconds the node (step, branch) takes by the plan (time.lp's nodeDur; 0)."""
-        for a in self.atoms:
-            if (
-                a.match("nodeDur", 3)
-                and a.arguments[0].number == step
-                and a.arguments[1].number == branch
-            ):
-                return a.arguments[2].number
-        return 0
+        """Seconds the node (step, branch) takes by the plan (0 without time.lp)."""
+        return self.durations.get((step, branch), 0)
 
     def children(self, step: int, branch: int) -> list[tuple[int, str]]:
         """(child, fluent) of the split at node (step, branch), if any."""
@@ -428,27 +431,14 @@ class Controller:
         leaf): the robot's clock now, plus the nominal durations (time.lp's nodeDur)
         of the nodes still to run on the leaf's path; a time of the past where L was
         already known on the lived path."""
-        dur: dict[tuple[int, int], int] = {}
-        valid: set[tuple[int, int]] = set()
-        parent: dict[tuple[int, int], int] = {}
-        for a in model.atoms:
-            if a.match("nodeDur", 3):
-                dur[(a.arguments[0].number, a.arguments[1].number)] = a.arguments[2].number
-            elif a.match("uBr", 2):
-                valid.add((a.arguments[0].number, a.arguments[1].number))
-            elif a.match("nextBr", 3):
-                parent[(a.arguments[0].number + 1, a.arguments[2].number)] = a.arguments[1].number
+        from hapx.timed import path_nodes
+
         paths = []
         for leaf in model.plan["leaves"]:
-            if not leaf["goal"]:
-                continue
-            node, path = (model.horizon, leaf["branch"]), []
-            while node[0] >= step:
-                path.append(node)
-                t, b = node
-                node = (t - 1, b) if (t - 1, b) in valid else (t - 1, parent.get((t, b), -1))
-            if path and path[-1] == (step, branch):
-                paths.append(path[::-1])
+            if leaf["goal"]:
+                path = path_nodes(model.plan, model.horizon, leaf["branch"])
+                if (step, branch) in path:
+                    paths.append([node for node in path if node[0] >= step])
         out = []
         for lit, seconds in self.deadlines:
             past = [
@@ -463,7 +453,7 @@ class Controller:
                     if model.has("knows", lit, t, t, b):
                         at = clock
                         break
-                    clock += dur.get((t, b), 0)
+                    clock += model.node_duration(t, b)
                 if past:
                     at = min(past)
                 if at is None:  # a goal leaf where L never becomes known
