@@ -60,15 +60,25 @@ Concurrency limit: at most max_actions of the agent's own actions per node; 0: n
 *%
 #const max_actions = 0.
 
+%*! start
+The first step of the program: 0 (default) plans from the initial state (init/1,
+oneof/2, orClause/2); start = N > 0 plans from the knowledge state at step N that
+state.lp reads (the controller's knowledge of the lived path: knowledge about steps
+N-past_window..N and the effect propositions applied there).  Steps before N are not
+ground again: the cost of a decision does not grow with the steps already lived.
+*%
+#const start = 0.
+
 #defined ea/1.      #defined hasPre/2.  #defined hasKP/2.   #defined hasCond/2.
 #defined init/1.    #defined oneof/2.   #defined orClause/2.
 #defined goal/1.    #defined sGoal/1.   #defined exec/3.    #defined sensed/2.
-#defined brInvalid/2.
+#defined brInvalid/2. #defined assumeResults/0.
 
-time(0..horizon).
+time(start..horizon).
 br(0..max_branch).
 % A negative max_branch would let sensing split without a negative branch: no plan.
 :- max_branch < 0.
+:- start < 0.
 
 %*! recall(T,T1)
 At step T1 knowledge about step T is kept (T <= T1, within past_window).
@@ -91,9 +101,9 @@ Node (T,B) is valid: branch B exists at step T.  A branch persists unless the
 narrative invalidates it (9a); a child exists from the step after its creation
 unless the narrative invalidates it (9b).
 *%
-uBr(0,0).
-uBr(T,B)  :- uBr(T-1,B), not brInvalid(T-1,B), time(T), T > 0.
-uBr(T,B1) :- nextBr(T-1,B,B1), not brInvalid(T-1,B1), time(T), T > 0.
+uBr(start,0).
+uBr(T,B)  :- uBr(T-1,B), not brInvalid(T-1,B), time(T), T > start.
+uBr(T,B1) :- nextBr(T-1,B,B1), not brInvalid(T-1,B1), time(T), T > start.
 
 %# Plan generation (seed rule 6) -----------------------------------------------------
 %*! occ(A,T,B)
@@ -135,14 +145,20 @@ app(E,T,T1,B1) :- apply(E,T,B), T1 = T+1, nextBr(T,B,B1), uBr(T1,B1), time(T1).
 :- uBr(T,B), max_actions > 0, #count{ A : occ(A,T,B), not ea(A) } > max_actions, time(T).
 
 %# Sensing and branching (seed rule 7, T7-T9 of HPX) --------------------------------
-%*! split(T,B,F)
-A sensing action for F occurs at node (T,B) and F is not known-whether there: the
-positive result stays in B, the negative one goes to a new child branch.  At most one
-split per node.
+%*! sensing(T,B,F)
+A sensing action for F occurs at node (T,B) and F is not known-whether there.  At
+most one such action per node.
 *%
-split(T,B,F) :- occ(A,T,B), hasKP(A,F), not kw(F,T,T,B), time(T).
+sensing(T,B,F) :- occ(A,T,B), hasKP(A,F), not kw(F,T,T,B), time(T).
+:- sensing(T,B,F1), sensing(T,B,F2), F1 < F2, time(T).
+
+%*! split(T,B,F)
+Sensing F at node (T,B) splits the branch: the positive result stays in B, the
+negative one goes to a new child branch.  (With path.lp, assumeResults holds and the
+plan assumes one result instead: a path, no split.)
+*%
+split(T,B,F) :- sensing(T,B,F), not assumeResults, time(T).
 splitAt(T,B) :- split(T,B,_), time(T).
-:- split(T,B,F1), split(T,B,F2), F1 < F2, time(T).
 
 %*! idsUsed(T,B,N)
 Stable child ids: ids are handed out in the order of the splitting nodes, by step
@@ -150,11 +166,13 @@ and then by parent id; N ids (1..N) are taken before node (T,B).  The same tree
 gives the same ids in every solve, and the nodes already executed online keep
 their ids, because before the current step only the executed path is valid.
 *%
-idsUsed(0,0,0).
+idsUsed(start,0,0).
 idsUsed(T,B+1,N+1) :- idsUsed(T,B,N), splitAt(T,B), br(B+1), N < max_branch, time(T).
 idsUsed(T,B+1,N)   :- idsUsed(T,B,N), not splitAt(T,B), br(B+1), time(T).
-idsUsed(T,0,N+1)   :- idsUsed(T-1,max_branch,N), splitAt(T-1,max_branch), N < max_branch, time(T), T > 0.
-idsUsed(T,0,N)     :- idsUsed(T-1,max_branch,N), not splitAt(T-1,max_branch), time(T), T > 0.
+idsUsed(T,0,N+1)   :- idsUsed(T-1,max_branch,N), splitAt(T-1,max_branch), N < max_branch, time(T),
+                      T > start.
+idsUsed(T,0,N)     :- idsUsed(T-1,max_branch,N), not splitAt(T-1,max_branch), time(T),
+                      T > start.
 % Out of branch ids: no plan with this many splits (raise max_branch).
 :- splitAt(T,B), idsUsed(T,B,max_branch), time(T).
 
@@ -178,7 +196,7 @@ sRes(neg(F),T,B1) :- split(T,B,F), nextBr(T,B,B1), not sensed(F,T), time(T).
 % least fixpoint of these rules (the first trap of SPEC §4 does not arise).
 
 % - initial knowledge (T1 of HPX) ----
-knows(L,0,0,0) :- init(L).
+knows(L,0,0,0) :- init(L), start = 0.
 
 % - oneof and or-clauses about the initial state, at every step T1 (T2 of HPX) ----
 % Exactly one literal of a oneof group: a known member excludes the others ...

@@ -27,7 +27,7 @@ Action A was physically executed at step T in branch B.
 The real sensing at step T gave literal L (declared one step ahead: explanation at T
 looks at the result of T+1).
 *%
-#external sensed(L,0) : compl(L,_).
+#external sensed(L,start) : compl(L,_).
 #external sensed(L,T+1) : compl(L,_), time(T).
 %*! idle(T,B)
 The agent did nothing at step T in branch B (the step is over, with no action).

@@ -131,6 +131,10 @@ class Settings:
     # Knowledge about at most past_window steps back (hapx_base.lp); -1: no bound.
     past_window: int = -1
     options: Sequence[str] = ()
+    # Path plans from the knowledge state (hapx.online, the default for weak online
+    # planning); False: the tree controller below.  optimize, time and from_scratch
+    # always use the tree controller.
+    paths: bool | None = None
 
 
 class Controller:

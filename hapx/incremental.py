@@ -7,8 +7,9 @@ look at a later step than K.  That makes the incremental form mechanical:
 
 * ``time(K)`` in a rule body  ->  the rule goes to ``#program step(t).`` with
   ``K = t`` in place of the atom, and once more to ``#program base.`` with
-  ``K = 0`` (the first slice; clingo's ``incmode`` grounds ``step(t)`` for
-  ``t >= 1`` only);
+  ``K = start`` (the first slice, step 0 unless the program starts from a
+  knowledge state; clingo's ``incmode`` grounds ``step(t)`` for ``t >= 1``, so a
+  slice of ``step(t)`` also requires ``t > start``);
 * a rule that mentions the constant ``horizon``  ->  ``#program check(t).``,
   with ``horizon`` replaced by ``t`` and the body extended by the external
   ``query(t)``, exactly like clingo's ``examples/clingo/multishot/tohE.lp``;
@@ -27,10 +28,11 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from clingo import ast
-from clingo.symbol import Number, SymbolType
+from clingo.symbol import SymbolType
 
 TIME = "time"
 HORIZON = "horizon"
+START = "start"
 QUERY = "query"
 
 
@@ -169,16 +171,21 @@ def _split(files: Sequence[str]) -> tuple[list[str], list[str], list[str], list[
             _signatures(stm.atom, step_heads)
         key = body[times[0]].atom.symbol.arguments[0]
 
-        def keyed(value: ast.AST) -> str:
-            cmp = ast.Literal(
-                loc,
-                ast.Sign.NoSign,
-                ast.Comparison(key, [ast.Guard(ast.ComparisonOperator.Equal, value)]),
+        def compare(left: ast.AST, op: ast.ComparisonOperator, right: ast.AST) -> ast.AST:
+            return ast.Literal(
+                loc, ast.Sign.NoSign, ast.Comparison(left, [ast.Guard(op, right)])
             )
-            return str(stm.update(body=body[: times[0]] + [cmp] + body[times[0] + 1 :]))
 
-        base.append(keyed(ast.SymbolicTerm(loc, Number(0))))
-        step.append(keyed(param("t")))
+        def keyed(value: ast.AST, *extra: ast.AST) -> str:
+            cmp = compare(key, ast.ComparisonOperator.Equal, value)
+            new_body = body[: times[0]] + [cmp, *extra] + body[times[0] + 1 :]
+            return str(stm.update(body=new_body))
+
+        base.append(keyed(param(START)))
+        # a slice after the first one (clingo's incmode grounds step(1), step(2), ...
+        # also when the program starts at a later step)
+        later = compare(param("t"), ast.ComparisonOperator.GreaterThan, param(START))
+        step.append(keyed(param("t"), later))
 
     for path in files:  # one file at a time: a file's own part ends with the file
         in_own = False

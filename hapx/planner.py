@@ -13,6 +13,7 @@ A plan is returned as the dictionary of SPEC §3 (``plan --json``).
 
 from __future__ import annotations
 
+import functools
 import sys
 import time
 from collections.abc import Callable, Iterable, Sequence
@@ -144,6 +145,14 @@ def solve_models(
     return [plan_from_atoms(atoms, horizon) for atoms, _ in found]
 
 
+@functools.lru_cache(maxsize=32)
+def _incremental(files: tuple[str, ...]) -> str:
+    """The multi-shot form of the encodings (parsed once per process)."""
+    from hapx.incremental import incremental_program
+
+    return incremental_program(list(files))
+
+
 @dataclass
 class SolveResult:
     status: str  # "plan" | "no-plan" | "timeout"
@@ -170,12 +179,12 @@ class Planner:
         extra_program: str = "",
         theory: bool = False,
     ) -> None:
-        from hapx.incremental import incremental_program
-
+        consts = dict(consts or {})
+        self.start = int(consts.get("start", 0))  # the first step (state.lp: a later one)
         self.ctl = clingo.Control(
-            [*_consts(consts or {}), *_options(options)], logger=lambda c, m: None
+            [*_consts(consts), *_options(options)], logger=lambda c, m: None
         )
-        program = incremental_program(list(encodings or encoding_files()))
+        program = _incremental(tuple(encodings or encoding_files()))
         self.theory = None
         if theory:
             from clingo import ast
@@ -191,7 +200,7 @@ class Planner:
             self.ctl.add("base", [], facts)
             if extra_program:
                 self.ctl.add("base", [], extra_program)
-        self.grounded = -1  # last step whose slice is ground
+        self.grounded = self.start - 1  # last step whose slice is ground
         self.query: int | None = None
         self.values: dict[str, int] = {}
 
@@ -214,7 +223,7 @@ class Planner:
         """Ground the slices up to ``horizon``."""
         while self.grounded < horizon:
             t = self.grounded + 1
-            parts = [("base", [])] if t == 0 else [("step", [clingo.Number(t)])]
+            parts = [("base", [])] if t == self.start else [("step", [clingo.Number(t)])]
             parts.append(("check", [clingo.Number(t)]))
             self.ctl.ground(parts)
             self.grounded = t

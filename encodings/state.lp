@@ -1,0 +1,38 @@
+%*
+Purpose: start from a knowledge state instead of the initial state.  With
+         -c start=N the root of the plan is node (N,0), and what the lived path knows
+         at step N (knowledge about steps N-past_window..N, and the effect
+         propositions applied there) is given as facts.  The steps before N are not
+         ground again, so the cost of a decision grows with what is left to do, not
+         with how long the robot has run.  The controller computes the state by
+         running these same encodings over the last executed step (hapx/state.py).
+Input predicates:  state/2, stateApp/2
+Used predicates:   time/1 (hapx_base.lp), the constant start (hapx_base.lp)
+Output predicates: knows/4, app/4 at step start (the rest is hapx_base.lp's)
+Call:              clingo encodings/hapx_base.lp encodings/state.lp FACTS STATE
+                   -c start=N -c horizon=M -c past_window=W
+*%
+
+#defined state/2.
+#defined stateApp/2.
+
+%*! state(L,T)
+At step start the lived path knows that literal L held at step T (T <= start).
+Args:
+  - L: a literal, F or neg(F)
+  - T: the step L is about
+*%
+knows(L,T,T1,0) :- state(L,T), T1 = start, time(T1).
+
+%*! stateApp(E,T)
+At step start the lived path knows that effect proposition E was applied at step
+T < start (its action was executed then; whether E fired is for postdiction).
+Args:
+  - E: an effect proposition (hasEP/2)
+  - T: the step of the action
+*%
+app(E,T,T1,0) :- stateApp(E,T), T1 = start, time(T1).
+
+% A state is about the past and the present only.
+:- state(_,T), T > start.
+:- stateApp(_,T), T >= start.

@@ -1,0 +1,332 @@
+"""Online control with path plans from the knowledge state (the default controller).
+
+The loop of the seed's architecture, with a planning core whose cost per decision
+depends on what is left to do:
+
+1. the controller keeps the knowledge state of the lived path
+   (``hapx.state.KnowledgeState``: what is known now about the last W steps);
+2. it plans a *path* from that state (``hapx.paths.plan_path``): sensing actions
+   assume the result the plan needs, no branch ids are ground;
+3. it executes the path's actions at once, gives the world's answers (executed
+   actions, sensing results, monitoring reports) to ``hapx.state.update``, which
+   derives the new state with the h-approximation over the last steps, explains
+   unexpected changes by abducing exogenous actions, and postdicts;
+4. it keeps the path while the new state knows everything the path projected for
+   this step (so every next action is still known to be executable), and plans a
+   new path from the new state when it does not.
+
+Nothing before the window is ground again, so neither a decision nor the memory
+grows with the length of the run.  ``--optimize``, time (clingo-dl) and
+``--from-scratch`` use the tree controller (``hapx.controller.Controller``), which
+plans branching trees over the whole narrative.  ``make_controller`` chooses.
+
+Goals may arrive while running (``goals``, SPEC §5): when one is reached, the next
+is set at the step reached, and planning goes on from what is known then.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+
+import clingo
+
+from hapx.controller import Controller, Settings
+from hapx.explain import abnormality_knowledge, earliest_steps
+from hapx.paths import PathPlan, PathResult, plan_path
+from hapx.state import KnowledgeState, update
+from hapx.world import World
+
+Event = dict
+
+#: The past window of the path controller when Settings.past_window is -1: the
+#: smallest that the case study and the spec tests need is 2 (the broken door's
+#: abnormality at step 0 is postdicted from the sensing result known at step 2);
+#: 4 leaves room for one more step of sensing (bench/run.py, "window").
+DEFAULT_WINDOW = 4
+
+#: How many steps before the last one a state update re-derives: an observation
+#: at step N+1 may be explained by an exogenous action at step N-1 as well as N
+#: (a sensing result of step N is about N; what changed it happened before N).
+REDERIVE = 1
+
+
+def _term(text: str) -> clingo.Symbol:
+    return clingo.parse_term(text)
+
+
+def _num(n: int) -> clingo.Symbol:
+    return clingo.Number(n)
+
+
+class OnlineController:
+    """Plan a path, act, update the knowledge state, re-plan when the world disagrees."""
+
+    def __init__(
+        self,
+        facts: str,
+        world: World,
+        settings: Settings | None = None,
+        on_event: Callable[[Event], None] | None = None,
+        goals: Sequence[str] = (),
+        schedule: str = "linear",
+        keep_history: bool = False,
+    ) -> None:
+        self.base_facts = facts
+        self.world = world
+        self.s = settings or Settings()
+        self.on_event = on_event or (lambda e: None)
+        self.window = self.s.past_window if self.s.past_window > 0 else DEFAULT_WINDOW
+        self.consts = {
+            "past_window": self.window,
+            "max_actions": self.s.max_actions,
+            "exo_mod": self.s.exo_mod,
+            "max_exo": self.s.max_exo,
+        }
+        self.schedule = schedule
+        # the goals: the problem's own (in the facts), then the ones that arrive
+        self.goal_queue = list(goals)
+        self.goal_index = 0
+        self.facts = facts
+        self.goal_lits = _goal_literals(facts)
+        self.events: list[Event] = []
+        # the lived path's state per step: the last REDERIVE + 1 of them, or all of them
+        # with keep_history (tests judge every state; a lifelong run must not grow)
+        self.keep_history = keep_history
+        self.states: dict[int, KnowledgeState] = {}
+        self.narrative: list[clingo.Symbol] = []  # exec/idle/sensed of the lived path
+        self.plan: PathPlan | None = None
+        self.replan_ms: list[float] = []  # planning time of every re-plan
+        self.decision_ms: list[float] = []  # from the world's answer to the next action
+        self.update_ms: list[float] = []  # every state update
+        self.reported: set[str] = set()
+        self.last_report: set[str] = set()
+        self.start = time.perf_counter()
+
+    # -- events ---------------------------------------------------------------------
+    def emit(self, event: Event) -> None:
+        self.events.append(event)
+        self.on_event(event)
+
+    def _fail(self, reason: str) -> Event:
+        event = {"event": "failed", "reason": reason}
+        self.emit(event)
+        return event
+
+    def _remaining(self) -> float:
+        return self.s.budget - (time.perf_counter() - self.start)
+
+    # -- the loop -------------------------------------------------------------------
+    def run(self) -> Event:
+        began = time.perf_counter()
+        self._monitor(0)
+        first = self._update(None, 0)
+        if first is None:
+            return self.events[-1]
+        state = first
+        plan = self._new_plan(state, began)
+        if plan is None:
+            return self.events[-1]
+        step = 0
+        while True:
+            if self._goal_known(state):
+                done = self._goal_reached(step)
+                if done is not None:
+                    return done
+                plan = self._new_plan(state, time.perf_counter())
+                if plan is None:
+                    return self.events[-1]
+            if step >= plan.horizon:
+                plan = self._new_plan(state, time.perf_counter())
+                if plan is None:
+                    return self.events[-1]
+            actions = plan.actions_at(step)
+            for action in actions:
+                self.narrative.append(clingo.Function("exec", [_term(action), _num(step), _num(0)]))
+                self.emit({"event": "exec", "action": action, "step": step, "branch": 0})
+            if not actions:
+                self.narrative.append(clingo.Function("idle", [_num(step), _num(0)]))
+            outcome = self.world.execute(step, actions)
+            answered = time.perf_counter()
+            for lit in outcome.sensed:
+                self.narrative.append(clingo.Function("sensed", [_term(lit), _num(step)]))
+                self.emit({"event": "sensed", "literal": lit, "step": step})
+            step += 1
+            self._monitor(step)
+            base = self.states[max(0, step - 1 - REDERIVE)]
+            new = self._update(base, step)
+            if new is None:
+                return self.events[-1]
+            state = new
+            if not self._agrees(plan, state):
+                plan = self._new_plan(state, answered)
+                if plan is None:
+                    return self.events[-1]
+            else:
+                self.decision_ms.append((time.perf_counter() - answered) * 1000)
+            if self._remaining() <= 0 and not self._goal_known(state):
+                return self._fail("time budget exhausted")
+
+    def _monitor(self, step: int) -> None:
+        reports = self.world.monitor(step)
+        for lit in reports:
+            self.narrative.append(clingo.Function("sensed", [_term(lit), _num(step)]))
+            if lit not in self.last_report:
+                self.emit({"event": "sensed", "literal": lit, "step": step})
+        self.last_report = set(reports)
+
+    # -- knowledge ------------------------------------------------------------------
+    def _update(self, base: KnowledgeState | None, step: int) -> KnowledgeState | None:
+        """The state at ``step`` from ``base`` and the narrative since; events for
+        what was explained and postdicted.  None (and a failed event): a
+        contradiction no exogenous action within the bound explains."""
+        since = 0 if base is None else base.step
+        narrative = [a for a in self.narrative if _step_of(a) >= since]
+        result = update(self.facts, base, narrative, step, self.consts)
+        self.update_ms.append(result.ms)
+        if result.state is None:
+            self._fail(
+                f"contradiction at step {step}: the observations contradict what is known"
+                " and no exogenous action within the bound explains them"
+            )
+            return None
+        self.states[step] = result.state
+        for old in [t for t in self.states if t < step - REDERIVE]:
+            if not self.keep_history:
+                del self.states[old]
+        if not self.keep_history:  # the narrative before the next update's base
+            self.narrative = [a for a in self.narrative if _step_of(a) >= step - REDERIVE]
+        for action, at in result.explained:
+            key = f"exo:{action}@{at}"
+            if key not in self.reported:
+                self.reported.add(key)
+                self.emit({"event": "explained", "action": str(action), "step": at})
+        atoms = [
+            clingo.Function("knows", [lit, _num(t), _num(step), _num(0)])
+            for lit, t in result.state.knows
+        ]
+        known = abnormality_knowledge(atoms, step, {0})
+        for (lit, _), earliest in sorted(earliest_steps(known).items()):
+            if earliest < step and lit not in self.reported:
+                self.reported.add(lit)
+                self.emit({"event": "postdicted", "literal": lit, "step": earliest})
+        return result.state
+
+    def _goal_known(self, state: KnowledgeState) -> bool:
+        now = state.now()
+        return all(lit in now for lit in self.goal_lits)
+
+    def _goal_reached(self, step: int) -> Event | None:
+        """The goal event; the next goal set, or the final event (None: go on)."""
+        event: Event = {"event": "goal", "step": step}
+        if self.goal_queue or self.goal_index > 0:
+            event["index"] = self.goal_index
+        self.emit(event)
+        if not self.goal_queue:
+            return event
+        self.goal_index += 1
+        goal = self.goal_queue.pop(0)
+        self.facts = _with_goal(self.base_facts, goal)
+        self.goal_lits = _goal_literals(self.facts)
+        return None
+
+    # -- planning -------------------------------------------------------------------
+    def _agrees(self, plan: PathPlan, state: KnowledgeState) -> bool:
+        """The path still holds: the state knows all the path projected for now (so
+        the rest of it stays executable and reaches the goal: knowledge is monotone
+        in what is known), and the path goes on from here."""
+        if state.step > plan.horizon:
+            return False
+        projected = plan.projected.get(state.step, frozenset())
+        return projected <= state.knows
+
+    def _new_plan(self, state: KnowledgeState, since: float) -> PathPlan | None:
+        remaining = max(self._remaining(), 0.0)
+        res: PathResult = plan_path(
+            self.facts,
+            state,
+            max_horizon=self.s.max_horizon,
+            consts=self.consts,
+            options=self.s.options,
+            timeout=remaining,
+            schedule=self.schedule,
+        )
+        ms = (time.perf_counter() - since) * 1000
+        self.decision_ms.append(ms)
+        if state.step > 0 or self.plan is not None:
+            self.replan_ms.append(ms)
+        if res.plan is None:
+            if res.status == "timeout":
+                self._fail("time budget exhausted while planning")
+            elif res.bound is None:
+                self._fail(
+                    f"no plan from step {state.step}: the goal cannot become known"
+                    " (relaxed reachability)"
+                )
+            else:
+                self._fail(
+                    f"no plan from step {state.step} up to horizon"
+                    f" {state.step + self.s.max_horizon}"
+                )
+            return None
+        plan = res.plan
+        self.plan = plan
+        self.emit(
+            {
+                "event": "plan",
+                "horizon": plan.horizon,
+                "strength": None,
+                "ms": round(ms, 1),
+                "exogenous": 0,
+                "actions": plan.length,
+                "from": state.step,
+                "assumed": [
+                    {"literal": str(lit), "step": t} for t, lit in sorted(plan.assumed.items())
+                ],
+            }
+        )
+        return plan
+
+
+def _step_of(atom: clingo.Symbol) -> int:
+    if atom.match("idle", 2):
+        return atom.arguments[0].number
+    return atom.arguments[1].number
+
+
+def _goal_literals(facts: str) -> list[clingo.Symbol]:
+    ctl = clingo.Control(logger=lambda c, m: None)
+    ctl.add("base", [], facts)
+    ctl.ground([("base", [])])
+    lits = {a.symbol.arguments[0] for sig in (("goal", 1), ("sGoal", 1))
+            for a in ctl.symbolic_atoms.by_signature(*sig)}
+    return sorted(lits)
+
+
+def _with_goal(facts: str, goal: str) -> str:
+    """The facts with their goal/1 and sGoal/1 replaced by ``goal`` (ASP facts)."""
+    from hapx.explain import without_goals
+
+    return without_goals(facts) + goal
+
+
+def make_controller(
+    facts: str,
+    world: World,
+    settings: Settings | None = None,
+    on_event: Callable[[Event], None] | None = None,
+    goals: Sequence[str] = (),
+) -> Controller | OnlineController:
+    """The path controller, unless the settings need the tree controller: quality
+    (optimize), time (durations or deadlines in the facts), or the from-scratch
+    baseline."""
+    settings = settings or Settings()
+    tree = settings.optimize or settings.from_scratch or settings.paths is False
+    if not tree and settings.timed is not False:
+        _, deadlines, durations = Controller._read_problem(facts)
+        tree = bool(deadlines or durations)
+    if tree:
+        if goals:
+            raise ValueError("goals that arrive while running need the path controller")
+        return Controller(facts, world, settings, on_event)
+    return OnlineController(facts, world, settings, on_event, goals)
