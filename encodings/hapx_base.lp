@@ -69,6 +69,13 @@ ground again: the cost of a decision does not grow with the steps already lived.
 *%
 #const start = 0.
 
+%*! initial
+The step the initial state (init/1, oneof/2, orClause/2) is about: 0.  A program
+whose steps are shifted (rolling.lp: one ground program for every decision) sets it
+to -1 and says where the initial state is with the external initialStep/1.
+*%
+#const initial = 0.
+
 #defined ea/1.      #defined hasPre/2.  #defined hasKP/2.   #defined hasCond/2.
 #defined init/1.    #defined oneof/2.   #defined orClause/2.
 #defined goal/1.    #defined sGoal/1.   #defined exec/3.    #defined sensed/2.
@@ -199,14 +206,19 @@ sRes(neg(F),T,B1) :- split(T,B,F), nextBr(T,B,B1), not sensed(F,T), time(T).
 knows(L,0,0,0) :- init(L), start = 0.
 
 % - oneof and or-clauses about the initial state, at every step T1 (T2 of HPX) ----
+%*! initialStep(T)
+The initial state (init/1, oneof/2, orClause/2) is about step T: step `initial`, 0.
+(rolling.lp shifts the steps and says where it is, as an external.)
+*%
+initialStep(initial) :- initial >= 0.
 % Exactly one literal of a oneof group: a known member excludes the others ...
-knows(LC,0,T1,B) :- oneof(G,L), knows(L,0,T1,B), oneof(G,L2), L2 != L, compl(L2,LC),
-                    time(T1).
+knows(LC,T0,T1,B) :- oneof(G,L), knows(L,T0,T1,B), initialStep(T0), oneof(G,L2), L2 != L,
+                     compl(L2,LC), time(T1).
 % ... and when all other members are known false, the remaining one holds (oneof, or).
-knows(L,0,T1,B) :- oneof(G,L), uBr(T1,B), recall(0,T1), time(T1),
-                   knows(LC,0,T1,B) : oneof(G,L2), L2 != L, compl(L2,LC).
-knows(L,0,T1,B) :- orClause(G,L), uBr(T1,B), recall(0,T1), time(T1),
-                   knows(LC,0,T1,B) : orClause(G,L2), L2 != L, compl(L2,LC).
+knows(L,T0,T1,B) :- oneof(G,L), uBr(T1,B), initialStep(T0), recall(T0,T1), time(T1),
+                    knows(LC,T0,T1,B) : oneof(G,L2), L2 != L, compl(L2,LC).
+knows(L,T0,T1,B) :- orClause(G,L), uBr(T1,B), initialStep(T0), recall(T0,T1), time(T1),
+                    knows(LC,T0,T1,B) : orClause(G,L2), L2 != L, compl(L2,LC).
 
 %*! staticGroup(G)
 No action (own or exogenous) has an effect on a fluent of the oneof/or group G: the

@@ -36,3 +36,6 @@ app(E,T,T1,0) :- stateApp(E,T), T1 = start, time(T1).
 % A state is about the past and the present only.
 :- state(_,T), T > start.
 :- stateApp(_,T), T >= start.
+
+% The next state is read from the shown atoms: knows/4 (hapx_base.lp) and app/4.
+#show app/4.

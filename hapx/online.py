@@ -32,9 +32,9 @@ from collections.abc import Callable, Sequence
 import clingo
 
 from hapx.controller import Controller, Settings
-from hapx.explain import abnormality_knowledge, earliest_steps
-from hapx.paths import PathPlan, PathResult, plan_path
-from hapx.state import KnowledgeState, update
+from hapx.explain import earliest_steps
+from hapx.paths import PathPlan, PathResult, RollingPlanner, plan_path
+from hapx.state import KnowledgeState, RollingUpdate, update
 from hapx.world import World
 
 Event = dict
@@ -71,6 +71,7 @@ class OnlineController:
         goals: Sequence[str] = (),
         schedule: str = "linear",
         keep_history: bool = False,
+        rolling: bool = True,
     ) -> None:
         self.base_facts = facts
         self.world = world
@@ -84,6 +85,9 @@ class OnlineController:
             "max_exo": self.s.max_exo,
         }
         self.schedule = schedule
+        self.rolling: RollingPlanner | None = None  # after the first window steps
+        self.rolling_ok = rolling
+        self.updater: RollingUpdate | None = None
         # the goals: the problem's own (in the facts), then the ones that arrive
         self.goal_queue = list(goals)
         self.goal_index = 0
@@ -99,7 +103,9 @@ class OnlineController:
         self.replan_ms: list[float] = []  # planning time of every re-plan
         self.decision_ms: list[float] = []  # from the world's answer to the next action
         self.update_ms: list[float] = []  # every state update
-        self.reported: set[str] = set()
+        self.reported: set[str] = set()  # postdicted literals already reported
+        self.explained: list[tuple[str, int]] = []  # abduced exogenous actions, in order
+        self.exo_forgotten = 0  # how many of them lie before the window (and were dropped)
         self.last_report: set[str] = set()
         self.start = time.perf_counter()
 
@@ -120,7 +126,7 @@ class OnlineController:
     def run(self) -> Event:
         began = time.perf_counter()
         self._monitor(0)
-        first = self._update(None, 0)
+        first = self._update(0)
         if first is None:
             return self.events[-1]
         state = first
@@ -153,8 +159,7 @@ class OnlineController:
                 self.emit({"event": "sensed", "literal": lit, "step": step})
             step += 1
             self._monitor(step)
-            base = self.states[max(0, step - 1 - REDERIVE)]
-            new = self._update(base, step)
+            new = self._update(step)
             if new is None:
                 return self.events[-1]
             state = new
@@ -176,15 +181,36 @@ class OnlineController:
         self.last_report = set(reports)
 
     # -- knowledge ------------------------------------------------------------------
-    def _update(self, base: KnowledgeState | None, step: int) -> KnowledgeState | None:
-        """The state at ``step`` from ``base`` and the narrative since; events for
-        what was explained and postdicted.  None (and a failed event): a
-        contradiction no exogenous action within the bound explains."""
-        since = 0 if base is None else base.step
-        narrative = [a for a in self.narrative if _step_of(a) >= since]
-        result = update(self.facts, base, narrative, step, self.consts)
-        self.update_ms.append(result.ms)
-        if result.state is None:
+    def _exo_bound(self, step: int) -> int:
+        """The seed's bound on exogenous actions at horizon ``step``."""
+        return self.s.max_exo if self.s.max_exo >= 0 else step % self.s.exo_mod
+
+    def _update(self, step: int) -> KnowledgeState | None:
+        """The state at ``step`` from the state one step before (or REDERIVE steps
+        before, when the last step alone cannot explain what was observed) and the
+        narrative since; events for what was explained and postdicted.  None (and a
+        failed event): a contradiction no exogenous action within the bound explains."""
+        result = None
+        ms = 0.0
+        for back in range(1, REDERIVE + 2) if step > 0 else [0]:
+            since = max(step - back, 0)
+            base = self.states.get(since) if step > 0 else None
+            if step > 0 and base is None:
+                break
+            narrative = [a for a in self.narrative if _step_of(a) >= since]
+            before = self.exo_forgotten + sum(1 for _, at in self.explained if at < since)
+            allowed = self._exo_bound(step) - before
+            if base is None or not self.rolling_ok:
+                result = update(self.facts, base, narrative, step, self.consts, allowed)
+            else:
+                if self.updater is None:
+                    self.updater = RollingUpdate(self.facts, self.window, self.consts, REDERIVE + 1)
+                result = self.updater.update(base, narrative, step, allowed)
+            ms += result.ms
+            if result.state is not None or since == 0:
+                break
+        self.update_ms.append(ms)
+        if result is None or result.state is None:
             self._fail(
                 f"contradiction at step {step}: the observations contradict what is known"
                 " and no exogenous action within the bound explains them"
@@ -194,18 +220,21 @@ class OnlineController:
         for old in [t for t in self.states if t < step - REDERIVE]:
             if not self.keep_history:
                 del self.states[old]
+        if not self.keep_history:  # what lies before the window is only counted
+            old_exo = [x for x in self.explained if x[1] < step - self.window]
+            self.exo_forgotten += len(old_exo)
+            self.explained = [x for x in self.explained if x not in old_exo]
         if not self.keep_history:  # the narrative before the next update's base
             self.narrative = [a for a in self.narrative if _step_of(a) >= step - REDERIVE]
         for action, at in result.explained:
-            key = f"exo:{action}@{at}"
-            if key not in self.reported:
-                self.reported.add(key)
-                self.emit({"event": "explained", "action": str(action), "step": at})
-        atoms = [
-            clingo.Function("knows", [lit, _num(t), _num(step), _num(0)])
+            if (action, at) not in self.explained:
+                self.explained.append((action, at))
+                self.emit({"event": "explained", "action": action, "step": at})
+        known = {
+            (lit, t, 0)
             for lit, t in result.state.knows
-        ]
-        known = abnormality_knowledge(atoms, step, {0})
+            if lit.startswith("ab_") or lit.startswith("neg(ab_")
+        }
         for (lit, _), earliest in sorted(earliest_steps(known).items()):
             if earliest < step and lit not in self.reported:
                 self.reported.add(lit)
@@ -228,6 +257,7 @@ class OnlineController:
         goal = self.goal_queue.pop(0)
         self.facts = _with_goal(self.base_facts, goal)
         self.goal_lits = _goal_literals(self.facts)
+        self.rolling = self.updater = None  # a new goal: new ground programs
         return None
 
     # -- planning -------------------------------------------------------------------
@@ -242,15 +272,23 @@ class OnlineController:
 
     def _new_plan(self, state: KnowledgeState, since: float) -> PathPlan | None:
         remaining = max(self._remaining(), 0.0)
-        res: PathResult = plan_path(
-            self.facts,
-            state,
-            max_horizon=self.s.max_horizon,
-            consts=self.consts,
-            options=self.s.options,
-            timeout=remaining,
-            schedule=self.schedule,
-        )
+        res: PathResult
+        if self.rolling_ok:
+            if self.rolling is None:  # one ground program for the rest of this goal
+                self.rolling = RollingPlanner(self.facts, self.window, self.consts, self.s.options)
+            res = self.rolling.plan(
+                state, max_horizon=self.s.max_horizon, timeout=remaining, schedule=self.schedule
+            )
+        else:
+            res = plan_path(
+                self.facts,
+                state,
+                max_horizon=self.s.max_horizon,
+                consts=self.consts,
+                options=self.s.options,
+                timeout=remaining,
+                schedule=self.schedule,
+            )
         ms = (time.perf_counter() - since) * 1000
         self.decision_ms.append(ms)
         if state.step > 0 or self.plan is not None:
@@ -294,11 +332,11 @@ def _step_of(atom: clingo.Symbol) -> int:
     return atom.arguments[1].number
 
 
-def _goal_literals(facts: str) -> list[clingo.Symbol]:
+def _goal_literals(facts: str) -> list[str]:
     ctl = clingo.Control(logger=lambda c, m: None)
     ctl.add("base", [], facts)
     ctl.ground([("base", [])])
-    lits = {a.symbol.arguments[0] for sig in (("goal", 1), ("sGoal", 1))
+    lits = {str(a.symbol.arguments[0]) for sig in (("goal", 1), ("sGoal", 1))
             for a in ctl.symbolic_atoms.by_signature(*sig)}
     return sorted(lits)
 

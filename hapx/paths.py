@@ -24,6 +24,7 @@ from hapx.planner import Planner, encoding_files
 from hapx.state import KnowledgeState
 
 PATH_ENCODINGS = ("hapx_base", "path", "state")
+ROLLING_ENCODINGS = (*PATH_ENCODINGS, "rolling")
 
 
 @dataclass
@@ -34,8 +35,8 @@ class PathPlan:
     horizon: int  # absolute: the goal is known at step ``goal_at`` <= horizon
     goal_at: int
     actions: dict[int, list[str]]  # step -> the agent's actions (sorted)
-    assumed: dict[int, clingo.Symbol]  # step -> the sensing result the plan assumes
-    projected: dict[int, frozenset[tuple[clingo.Symbol, int]]]  # step -> knowledge there
+    assumed: dict[int, str]  # step -> the sensing result the plan assumes
+    projected: dict[int, frozenset[tuple[str, int]]]  # step -> knowledge there
     ms: float = 0.0
     atoms: list[clingo.Symbol] = field(default_factory=list, repr=False)
 
@@ -134,7 +135,7 @@ def plan_path(
         found: list[list[clingo.Symbol]] = []
 
         def keep(model: clingo.Model) -> None:
-            found[:] = [model.symbols(atoms=True)]
+            found[:] = [model.symbols(shown=True)]
 
         res = planner.solve(horizon, timeout=remaining, on_model=keep)
         if found:
@@ -148,26 +149,53 @@ def plan_path(
     return PathResult(status, None, tried[-1] if tried else None, bound, ms, tried)
 
 
-def read_path(atoms: list[clingo.Symbol], start: int, horizon: int, ms: float) -> PathPlan:
-    """The path plan of one answer set of hapx_base.lp + path.lp + state.lp."""
-    exogenous = {str(a.arguments[0]) for a in atoms if a.match("ea", 1)}
+def _lit(text: str) -> clingo.Symbol:
+    return clingo.parse_term(text)
+
+
+def split_atom(text: str) -> tuple[str, list[str]]:
+    """``"knows(open(d1),3,4,0)"`` -> ``("knows", ["open(d1)", "3", "4", "0"])``: the
+    name and the top-level arguments of a printed atom (one C call per atom instead
+    of one per argument: reading models is the controller's inner loop)."""
+    i = text.find("(")
+    if i < 0:
+        return text, []
+    args, depth, last = [], 0, i + 1
+    for j in range(i + 1, len(text) - 1):
+        c = text[j]
+        if c == "(":
+            depth += 1
+        elif c == ")":
+            depth -= 1
+        elif c == "," and depth == 0:
+            args.append(text[last:j])
+            last = j + 1
+    args.append(text[last:-1])
+    return text[:i], args
+
+
+def read_path(
+    atoms: list[clingo.Symbol], start: int, horizon: int, ms: float, offset: int = 0
+) -> PathPlan:
+    """The path plan of one answer set (its shown atoms) of hapx_base.lp + path.lp +
+    state.lp; ``offset`` is added to every step (rolling.lp's shifted steps)."""
     actions: dict[int, list[str]] = {}
-    assumed: dict[int, clingo.Symbol] = {}
-    projected: dict[int, set[tuple[clingo.Symbol, int]]] = {}
+    assumed: dict[int, str] = {}
+    projected: dict[int, set[tuple[str, int]]] = {}
     goal_at = horizon
-    for a in atoms:
-        if a.match("occ", 3) and a.arguments[2].number == 0:
-            name = str(a.arguments[0])
-            if name not in exogenous:
-                actions.setdefault(a.arguments[1].number, []).append(name)
-        elif a.match("assumed", 3) and a.arguments[2].number == 0:
-            assumed[a.arguments[1].number] = a.arguments[0]
-        elif a.match("knows", 4) and a.arguments[3].number == 0:
-            projected.setdefault(a.arguments[2].number, set()).add(
-                (a.arguments[0], a.arguments[1].number)
-            )
-        elif a.match("wGoal", 2) and a.arguments[1].number == 0:
-            goal_at = min(goal_at, a.arguments[0].number)
+    for atom in atoms:
+        name, args = split_atom(str(atom))
+        if name == "occ" and args[2] == "0":
+            actions.setdefault(int(args[1]) + offset, []).append(args[0])
+        elif name == "knows" and args[3] == "0":
+            about = int(args[1]) + offset
+            if about >= 0:  # rolling.lp: nothing about the steps before the initial state
+                projected.setdefault(int(args[2]) + offset, set()).add((args[0], about))
+        elif name == "assumed" and args[2] == "0":
+            assumed[int(args[1]) + offset] = args[0]
+        elif name == "wGoal" and args[1] == "0":
+            goal_at = min(goal_at, int(args[0]))
+    start, horizon, goal_at = start + offset, horizon + offset, goal_at + offset
     return PathPlan(
         start,
         horizon,
@@ -178,3 +206,97 @@ def read_path(atoms: list[clingo.Symbol], start: int, horizon: int, ms: float) -
         ms,
         atoms,
     )
+
+
+class RollingPlanner:
+    """Path plans from any state with one ground program (encodings/rolling.lp):
+    the steps are shifted so that the present is step ``window``; the state is
+    switched in as externals; slices are ground once, up to the longest horizon
+    asked for.  The cost of a decision is a solve."""
+
+    def __init__(
+        self,
+        facts: str,
+        window: int,
+        consts: dict[str, object] | None = None,
+        options: Sequence[str] = (),
+        extra_program: str = "",
+    ) -> None:
+        self.facts = facts
+        self.window = window
+        all_consts = {
+            **(consts or {}),
+            "start": window,
+            "past_window": window,
+            "initial": -1,
+            "max_branch": 0,
+            "strong_goals": 0,
+            "weak_path": 0,
+        }
+        self.planner = Planner(
+            facts, encoding_files(ROLLING_ENCODINGS), all_consts, options, extra_program
+        )
+        self.planner.extend(window)  # the window's slice: the externals exist from here on
+        self.on: set[clingo.Symbol] = set()  # the state externals now true
+
+    def _switch(self, state: KnowledgeState) -> int:
+        """Make ``state`` the state of the program; the offset of its steps."""
+        offset = state.step - self.window
+        new = {
+            clingo.Function("state", [_lit(lit), clingo.Number(t - offset)])
+            for lit, t in state.knows
+            if t - offset >= 0
+        } | {
+            clingo.Function("stateApp", [_lit(e), clingo.Number(t - offset)])
+            for e, t in state.applied
+            if t - offset >= 0
+        }
+        if offset <= 0:  # the initial state (step 0) lies in the window
+            new.add(clingo.Function("initialStep", [clingo.Number(-offset)]))
+        ctl = self.planner.ctl
+        for atom in self.on - new:
+            ctl.assign_external(atom, False)
+        for atom in new - self.on:
+            ctl.assign_external(atom, True)
+        self.on = new
+        return offset
+
+    def plan(
+        self,
+        state: KnowledgeState,
+        *,
+        max_horizon: int,
+        timeout: float | None = None,
+        schedule: str = "linear",
+    ) -> PathResult:
+        began = time.perf_counter()
+        bound = lower_bound(self.facts, state, max_horizon)
+        if bound is None:
+            return PathResult("no-plan", None, None, None, (time.perf_counter() - began) * 1000)
+        offset = self._switch(state)
+        self.planner.extend(self.window + bound)
+        tried: list[int] = []
+        status = "no-plan"
+        for length in horizons(bound, max_horizon, schedule):
+            remaining = None
+            if timeout is not None:
+                remaining = timeout - (time.perf_counter() - began)
+                if remaining <= 0:
+                    status = "timeout"
+                    break
+            tried.append(length)
+            found: list[list[clingo.Symbol]] = []
+
+            def keep(model: clingo.Model) -> None:
+                found[:] = [model.symbols(shown=True)]
+
+            res = self.planner.solve(self.window + length, timeout=remaining, on_model=keep)
+            if found:
+                ms = (time.perf_counter() - began) * 1000
+                path = read_path(found[0], self.window, self.window + length, ms, offset)
+                return PathResult("plan", path, length, bound, ms, tried)
+            if res.status == "timeout":
+                status = "timeout"
+                break
+        ms = (time.perf_counter() - began) * 1000
+        return PathResult(status, None, tried[-1] if tried else None, bound, ms, tried)

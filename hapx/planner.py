@@ -147,10 +147,33 @@ def solve_models(
 
 @functools.lru_cache(maxsize=32)
 def _incremental(files: tuple[str, ...]) -> str:
-    """The multi-shot form of the encodings (parsed once per process)."""
-    from hapx.incremental import incremental_program
+    """The multi-shot form of the encodings: derived once per process, and kept on
+    disk (keyed by the files' contents and the transform's source) so that a new
+    process does not parse the encodings again before its first plan."""
+    import hashlib
+    import os
+    import tempfile
 
-    return incremental_program(list(files))
+    from hapx import incremental
+
+    digest = hashlib.sha256(Path(incremental.__file__).read_bytes())
+    for name in files:
+        digest.update(name.encode() + b"\0" + Path(name).read_bytes())
+    cache = Path(os.environ.get("HAPX_CACHE", Path(tempfile.gettempdir()) / "hapx-cache"))
+    path = cache / f"incremental-{digest.hexdigest()[:24]}.lp"
+    try:
+        return path.read_text()
+    except OSError:
+        pass
+    text = incremental.incremental_program(list(files))
+    try:
+        cache.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_text(text)
+        tmp.replace(path)  # atomic: parallel processes never read half a file
+    except OSError:
+        pass  # no cache, no harm
+    return text
 
 
 @dataclass
@@ -249,7 +272,8 @@ class Planner:
         self.prepare()
 
         def keep(model: clingo.Model) -> None:
-            found[:] = [model.symbols(atoms=True)]
+            # a caller with its own on_model reads the model itself: no plan object
+            found[:] = [[] if on_model else model.symbols(atoms=True)]
             self.read_model(model)
             if on_model:
                 on_model(model)
@@ -261,7 +285,8 @@ class Planner:
             result = handle.get()
         ms = (time.perf_counter() - start) * 1000
         if found:
-            return SolveResult("plan", horizon, plan_from_atoms(found[0], horizon), ms)
+            plan = {} if on_model else plan_from_atoms(found[0], horizon)
+            return SolveResult("plan", horizon, plan, ms)
         if not finished or result.interrupted:
             return SolveResult("timeout", horizon, {}, ms)
         return SolveResult("no-plan", horizon, {}, ms)

@@ -20,6 +20,7 @@ even that leaves the narrative inconsistent, the update reports a contradiction.
 
 from __future__ import annotations
 
+import time
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
@@ -28,10 +29,8 @@ import clingo
 from hapx.planner import Planner, encoding_files
 
 #: The encodings of a state update.
-UPDATE_ENCODINGS = ("hapx_base", "online", "explain", "state", "path")
-
-#: Fewest abduced exogenous actions first (the seed's criterion @4).
-FEWEST_EXO = "#minimize { 1@4,A,T,B : exoHappened(A,T,B) }.\n"
+UPDATE_ENCODINGS = ("hapx_base", "online", "explain", "state", "path", "update")
+ROLLING_UPDATE = (*UPDATE_ENCODINGS, "rolling")
 
 
 @dataclass(frozen=True)
@@ -40,8 +39,8 @@ class KnowledgeState:
     (effect proposition, step) pairs of the EPs applied within the window."""
 
     step: int
-    knows: frozenset[tuple[clingo.Symbol, int]]
-    applied: frozenset[tuple[clingo.Symbol, int]] = frozenset()
+    knows: frozenset[tuple[str, int]]
+    applied: frozenset[tuple[str, int]] = frozenset()
 
     def facts(self) -> str:
         """``state/2`` and ``stateApp/2`` facts for encodings/state.lp."""
@@ -49,11 +48,11 @@ class KnowledgeState:
         out += [f"stateApp({e},{t})." for e, t in sorted(self.applied)]
         return "\n".join(out) + "\n"
 
-    def now(self) -> set[clingo.Symbol]:
+    def now(self) -> set[str]:
         """The literals known to hold at ``step``."""
         return {lit for lit, t in self.knows if t == self.step}
 
-    def holds(self, literal: clingo.Symbol, step: int | None = None) -> bool:
+    def holds(self, literal: str, step: int | None = None) -> bool:
         return (literal, self.step if step is None else step) in self.knows
 
 
@@ -62,22 +61,27 @@ class Update:
     """The result of a state update."""
 
     state: KnowledgeState | None  # None: the narrative contradicts what is known
-    explained: list[tuple[clingo.Symbol, int]] = field(default_factory=list)
+    explained: list[tuple[str, int]] = field(default_factory=list)
     ms: float = 0.0
 
 
 def state_from_atoms(atoms: Iterable[clingo.Symbol], step: int) -> KnowledgeState | None:
-    """The state at ``step`` of branch 0 in a model; None when the node is not valid."""
+    """The state at ``step`` of branch 0 in a model (its shown atoms); None when the
+    node is not valid."""
+    from hapx.paths import split_atom
+
     knows, applied, valid = set(), set(), False
-    for a in atoms:
-        if a.match("knows", 4):
-            if a.arguments[2].number == step and a.arguments[3].number == 0:
-                knows.add((a.arguments[0], a.arguments[1].number))
-        elif a.match("app", 4):
-            if a.arguments[2].number == step and a.arguments[3].number == 0:
-                applied.add((a.arguments[0], a.arguments[1].number))
-        elif a.match("uBr", 2):
-            valid = valid or (a.arguments[0].number == step and a.arguments[1].number == 0)
+    at = str(step)
+    for atom in atoms:
+        name, args = split_atom(str(atom))
+        if name == "knows":
+            if args[2] == at and args[3] == "0":
+                knows.add((args[0], int(args[1])))
+        elif name == "app":
+            if args[2] == at and args[3] == "0":
+                applied.add((args[0], int(args[1])))
+        elif name == "uBr":
+            valid = valid or (args[0] == at and args[1] == "0")
     if not valid:
         return None
     return KnowledgeState(step, frozenset(knows), frozenset(applied))
@@ -89,35 +93,109 @@ def update(
     narrative: Sequence[clingo.Symbol],
     upto: int,
     consts: dict[str, object],
+    exo_allowed: int | None = None,
 ) -> Update:
     """The state at step ``upto``, from ``state`` (None: the initial state, step 0)
     and the narrative (``exec(A,T,0)``, ``idle(T,0)``, ``sensed(L,T)``) of the steps
     from the state's step on: every step before ``upto`` executed or idle, sensing
-    results up to ``upto``."""
-    import time
-
+    results up to ``upto``.  ``exo_allowed``: at most that many exogenous actions
+    abduced in these steps (the seed's bound, rules (10)-(12), less those abduced
+    before them): the update prefers the fewest (update.lp), so when even those are
+    too many, no explanation within the bound exists."""
     began = time.perf_counter()
     start = 0 if state is None else state.step
     consts = {**consts, "start": start, "max_branch": 0, "strong_goals": 0}
     program = "" if state is None else state.facts()
-    planner = Planner(
-        facts, encoding_files(UPDATE_ENCODINGS), consts, (), extra_program=program + FEWEST_EXO
-    )
+    planner = Planner(facts, encoding_files(UPDATE_ENCODINGS), consts, (), extra_program=program)
     planner.extend(upto)
-    ctl = planner.ctl
     for atom in narrative:
-        ctl.assign_external(atom, True)
+        planner.ctl.assign_external(atom, True)
     # nothing is decided at the step reached: its actions are the planner's business
-    ctl.assign_external(clingo.Function("idle", [clingo.Number(upto), clingo.Number(0)]), True)
+    planner.ctl.assign_external(clingo.Function("idle", [clingo.Number(upto), clingo.Number(0)]), True)
+    return _solve_update(planner.ctl, upto, 0, exo_allowed, began)
+
+
+def _solve_update(
+    ctl: clingo.Control, upto: int, offset: int, exo_allowed: int | None, began: float
+) -> Update:
     best: list[list[clingo.Symbol]] = []
     with ctl.solve(yield_=True) as handle:
         for model in handle:
-            best[:] = [model.symbols(atoms=True)]
+            best[:] = [model.symbols(shown=True)]
     ms = (time.perf_counter() - began) * 1000
     if not best:
         return Update(None, [], ms)
     atoms = best[0]
     explained = sorted(
-        (a.arguments[0], a.arguments[1].number) for a in atoms if a.match("exoHappened", 3)
+        (str(a.arguments[0]), a.arguments[1].number + offset)
+        for a in atoms
+        if a.name == "exoHappened"
     )
-    return Update(state_from_atoms(atoms, upto), explained, ms)
+    if exo_allowed is not None and len(explained) > max(exo_allowed, 0):
+        return Update(None, explained, ms)
+    state = state_from_atoms(atoms, upto - offset)
+    if state is not None and offset:
+        state = KnowledgeState(
+            upto,
+            frozenset((lit, t + offset) for lit, t in state.knows if t + offset >= 0),
+            frozenset((e, t + offset) for e, t in state.applied if t + offset >= 0),
+        )
+    return Update(state, explained, ms)
+
+
+class RollingUpdate:
+    """State updates with one ground program (rolling.lp's shifted steps): the base
+    state at step ``window``, the ``steps`` slices after it for the narrative; each
+    update switches externals and solves, so its cost does not grow with the run."""
+
+    def __init__(self, facts: str, window: int, consts: dict[str, object], steps: int) -> None:
+        self.window, self.steps = window, steps
+        all_consts = {
+            **consts,
+            "start": window,
+            "past_window": window,
+            "initial": -1,
+            "max_branch": 0,
+            "strong_goals": 0,
+        }
+        self.planner = Planner(facts, encoding_files(ROLLING_UPDATE), all_consts, ())
+        self.planner.extend(window + steps)
+        self.on: set[clingo.Symbol] = set()
+
+    def update(
+        self,
+        state: KnowledgeState,
+        narrative: Sequence[clingo.Symbol],
+        upto: int,
+        exo_allowed: int | None = None,
+    ) -> Update:
+        began = time.perf_counter()
+        if not 0 < upto - state.step <= self.steps:
+            raise ValueError(f"a rolling update covers 1..{self.steps} steps")
+        offset = state.step - self.window
+        num = clingo.Number
+        new = {
+            clingo.Function("state", [clingo.parse_term(lit), num(t - offset)])
+            for lit, t in state.knows
+            if t - offset >= 0
+        } | {
+            clingo.Function("stateApp", [clingo.parse_term(e), num(t - offset)])
+            for e, t in state.applied
+            if t - offset >= 0
+        }
+        if offset <= 0:
+            new.add(clingo.Function("initialStep", [num(-offset)]))
+        for atom in narrative:
+            args = list(atom.arguments)
+            where = 0 if atom.name == "idle" else 1
+            args[where] = num(args[where].number - offset)
+            new.add(clingo.Function(atom.name, args))
+        for t in range(upto - offset, self.window + self.steps + 1):  # nothing planned
+            new.add(clingo.Function("idle", [num(t), num(0)]))
+        ctl = self.planner.ctl
+        for atom in self.on - new:
+            ctl.assign_external(atom, False)
+        for atom in new - self.on:
+            ctl.assign_external(atom, True)
+        self.on = new
+        return _solve_update(ctl, upto, offset, exo_allowed, began)

@@ -1,0 +1,26 @@
+%*
+Purpose: one ground program for every decision of a long run.  The steps are
+         shifted: the present is step start (= past_window), the window of the
+         knowledge state is 0..start, and the plan runs from start to the horizon.
+         The knowledge state comes as #external atoms (state/2 and stateApp/2 of
+         state.lp) that the controller switches at every decision, so a decision
+         grounds nothing new and the solver keeps what it learnt, as in potassco's
+         robots example.  The initial state is at step start-N for a state at step
+         N <= past_window (initialStep/1, switched too), and before the window later;
+         the steps before it are empty (nothing is known about them, so nothing
+         is derived about them that the steps after it do not already know).
+         Run with -c initial=-1.
+Input predicates:  state/2, stateApp/2, initialStep/1  (#external: the controller
+                   switches them)
+Used predicates:   compl/2, hasEP/2 (hapx_base.lp), state.lp's rules
+Output predicates: (those of hapx_base.lp, path.lp and state.lp)
+Call:              python only (hapx.paths.RollingPlanner): hapx_base.lp path.lp
+                   state.lp rolling.lp -c start=W -c past_window=W -c initial=-1
+*%
+
+#external state(L,T) : compl(L,_), T = 0..start.
+#external stateApp(E,T) : hasEP(_,E), T = 0..start-1.
+#external initialStep(T) : T = 0..start.
+
+% initialStep/1 comes from the controller, not from the constant.
+:- initial >= 0.
