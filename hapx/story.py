@@ -6,10 +6,18 @@ from __future__ import annotations
 def story_line(event: dict) -> str:
     kind = event.get("event")
     if kind == "plan":
-        line = (
-            f"plan     horizon {event['horizon']}, strength {event['strength']}%, "
-            f"{event.get('actions', '?')} actions, found in {event['ms']:.0f} ms"
-        )
+        if event.get("strength") is None:  # a path plan (hapx.online)
+            assumed = ", ".join(f"{a['literal']}@{a['step']}" for a in event.get("assumed", []))
+            line = (
+                f"plan     horizon {event['horizon']}, path from step {event.get('from', 0)}, "
+                f"{event.get('actions', '?')} actions, found in {event['ms']:.0f} ms"
+                + (f"; assumes {assumed}" if assumed else "")
+            )
+        else:
+            line = (
+                f"plan     horizon {event['horizon']}, strength {event['strength']}%, "
+                f"{event.get('actions', '?')} actions, found in {event['ms']:.0f} ms"
+            )
         for d in event.get("deadlines", []):
             by = "never" if d["latest"] is None else f"by {d['latest']} s"
             line += f"; deadline {d['literal']} within {d['seconds']} s: {by}"
@@ -27,7 +35,8 @@ def story_line(event: dict) -> str:
         return f"         explained: {event['action']} happened at step {event['step']}"
     if kind == "goal":
         at = f" at t={event['start']} s" if "start" in event else ""
-        return f"step {event['step']:>2}  GOAL reached{at}"
+        which = f" (goal {event['index']})" if "index" in event else ""
+        return f"step {event['step']:>2}  GOAL reached{which}{at}"
     if kind == "failed":
         return f"FAILED   {event['reason']}"
     return str(event)

@@ -107,6 +107,18 @@ def build_parser() -> Parser:
         help="re-ground and re-solve from scratch after every event (baseline)",
     )
     on.add_argument("--json", action="store_true", help="one SPEC §3 event per line")
+    on.add_argument("--goals", metavar="FILE",
+                    help="goals that arrive while running, one a line (SPEC §5)")
+    on.add_argument(
+        "--tree",
+        action="store_true",
+        help="plan branching trees over the whole narrative instead of paths from the "
+        "knowledge state (implied by --optimize, --from-scratch and time)",
+    )
+    on.add_argument("--exo-mod", type=int, default=10,
+                    help="at most (step mod N) exogenous actions (the seed's bound)")
+    on.add_argument("--max-exo", type=int, default=-1,
+                    help="at most N exogenous actions instead (-1: the seed's bound)")
 
     inc = sub.add_parser("incremental", help="print the multi-shot form of the encodings")
     inc.add_argument("files", nargs="*", help="encodings (default: encodings/hapx_base.lp)")
@@ -234,11 +246,19 @@ def cmd_explain(args: argparse.Namespace) -> int:
 
 def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | None) -> int:
     from hapx.api import translate
-    from hapx.controller import Controller, Settings
+    from hapx.controller import Settings
+    from hapx.online import make_controller
     from hapx.story import story_line
     from hapx.world import SimulatedWorld
+    from translator import translate_goals
 
     facts = translate(args.domain, args.problem, args.closed_init)
+    goals = []
+    if args.goals:
+        goals = translate_goals(args.domain, args.problem, args.goals, args.closed_init)
+    if goals and (args.tree or args.optimize or args.from_scratch):
+        raise UsageError("run.py online: error: --goals needs path plans "
+                         "(not --tree, --optimize or --from-scratch)")
     world = SimulatedWorld.from_file(facts, args.world)
     settings = Settings(
         max_horizon=args.max_horizon,
@@ -250,12 +270,15 @@ def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | 
         from_scratch=args.from_scratch,
         past_window=args.past_window,
         options=clingo_args,
+        exo_mod=args.exo_mod,
+        max_exo=args.max_exo,
+        paths=False if args.tree else None,
     )
 
     def show(event: dict) -> None:
         print(json.dumps(event) if args.json else story_line(event), flush=True)
 
-    final = Controller(facts, world, settings, on_event=show).run()
+    final = make_controller(facts, world, settings, on_event=show, goals=goals).run()
     return EXIT_OK if final["event"] == "goal" else EXIT_NO_PLAN
 
 
