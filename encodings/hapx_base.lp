@@ -205,42 +205,68 @@ sRes(neg(F),T,B1) :- split(T,B,F), nextBr(T,B,B1), not sensed(F,T), time(T).
 % - initial knowledge (T1 of HPX) ----
 knows(L,0,0,0) :- init(L), start = 0.
 
-% - oneof and or-clauses about the initial state, at every step T1 (T2 of HPX) ----
+% - oneof and or-clauses about the initial state (T2 of HPX): below, on knowsInit/3 ----
 %*! initialStep(T)
 The initial state (init/1, oneof/2, orClause/2) is about step T: step `initial`, 0.
 (rolling.lp shifts the steps and says where it is, as an external.)
 *%
 initialStep(initial) :- initial >= 0.
-% Exactly one literal of a oneof group: a known member excludes the others ...
-knows(LC,T0,T1,B) :- oneof(G,L), knows(L,T0,T1,B), initialStep(T0), oneof(G,L2), L2 != L,
-                     compl(L2,LC), time(T1).
-% ... and when all other members are known false, the remaining one holds (oneof, or).
-knows(L,T0,T1,B) :- oneof(G,L), uBr(T1,B), initialStep(T0), recall(T0,T1), time(T1),
-                    knows(LC,T0,T1,B) : oneof(G,L2), L2 != L, compl(L2,LC).
-knows(L,T0,T1,B) :- orClause(G,L), uBr(T1,B), initialStep(T0), recall(T0,T1), time(T1),
-                    knows(LC,T0,T1,B) : orClause(G,L2), L2 != L, compl(L2,LC).
 
-%*! staticGroup(G)
-No action (own or exogenous) has an effect on a fluent of the oneof/or group G: the
-group's constraint holds at every step, not only at step 0.
+%# The initial state, also beyond the window ---------------------------------------
+% With a bounded past_window the initial step leaves the window after past_window
+% steps, and what the oneof/or groups tell about it would be lost.  knowsInit/3 keeps
+% the knowledge about the initial state for good (one atom per literal and node, not
+% one per step), and links it with the present for the fluents nothing has touched.
+% Without a window (past_window = -1) it adds nothing that T2-T5 do not derive.
+
+%*! fluentOf(L,F)
+L is the literal F or neg(F).
 *%
-changes(F) :- hasEff(_,F), fl(F).
-changes(F) :- hasEff(_,neg(F)), fl(F).
-groupFl(G,F) :- oneof(G,F), fl(F).
-groupFl(G,F) :- oneof(G,neg(F)), fl(F).
-groupFl(G,F) :- orClause(G,F), fl(F).
-groupFl(G,F) :- orClause(G,neg(F)), fl(F).
-staticGroup(G) :- groupFl(G,_), not changes(F) : groupFl(G,F).
+fluentOf(F,F) :- fl(F).
+fluentOf(neg(F),F) :- fl(F).
 
-% - the same about the present, for static groups (so that a bounded past_window
-%   loses nothing here: what is learnt late about a static fluent need not travel
-%   back to step 0) ----
-knows(LC,T1,T1,B) :- oneof(G,L), staticGroup(G), knows(L,T1,T1,B), oneof(G,L2), L2 != L,
-                     compl(L2,LC), time(T1), T1 > 0.
-knows(L,T1,T1,B) :- oneof(G,L), staticGroup(G), uBr(T1,B), time(T1), T1 > 0,
-                    knows(LC,T1,T1,B) : oneof(G,L2), L2 != L, compl(L2,LC).
-knows(L,T1,T1,B) :- orClause(G,L), staticGroup(G), uBr(T1,B), time(T1), T1 > 0,
-                    knows(LC,T1,T1,B) : orClause(G,L2), L2 != L, compl(L2,LC).
+%*! touched(F,T1,B)
+At step T1 in branch B some effect proposition with an effect on F has been applied on
+B's path (it may not have fired).  An untouched fluent still has its initial value.
+Args:
+  - F: a fluent
+  - T1: the step
+  - B: the branch
+*%
+touched(F,T1,B)  :- app(E,_,T1,B), hasEff(E,L), fluentOf(L,F), time(T1).
+touched(F,T1,B)  :- touched(F,T1-1,B), uBr(T1,B), time(T1), T1 > start.
+touched(F,T1,B1) :- touched(F,T1-1,B), nextBr(T1-1,B,B1), uBr(T1,B1), time(T1), T1 > start.
+
+%*! knowsInit(L,T1,B)
+At step T1 in branch B it is known that literal L held in the initial state.
+Args:
+  - L: a literal
+  - T1: the step at which it is known
+  - B: the branch
+*%
+% - what is known about the initial step ...
+knowsInit(L,T1,B)  :- knows(L,T0,T1,B), initialStep(T0), time(T1).
+% - ... is never forgotten (T3), also in a child (T9), also beyond the window ...
+knowsInit(L,T1,B)  :- knowsInit(L,T1-1,B), uBr(T1,B), time(T1), T1 > start.
+knowsInit(L,T1,B1) :- knowsInit(L,T1-1,B), nextBr(T1-1,B,B1), uBr(T1,B1), time(T1), T1 > start.
+% - ... and is known about the initial step while that is in the window.
+knows(L,T0,T1,B) :- knowsInit(L,T1,B), initialStep(T0), recall(T0,T1), uBr(T1,B), time(T1).
+% - An untouched fluent has its initial value at every step (inertia, T4/T5, over the
+%   whole path at once): what is known about it at any step held initially ...
+knowsInit(L,T1,B) :- knows(L,T,T1,B), fluentOf(L,F), not touched(F,T1,B), time(T1).
+% ... and what held initially holds now.
+knows(L,T1,T1,B) :- knowsInit(L,T1,B), fluentOf(L,F), not touched(F,T1,B), uBr(T1,B),
+                    time(T1).
+% - Exactly one literal of a oneof group held initially: a known member excludes the
+%   others, and when all other members are known false, the remaining one held;
+%   the same for an or-clause (at least one) (T2).
+knowsInit(LC,T1,B) :- oneof(G,L), knowsInit(L,T1,B), oneof(G,L2), L2 != L, compl(L2,LC),
+                      time(T1).
+knowsInit(L,T1,B) :- oneof(G,L), uBr(T1,B), time(T1),
+                     knowsInit(LC,T1,B) : oneof(G,L2), L2 != L, compl(L2,LC).
+knowsInit(L,T1,B) :- orClause(G,L), uBr(T1,B), time(T1),
+                     knowsInit(LC,T1,B) : orClause(G,L2), L2 != L, compl(L2,LC).
+:- knowsInit(F,T1,B), knowsInit(neg(F),T1,B), uBr(T1,B), time(T1).
 
 % - knowledge is never forgotten (persistence, T3) ----
 knows(L,T,T1,B) :- knows(L,T,T1-1,B), uBr(T1,B), recall(T,T1), time(T1), T1 > 0.

@@ -4,7 +4,8 @@ Purpose: the execution narrative of online control (seed, "Narrativised Online R
          sensing results override the projected ones and invalidate the branch that
          contradicts them; monitoring reports become knowledge at once.
 Input predicates:  exec/3, sensed/2, idle/2  (#external: the controller switches them)
-Used predicates:   a/1, fl/1, hasKP/2, occ/3, uBr/2, nextBr/3, compl/2, time/1, br/1
+Used predicates:   a/1, fl/1, hasKP/2, occ/3, uBr/2, nextBr/3, compl/2, fluentOf/2, time/1,
+                   br/1
 Output predicates: brInvalid/2, executed/2, kEst/4 (monitoring reports: known at once)
 Call:              clingo encodings/hapx_base.lp encodings/online.lp FACTS NARRATIVE
                    -c horizon=N -c strong_goals=0    (narrative as plain facts)
@@ -14,9 +15,6 @@ nothing was executed, sensing projections disabled by real results, branches tha
 persist or are created only when valid): without a narrative they are the offline
 h-approximation.
 *%
-
-fluentOf(F,F) :- fl(F).
-fluentOf(neg(F),F) :- fl(F).
 
 %# Narrative input ----------------------------------------------------------------------
 %*! exec(A,T,B)

@@ -9,7 +9,7 @@ Purpose: a lower bound on the horizon of a path plan, by relaxed reachability of
          reaches every goal literal bounds the horizon from below; no such layer:
          no plan at any horizon (without exogenous help).  Stratified: the grounder
          alone decides it.
-Input predicates:  state/2, a/1, ea/1, hasPre/2, hasEP/2, hasCond/2, hasEff/2, hasKP/2,
+Input predicates:  state/2, stateInit/1, a/1, ea/1, hasPre/2, hasEP/2, hasCond/2, hasEff/2, hasKP/2,
                    oneof/2, orClause/2, goal/1, sGoal/1
 Used predicates:   (none of the other encodings: load it alone with the facts)
 Output predicates: reach/2, bound/1
@@ -25,7 +25,7 @@ The last layer computed (the largest horizon the caller would try).
 *%
 #const max_layer = 50.
 
-#defined state/2.   #defined ea/1.      #defined hasPre/2.  #defined hasKP/2.
+#defined state/2.   #defined stateInit/1. #defined ea/1.      #defined hasPre/2.  #defined hasKP/2.
 #defined hasCond/2. #defined oneof/2.   #defined orClause/2. #defined goal/1.
 #defined sGoal/1.   #defined init/1.
 
@@ -42,6 +42,7 @@ Args:
   - K: the layer (steps after start)
 *%
 reach(L,0) :- state(L,_).
+reach(L,0) :- stateInit(L).
 reach(L,0) :- init(L), start = 0.
 reach(L,K+1) :- reach(L,K), layer(K+1).
 

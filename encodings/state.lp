@@ -6,15 +6,18 @@ Purpose: start from a knowledge state instead of the initial state.  With
          ground again, so the cost of a decision grows with what is left to do, not
          with how long the robot has run.  The controller computes the state by
          running these same encodings over the last executed step (hapx/state.py).
-Input predicates:  state/2, stateApp/2
+Input predicates:  state/2, stateApp/2, stateInit/1, stateTouched/1
 Used predicates:   time/1 (hapx_base.lp), the constant start (hapx_base.lp)
-Output predicates: knows/4, app/4 at step start (the rest is hapx_base.lp's)
+Output predicates: knows/4, app/4, knowsInit/3, touched/3 at step start (the rest is
+                   hapx_base.lp's)
 Call:              clingo encodings/hapx_base.lp encodings/state.lp FACTS STATE
                    -c start=N -c horizon=M -c past_window=W
 *%
 
 #defined state/2.
 #defined stateApp/2.
+#defined stateInit/1.
+#defined stateTouched/1.
 
 %*! state(L,T)
 At step start the lived path knows that literal L held at step T (T <= start).
@@ -33,9 +36,22 @@ Args:
 *%
 app(E,T,T1,0) :- stateApp(E,T), T1 = start, time(T1).
 
+%*! stateInit(L)
+At step start the lived path knows that literal L held in the initial state (also
+when the initial step lies before the window).
+*%
+knowsInit(L,T1,0) :- stateInit(L), T1 = start, time(T1).
+
+%*! stateTouched(F)
+Before step start the lived path applied an effect proposition with an effect on F.
+*%
+touched(F,T1,0) :- stateTouched(F), T1 = start, time(T1).
+
 % A state is about the past and the present only.
 :- state(_,T), T > start.
 :- stateApp(_,T), T >= start.
 
-% The next state is read from the shown atoms: knows/4 (hapx_base.lp) and app/4.
+% The next state is read from the shown atoms: knows/4 (hapx_base.lp) and these.
 #show app/4.
+#show knowsInit/3.
+#show touched/3.

@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 import clingo
 
 from hapx.planner import Planner, encoding_files
-from hapx.state import KnowledgeState
+from hapx.state import KnowledgeState, state_externals
 
 PATH_ENCODINGS = ("hapx_base", "path", "state")
 ROLLING_ENCODINGS = (*PATH_ENCODINGS, "rolling")
@@ -251,6 +251,7 @@ class RollingPlanner:
             for e, t in state.applied
             if t - offset >= 0
         }
+        new |= state_externals(state)
         if offset <= 0:  # the initial state (step 0) lies in the window
             new.add(clingo.Function("initialStep", [clingo.Number(-offset)]))
         ctl = self.planner.ctl

@@ -41,11 +41,16 @@ class KnowledgeState:
     step: int
     knows: frozenset[tuple[str, int]]
     applied: frozenset[tuple[str, int]] = frozenset()
+    initial: frozenset[str] = frozenset()  # knowsInit/3: literals known to hold initially
+    touched: frozenset[str] = frozenset()  # touched/3: fluents an applied EP may have changed
 
     def facts(self) -> str:
-        """``state/2`` and ``stateApp/2`` facts for encodings/state.lp."""
+        """``state/2``, ``stateApp/2``, ``stateInit/1``, ``stateTouched/1`` facts for
+        encodings/state.lp."""
         out = [f"state({lit},{t})." for lit, t in sorted(self.knows)]
         out += [f"stateApp({e},{t})." for e, t in sorted(self.applied)]
+        out += [f"stateInit({lit})." for lit in sorted(self.initial)]
+        out += [f"stateTouched({f})." for f in sorted(self.touched)]
         return "\n".join(out) + "\n"
 
     def now(self) -> set[str]:
@@ -70,7 +75,7 @@ def state_from_atoms(atoms: Iterable[clingo.Symbol], step: int) -> KnowledgeStat
     node is not valid."""
     from hapx.paths import split_atom
 
-    knows, applied, valid = set(), set(), False
+    knows, applied, initial, touched, valid = set(), set(), set(), set(), False
     at = str(step)
     for atom in atoms:
         name, args = split_atom(str(atom))
@@ -80,11 +85,19 @@ def state_from_atoms(atoms: Iterable[clingo.Symbol], step: int) -> KnowledgeStat
         elif name == "app":
             if args[2] == at and args[3] == "0":
                 applied.add((args[0], int(args[1])))
+        elif name == "knowsInit":
+            if args[1] == at and args[2] == "0":
+                initial.add(args[0])
+        elif name == "touched":
+            if args[1] == at and args[2] == "0":
+                touched.add(args[0])
         elif name == "uBr":
             valid = valid or (args[0] == at and args[1] == "0")
     if not valid:
         return None
-    return KnowledgeState(step, frozenset(knows), frozenset(applied))
+    return KnowledgeState(
+        step, frozenset(knows), frozenset(applied), frozenset(initial), frozenset(touched)
+    )
 
 
 def update(
@@ -139,8 +152,17 @@ def _solve_update(
             upto,
             frozenset((lit, t + offset) for lit, t in state.knows if t + offset >= 0),
             frozenset((e, t + offset) for e, t in state.applied if t + offset >= 0),
+            state.initial,
+            state.touched,
         )
     return Update(state, explained, ms)
+
+
+def state_externals(state: KnowledgeState) -> set[clingo.Symbol]:
+    """The stateInit/1 and stateTouched/1 externals of rolling.lp for ``state``."""
+    return {clingo.Function("stateInit", [clingo.parse_term(lit)]) for lit in state.initial} | {
+        clingo.Function("stateTouched", [clingo.parse_term(f)]) for f in state.touched
+    }
 
 
 class RollingUpdate:
@@ -183,6 +205,7 @@ class RollingUpdate:
             for e, t in state.applied
             if t - offset >= 0
         }
+        new |= state_externals(state)
         if offset <= 0:
             new.add(clingo.Function("initialStep", [num(-offset)]))
         for atom in narrative:
