@@ -145,8 +145,13 @@ app(E,T,T1,B1) :- apply(E,T,B), T1 = T+1, nextBr(T,B,B1), uBr(T1,B1), time(T1).
 :- occ(A,T,B), hasPre(A,L), not knows(L,T,T,B), time(T).
 % No two EPs with the same effect literal, and no two EPs with complementary effect
 % literals, are applied at the same node: postdiction would be unsound (SPEC §4).
-:- apply(E1,T,B), apply(E2,T,B), E1 < E2, hasEff(E1,L), hasEff(E2,L), time(T).
-:- apply(E1,T,B), apply(E2,T,B), hasEff(E1,L), hasEff(E2,LC), compl(L,LC), time(T).
+% (Counted per literal, not compared pairwise: linear in the number of EPs.)
+%*! effectAt(L,T,B)
+Some EP with effect literal L is applied at node (T,B).
+*%
+effectAt(L,T,B) :- apply(E,T,B), hasEff(E,L), time(T).
+:- effectAt(L,T,B), #count{ E : apply(E,T,B), hasEff(E,L) } > 1, time(T).
+:- effectAt(L,T,B), effectAt(LC,T,B), compl(L,LC), time(T).
 
 % At most max_actions actions of the agent per node (when max_actions > 0).
 :- uBr(T,B), max_actions > 0, #count{ A : occ(A,T,B), not ea(A) } > max_actions, time(T).
@@ -157,7 +162,7 @@ A sensing action for F occurs at node (T,B) and F is not known-whether there.  A
 most one such action per node.
 *%
 sensing(T,B,F) :- occ(A,T,B), hasKP(A,F), not kw(F,T,T,B), time(T).
-:- sensing(T,B,F1), sensing(T,B,F2), F1 < F2, time(T).
+:- uBr(T,B), #count{ F : sensing(T,B,F) } > 1, time(T).
 
 %*! split(T,B,F)
 Sensing F at node (T,B) splits the branch: the positive result stays in B, the
@@ -252,8 +257,9 @@ knowsInit(L,T1,B1) :- knowsInit(L,T1-1,B), nextBr(T1-1,B,B1), uBr(T1,B1), time(T
 % - ... and is known about the initial step while that is in the window.
 knows(L,T0,T1,B) :- knowsInit(L,T1,B), initialStep(T0), recall(T0,T1), uBr(T1,B), time(T1).
 % - An untouched fluent has its initial value at every step (inertia, T4/T5, over the
-%   whole path at once): what is known about it at any step held initially ...
-knowsInit(L,T1,B) :- knows(L,T,T1,B), fluentOf(L,F), not touched(F,T1,B), time(T1).
+%   whole path at once): what is known about it now held initially (what is known
+%   about an earlier step is known now: forward inertia, nothing touched it) ...
+knowsInit(L,T1,B) :- knows(L,T1,T1,B), fluentOf(L,F), not touched(F,T1,B), time(T1).
 % ... and what held initially holds now.
 knows(L,T1,T1,B) :- knowsInit(L,T1,B), fluentOf(L,F), not touched(F,T1,B), uBr(T1,B),
                     time(T1).

@@ -18,15 +18,18 @@ h-approximation.
 
 %# Narrative input ----------------------------------------------------------------------
 %*! exec(A,T,B)
-Action A was physically executed at step T in branch B.
+Action A was physically executed at step T in branch B.  Declared where A is possible
+(its executability conditions may be known there): an action executed elsewhere is
+no narrative this program can be committed to.  (As facts, exec/3 is always read.)
 *%
-#external exec(A,T,B) : a(A), br(B), time(T).
+#external exec(A,T,B) : possible(A,T,B), time(T).
 %*! sensed(L,T)
-The real sensing at step T gave literal L (declared one step ahead: explanation at T
-looks at the result of T+1).
+The real sensing at step T gave literal L, for a fluent that some action senses or
+monitors (declared one step ahead: explanation at T looks at the result of T+1).
 *%
-#external sensed(L,start) : compl(L,_).
-#external sensed(L,T+1) : compl(L,_), time(T).
+observable(F) :- hasKP(_,F).
+#external sensed(L,start) : fluentOf(L,F), observable(F).
+#external sensed(L,T+1) : fluentOf(L,F), observable(F), time(T).
 %*! idle(T,B)
 The agent did nothing at step T in branch B (the step is over, with no action).
 *%

@@ -33,7 +33,7 @@ import clingo
 
 from hapx.controller import Controller, Settings
 from hapx.explain import earliest_steps
-from hapx.paths import PathPlan, PathResult, RollingPlanner, plan_path
+from hapx.paths import PathPlan, PathResult, RollingPlanner, plan_path, reachability
 from hapx.state import KnowledgeState, RollingUpdate, update
 from hapx.world import World
 
@@ -49,6 +49,14 @@ DEFAULT_WINDOW = 4
 #: at step N+1 may be explained by an exogenous action at step N-1 as well as N
 #: (a sensing result of step N is about N; what changed it happened before N).
 REDERIVE = 1
+
+
+#: Up to this many ground actions the controller keeps one ground program per goal
+#: (rolling.lp: the state as externals, a decision is a solve); beyond, it grounds a
+#: program per decision with the state as facts, which the grounder simplifies to
+#: what is reachable from the state (doors15: 1680 actions; one rolling program took
+#: 146 s to ground 23 steps, a program from the state 47 s; bench/run.py, "paths").
+ROLLING_MAX_ACTIONS = 300
 
 
 def _term(text: str) -> clingo.Symbol:
@@ -71,7 +79,7 @@ class OnlineController:
         goals: Sequence[str] = (),
         schedule: str = "linear",
         keep_history: bool = False,
-        rolling: bool = True,
+        rolling: bool | None = None,
     ) -> None:
         self.base_facts = facts
         self.world = world
@@ -86,6 +94,8 @@ class OnlineController:
         }
         self.schedule = schedule
         self.rolling: RollingPlanner | None = None  # after the first window steps
+        if rolling is None:  # rolling.lp grounds every action at every step: small domains
+            rolling = len(reachability(facts).actions) <= ROLLING_MAX_ACTIONS
         self.rolling_ok = rolling
         self.updater: RollingUpdate | None = None
         # the goals: the problem's own (in the facts), then the ones that arrive

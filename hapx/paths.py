@@ -1,12 +1,12 @@
-"""Weak plans as paths from a knowledge state (encodings/path.lp, state.lp, reach.lp).
+"""Weak plans as paths from a knowledge state (encodings/path.lp, state.lp).
 
 ``plan_path(facts, state, ...)`` finds a path plan from what the lived path knows
 at ``state.step``: hapx_base.lp with path.lp (a sensing action assumes the result
 it needs instead of splitting) and state.lp (the root is the state), in one
 multi-shot solver extended step by step.  The horizon search starts at the lower
-bound of reach.lp (relaxed reachability of knowledge) instead of at zero, so the
+bound of hapx.reach (relaxed reachability of knowledge) instead of at zero, so the
 short horizons that cannot work are never proved unsatisfiable one by one; when
-reach.lp finds no bound, there is no plan at any horizon and nothing is solved.
+there is no bound, there is no plan at any horizon and nothing is solved.
 The horizons are tried as ``schedule`` says: ``"linear"`` (bound, bound+1, ...)
 or ``"geometric"`` (bound, then each horizon half as long again), see
 ``horizons``; ``make bench`` compares them.
@@ -14,6 +14,7 @@ or ``"geometric"`` (bound, then each horizon half as long again), see
 
 from __future__ import annotations
 
+import functools
 import time
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
@@ -21,6 +22,7 @@ from dataclasses import dataclass, field
 import clingo
 
 from hapx.planner import Planner, encoding_files
+from hapx.reach import Reachability
 from hapx.state import KnowledgeState, state_externals
 
 PATH_ENCODINGS = ("hapx_base", "path", "state")
@@ -56,24 +58,22 @@ class PathResult:
     status: str  # "plan" | "no-plan" | "timeout"
     plan: PathPlan | None
     horizon: int | None  # the last horizon tried
-    bound: int | None  # reach.lp's lower bound (steps after start); None: unreachable
+    bound: int | None  # hapx.reach's lower bound (steps after start); None: unreachable
     ms: float = 0.0
     tried: list[int] = field(default_factory=list)
 
 
+@functools.lru_cache(maxsize=8)
+def reachability(facts: str) -> Reachability:
+    """The relaxed-reachability index of a problem's facts (built once per problem)."""
+    return Reachability(facts)
+
+
 def lower_bound(facts: str, state: KnowledgeState, max_layer: int) -> int | None:
-    """reach.lp: the fewest steps after ``state.step`` at which every goal literal may
-    be known; None when no number of steps up to ``max_layer`` can."""
-    ctl = clingo.Control(
-        ["-c", f"start={state.step}", "-c", f"max_layer={max_layer}"], logger=lambda c, m: None
-    )
-    ctl.load(encoding_files(["reach"])[0])
-    ctl.add("base", [], facts)
-    ctl.add("base", [], state.facts())
-    ctl.ground([("base", [])])
-    for atom in ctl.symbolic_atoms.by_signature("bound", 1):
-        return atom.symbol.arguments[0].number
-    return None
+    """hapx.reach: the fewest steps after ``state.step`` at which every goal literal
+    may be known; None when no number of steps up to ``max_layer`` can."""
+    known = {lit for lit, _ in state.knows} | set(state.initial)
+    return reachability(facts).bound(known, most=max_layer)
 
 
 def horizons(bound: int, most: int, schedule: str = "linear") -> Iterator[int]:

@@ -1,0 +1,118 @@
+"""A lower bound on the length of a path plan: relaxed reachability of knowledge.
+
+Layer K over-approximates the literals that can be *known* K steps after the
+knowledge state: every literal the state knows (about any step, or about the
+initial state); the effects of possible actions whose conditions are reachable
+(causation); both results of a sensing action (sensing); both signs of the
+conditions of an applied effect proposition (postdiction); every literal of a
+oneof/or group one of whose literals is reachable.  Nothing is ever deleted, so
+the layers only grow; an action is possible in a layer when its executability
+conditions are reachable there.  The first layer that reaches every goal literal
+bounds the horizon from below; when the layers stop growing before that, no path
+plan exists at any horizon (the planner is not even started).
+
+This is a planning heuristic, not part of the h-approximation, and it is computed
+here in Python: as a logic program (one copy of the literals per layer) clingo's
+grounder needs tens of seconds for doors15's 60 layers; this loop needs
+milliseconds.  Its soundness as a bound is tested against the planner.
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from collections.abc import Iterable
+
+import clingo
+
+
+def _neg(lit: str) -> str:
+    return lit[4:-1] if lit.startswith("neg(") else f"neg({lit})"
+
+
+def _both(lit: str) -> tuple[str, str]:
+    fluent = lit[4:-1] if lit.startswith("neg(") else lit
+    return fluent, f"neg({fluent})"
+
+
+class Reachability:
+    """The domain of a problem's facts, indexed once for many bounds."""
+
+    def __init__(self, facts: str) -> None:
+        ctl = clingo.Control(logger=lambda c, m: None)
+        ctl.add("base", [], facts)
+        ctl.ground([("base", [])])
+
+        def pairs(name: str) -> list[tuple[str, str]]:
+            return [
+                (str(a.symbol.arguments[0]), str(a.symbol.arguments[1]))
+                for a in ctl.symbolic_atoms.by_signature(name, 2)
+            ]
+
+        def singles(name: str) -> list[str]:
+            return [str(a.symbol.arguments[0]) for a in ctl.symbolic_atoms.by_signature(name, 1)]
+
+        exogenous = set(singles("ea"))
+        self.actions = sorted(set(singles("a")) - exogenous)
+        self.pre: dict[str, list[str]] = defaultdict(list)
+        for a, lit in pairs("hasPre"):
+            self.pre[a].append(lit)
+        eps: dict[str, list[str]] = defaultdict(list)
+        for a, e in pairs("hasEP"):
+            eps[a].append(e)
+        cond: dict[str, list[str]] = defaultdict(list)
+        for e, lit in pairs("hasCond"):
+            cond[e].append(lit)
+        eff = dict(pairs("hasEff"))
+        # per action: (conditions, effect) of each EP, the sensed fluents' literals,
+        # and the literals postdiction may give (both signs of every condition)
+        self.effects: dict[str, list[tuple[list[str], str]]] = {
+            a: [(cond[e], eff[e]) for e in eps[a] if e in eff] for a in self.actions
+        }
+        self.gives: dict[str, set[str]] = {a: set() for a in self.actions}
+        for a, f in pairs("hasKP"):
+            if a in self.gives:
+                self.gives[a] |= set(_both(f))
+        for a in self.actions:
+            for conds, _ in self.effects[a]:
+                for c in conds:
+                    self.gives[a] |= set(_both(c))
+        groups: dict[str, set[str]] = defaultdict(set)
+        for g, lit in pairs("oneof") + [(f"or:{g}", lit) for g, lit in pairs("orClause")]:
+            groups[g] |= set(_both(lit))
+        self.group_of: dict[str, list[set[str]]] = defaultdict(list)
+        for members in groups.values():
+            for lit in members:
+                self.group_of[lit].append(members)
+        self.goal = sorted(set(singles("goal")) | set(singles("sGoal")))
+
+    def _close(self, reached: set[str], new: Iterable[str]) -> None:
+        todo = [lit for lit in new if lit not in reached]
+        reached.update(todo)
+        while todo:
+            lit = todo.pop()
+            for members in self.group_of.get(lit, ()):
+                for other in members - reached:
+                    reached.add(other)
+                    todo.append(other)
+
+    def bound(self, known: Iterable[str], goal: Iterable[str] | None = None,
+              most: int = 1000) -> int | None:
+        """The fewest steps after which every goal literal may be known, starting
+        from the literals ``known``; None when no number of steps (up to ``most``)
+        can do it."""
+        goal = list(self.goal if goal is None else goal)
+        reached: set[str] = set()
+        self._close(reached, known)
+        for k in range(most + 1):
+            if all(g in reached for g in goal):
+                return k
+            new: set[str] = set()
+            for a in self.actions:
+                if all(p in reached for p in self.pre.get(a, ())):
+                    new |= self.gives[a]
+                    new |= {e for conds, e in self.effects[a] if all(c in reached for c in conds)}
+            size = len(reached)
+            self._close(reached, new)
+            if len(reached) == size:
+                return None  # a fixpoint without the goal
+        return None
