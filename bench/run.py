@@ -278,7 +278,56 @@ def job_online(
     )
 
 
+def job_path_online(
+    domain: str,
+    problem: str,
+    world: str,
+    max_horizon: int,
+    budget: float,
+    max_actions: int = 0,
+    window: int = -1,
+    goals: list[str] | None = None,
+    max_steps: int = 0,
+) -> None:
+    """One run of the path controller (hapx.online) against a simulated world."""
+    from hapx import api
+    from hapx.controller import Settings
+    from hapx.online import OnlineController
+    from hapx.world import SimulatedWorld
+
+    facts = api.translate(domain, problem)
+    settings = Settings(
+        max_horizon=max_horizon,
+        max_actions=max_actions,
+        budget=budget,
+        past_window=window,
+        max_steps=max_steps,
+    )
+    start = time.perf_counter()
+    ctl = OnlineController(facts, SimulatedWorld(facts, world), settings, goals=goals or ())
+    final = ctl.run()
+    plans = [e for e in ctl.events if e["event"] == "plan"]
+    emit(
+        goal=final["event"] == "goal",
+        reason=final.get("reason", ""),
+        actions=[e["action"] for e in ctl.events if e["event"] == "exec"],
+        events=[
+            e for e in ctl.events if e["event"] in ("postdicted", "explained", "goal", "failed")
+        ],
+        replan_ms=ctl.replan_ms,
+        decision_ms=ctl.decision_ms,
+        step_ms=ctl.step_ms,
+        first_plan_ms=plans[0]["ms"] if plans else None,
+        horizons=[e["horizon"] for e in plans],
+        goals_reached=sum(1 for e in ctl.events if e["event"] == "goal"),
+        time_s=time.perf_counter() - start,
+        window=ctl.window,
+        rolling=ctl.rolling_ok,
+    )
+
+
 JOBS: dict[str, Callable[..., None]] = {
+    "path_online": job_path_online,
     "plan": job_plan,
     "horizon": job_horizon,
     "size": job_size,
@@ -854,7 +903,133 @@ def machine() -> str:
     )
 
 
-SECTIONS = ("offline", "online", "families", "case", "time", "configs")
+# K-replanner's median wall time per hidden state (issue "Planning at robot speed").
+KREPLANNER = {"doors5": 0.96, "unix1": 0.71, "medpks010": 0.22, "colorballs2-2": 0.96,
+              "wumpus05": 0.93}
+PATH_STATES = 10  # sampled true states per instance for the path controller
+HEAVY = {"doors15", "wumpus10"}  # 1680 / 1000+ ground actions: fewer states
+
+
+def section_paths(args: argparse.Namespace) -> str:
+    """The path controller: the case study beside the tree controller, the contingent
+    instances with 10 sampled states, and a lifelong run."""
+    from hapx import api
+
+    parts = ["## 0. Path plans from the knowledge state (hapx.online, the default controller)"]
+    # -- the case study, path and tree controller, one after the other --------------
+    base = {"domain": str(BAALL / "domain.pddl"), "problem": str(BAALL / "problem.pddl")}
+    base |= {"world": (BAALL / "world.lp").read_text(), "max_actions": 1}
+    runs = {
+        "paths (default)": run_child(
+            {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0}, 420),
+        "tree (Settings(paths=False))": run_child(
+            {"job": "online", **base, "k": 7, "max_horizon": 20, "budget": 300.0}, 420),
+        "tree, W = 3": run_child(
+            {"job": "online", **base, "k": 7, "max_horizon": 20, "budget": 300.0, "window": 3},
+            420),
+    }
+    rows, stats = [], {}
+    for mode, r in runs.items():
+        dec, rep = latency(r.get("decision_ms", [])), latency(r.get("replan_ms", []))
+        stats[mode] = (r.get("first_plan_ms"), rep[0], rep[1], r.get("time_s"))
+        rows.append([mode, r.get("error") or ("goal" if r.get("goal") else "failed"),
+                     r.get("horizons"), len(r.get("actions", [])), r.get("first_plan_ms"),
+                     rep[0], rep[1], dec[0], r.get("time_s"), r.get("wall_s"), r.get("rss_mb")])
+    p, t = stats["paths (default)"], stats["tree (Settings(paths=False))"]
+    rows.append(["ratio tree / paths", None, None, None,
+                 *(f"{b / a:.0f}x" if a and b else None
+                   for a, b in list(zip(p, t, strict=True))[:3]),
+                 None, f"{t[3] / p[3]:.0f}x" if p[3] and t[3] else None, None, None])
+    events = runs["paths (default)"].get("events", [])
+    head = ["controller", "result", "plan horizons", "actions", "first plan (ms)",
+            "re-plan median (ms)", "re-plan worst (ms)", "decision median (ms)",
+            "run (s)", "process (s)", "peak RSS (MB)"]
+    parts.append(
+        "### 0a. The case study: domains/baall, world.lp, `Settings(max_actions=1)`\n\n"
+        "The three runs one after the other, nothing else running. *first plan* = the first "
+        "`plan` event's `ms` (from the start of `run()`, the initial state update included); "
+        "*re-plan* = `replan_ms`: from the world's answer to the next decision, for every "
+        "step at which the controller made a new plan (state update, bound and solve); "
+        "*decision* = every step (kept plans included). Events of the path run: "
+        + ", ".join(f"`{e['event']} {e.get('literal') or e.get('action') or ''}@{e.get('step')}`"
+                    for e in events)
+        + "\n\n" + table(head, rows)
+    )
+    # -- the contingent instances, 10 states each --------------------------------------
+    dirs = instances(args.quick)
+    jobs, keys = [], []
+    for d in dirs:
+        domain, problem = str(d / "domain.pddl"), str(d / "problem.pddl")
+        facts = api.translate(domain, problem)
+        count = 1 if args.quick else (3 if d.name in HEAVY else PATH_STATES)
+        for i, state in enumerate(sample_states(facts, count)):
+            world = "".join(f"true({f}).\n" for f in state)
+            job = {"job": "path_online", "domain": domain, "problem": problem, "world": world,
+                   "max_horizon": 60, "budget": TIME_LIMIT}
+            jobs.append((job, TIME_LIMIT + 60))
+            keys.append((d.name, i + 1))
+    results: dict[str, list[dict]] = {}
+    for (name, _), r in zip(keys, parallel(jobs, args.jobs), strict=True):
+        results.setdefault(name, []).append(r)
+    rows = []
+    for name, rs in results.items():
+        ok = [r for r in rs if r.get("goal")]
+        walls = [r["wall_s"] for r in rs]
+        reasons = sorted({(r.get("reason") or r.get("error") or r.get("killed") or "")[:60]
+                          for r in rs if not r.get("goal")} - {""})
+        rows.append([name, f"{len(ok)}/{len(rs)}", statistics.median(walls),
+                     statistics.median([r["wall_s"] for r in ok]) if ok else None,
+                     max(walls), KREPLANNER.get(name),
+                     statistics.median([len(r.get("actions", [])) for r in rs]),
+                     statistics.median([len(r.get("replan_ms", [])) for r in rs]),
+                     max((r.get("rss_mb") or 0) for r in rs), "; ".join(reasons) or None])
+    head = ["instance", "goal", "median wall per state (s)", "median wall, goal runs (s)",
+            "worst wall (s)", "K-replanner median (s)", "median actions",
+            "median re-plans", "peak RSS (MB)", "why not"]
+    parts.append(
+        "### 0b. Contingent benchmarks online, path controller\n\n"
+        f"{PATH_STATES} sampled true states per instance (3 for doors15 and wumpus10: a run "
+        "there costs up to the budget), the same sampling as section 1b; "
+        "`Settings(max_horizon=60, budget=60)`, the default window "
+        f"({runs['paths (default)'].get('window')}). *wall* is the child process from "
+        "start to exit (Python start, imports and translation included), "
+        f"{args.jobs} at a time.\n\n" + table(head, rows)
+    )
+    # -- a lifelong run: goals alternating between the ends of a flat -----------------
+    n = 4
+    flat = families.flat(n, GENERATED / f"lifelong-{n}")
+    goals = [f"goal(at(r{n})).\n" if i % 2 == 0 else "goal(at(r0)).\n" for i in range(2000)]
+    world = "true(at(r0)).\n"  # every door works
+    life = {}
+    for steps in (100, 1000):
+        job = {"job": "path_online", "domain": flat["domain"], "problem": flat["problem"],
+               "world": world, "max_horizon": 20, "budget": 3000.0, "goals": goals,
+               "max_steps": steps, "max_actions": 1}
+        life[steps] = run_child(job, 3600)
+    rows = []
+    for steps, r in life.items():
+        ms = r.get("step_ms", [])
+        early = ms[10:110]
+        late = ms[-100:]
+        rows.append([steps, len(ms), r.get("goals_reached"), r.get("time_s"),
+                     statistics.median(early) if early else None,
+                     statistics.median(late) if late else None,
+                     f"{statistics.median(late) / statistics.median(early):.2f}x"
+                     if early and late else None, max(ms) if ms else None, r.get("rss_mb")])
+    ratio = (life[1000].get("rss_mb") or 0) / (life[100].get("rss_mb") or 1)
+    head = ["steps", "decisions", "goals reached", "run (s)", "median decision, steps 10-110 (ms)",
+            "median decision, last 100 (ms)", "last / early", "worst (ms)", "peak RSS (MB)"]
+    parts.append(
+        f"### 0c. A lifelong run: flat-{n} (bench/families.py), goals alternating between "
+        f"r{n} and r0 (`--goals`), every door working, `Settings(max_actions=1)`, "
+        "stopped by `max_steps`\n\n*decision* = `step_ms`: from the world's answer to the "
+        f"next action, every step. Peak memory, 1000 steps / 100 steps: {ratio:.2f}x.\n\n"
+        + table(head, rows)
+    )
+    return "\n\n".join(parts)
+
+
+SECTIONS = ("paths", "offline", "online", "families", "case", "time", "configs")
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -135,6 +135,9 @@ class Settings:
     # planning); False: the tree controller below.  optimize, time and from_scratch
     # always use the tree controller.
     paths: bool | None = None
+    # The path controller: at most this many steps in the whole run (0: no limit; the
+    # budget still ends it).  max_horizon bounds each path (steps ahead of the state).
+    max_steps: int = 0
 
 
 class Controller:

@@ -113,6 +113,7 @@ class OnlineController:
         self.replan_ms: list[float] = []  # planning time of every re-plan
         self.decision_ms: list[float] = []  # from the world's answer to the next action
         self.update_ms: list[float] = []  # every state update
+        self.step_ms: list[float] = []  # every step: the world's answer to the next action
         self.reported: set[str] = set()  # postdicted literals already reported
         self.explained: list[tuple[str, int]] = []  # abduced exogenous actions, in order
         self.exo_forgotten = 0  # how many of them lie before the window (and were dropped)
@@ -179,8 +180,13 @@ class OnlineController:
                     return self.events[-1]
             else:
                 self.decision_ms.append((time.perf_counter() - answered) * 1000)
-            if self._remaining() <= 0 and not self._goal_known(state):
+            self.step_ms.append((time.perf_counter() - answered) * 1000)
+            if self._goal_known(state):
+                continue
+            if self._remaining() <= 0:
                 return self._fail("time budget exhausted")
+            if self.s.max_steps and step >= self.s.max_steps:
+                return self._fail(f"step limit {self.s.max_steps} reached without the goal")
 
     def _monitor(self, step: int) -> None:
         reports = self.world.monitor(step)

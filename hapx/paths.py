@@ -131,13 +131,13 @@ def plan_path(
                 status = "timeout"
                 break
         horizon = state.step + length
+        if not _ground_until(planner, horizon, began, timeout):
+            status = "timeout"
+            break
+        remaining = None if timeout is None else timeout - (time.perf_counter() - began)
         tried.append(length)
         found: list[list[clingo.Symbol]] = []
-
-        def keep(model: clingo.Model) -> None:
-            found[:] = [model.symbols(shown=True)]
-
-        res = planner.solve(horizon, timeout=remaining, on_model=keep)
+        res = planner.solve(horizon, timeout=remaining, on_model=_keeper(found))
         if found:
             ms = (time.perf_counter() - began) * 1000
             return PathResult("plan", read_path(found[0], state.step, horizon, ms), length,
@@ -172,6 +172,25 @@ def split_atom(text: str) -> tuple[str, list[str]]:
             last = j + 1
     args.append(text[last:-1])
     return text[:i], args
+
+
+def _keeper(found: list[list[clingo.Symbol]]):
+    """An on_model callback that keeps the shown atoms of the last model in ``found``."""
+
+    def keep(model: clingo.Model) -> None:
+        found[:] = [model.symbols(shown=True)]
+
+    return keep
+
+
+def _ground_until(planner: Planner, horizon: int, began: float, timeout: float | None) -> bool:
+    """Ground the slices up to ``horizon`` one by one while there is time (grounding
+    cannot be interrupted; a slice is the unit).  False: out of time."""
+    while planner.grounded < horizon:
+        if timeout is not None and time.perf_counter() - began >= timeout:
+            return False
+        planner.extend(planner.grounded + 1)
+    return True
 
 
 def read_path(
@@ -275,7 +294,6 @@ class RollingPlanner:
         if bound is None:
             return PathResult("no-plan", None, None, None, (time.perf_counter() - began) * 1000)
         offset = self._switch(state)
-        self.planner.extend(self.window + bound)
         tried: list[int] = []
         status = "no-plan"
         for length in horizons(bound, max_horizon, schedule):
@@ -285,13 +303,15 @@ class RollingPlanner:
                 if remaining <= 0:
                     status = "timeout"
                     break
+            if not _ground_until(self.planner, self.window + length, began, timeout):
+                status = "timeout"
+                break
+            remaining = None if timeout is None else timeout - (time.perf_counter() - began)
             tried.append(length)
             found: list[list[clingo.Symbol]] = []
-
-            def keep(model: clingo.Model) -> None:
-                found[:] = [model.symbols(shown=True)]
-
-            res = self.planner.solve(self.window + length, timeout=remaining, on_model=keep)
+            res = self.planner.solve(
+                self.window + length, timeout=remaining, on_model=_keeper(found)
+            )
             if found:
                 ms = (time.perf_counter() - began) * 1000
                 path = read_path(found[0], self.window, self.window + length, ms, offset)

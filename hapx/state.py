@@ -124,7 +124,8 @@ def update(
     for atom in narrative:
         planner.ctl.assign_external(atom, True)
     # nothing is decided at the step reached: its actions are the planner's business
-    planner.ctl.assign_external(clingo.Function("idle", [clingo.Number(upto), clingo.Number(0)]), True)
+    idle = clingo.Function("idle", [clingo.Number(upto), clingo.Number(0)])
+    planner.ctl.assign_external(idle, True)
     return _solve_update(planner.ctl, upto, 0, exo_allowed, began)
 
 

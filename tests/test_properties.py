@@ -12,22 +12,13 @@ from __future__ import annotations
 
 import time
 
-import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from hapx.planner import solve_models  # never skipped: soundness is the release blocker
 from tests.door import DOOR
 from tests.reference import Problem, check_plan, failure_message, postdictive
 from tests.strategies import GenProblem, problems
-
-try:
-    from hapx.planner import solve_models
-except ImportError:  # the planner is written in parallel
-    solve_models = None
-
-needs_planner = pytest.mark.skipif(
-    solve_models is None, reason="hapx.planner.solve_models not available yet"
-)
 
 HORIZONS = (1, 2, 3)
 MODELS = 5  # answer sets judged per horizon
@@ -56,7 +47,6 @@ def judge_all(gp: GenProblem, stats: dict | None = None, consts: dict | None = N
                     stats["postdiction"] += 1
 
 
-@needs_planner
 @settings(
     max_examples=220,
     deadline=None,
@@ -68,7 +58,6 @@ def test_planner_is_sound(gp: GenProblem) -> None:
     judge_all(gp)
 
 
-@needs_planner
 @settings(
     max_examples=100,
     deadline=None,
@@ -81,7 +70,6 @@ def test_planner_is_sound_with_a_past_window(gp: GenProblem, window: int) -> Non
     judge_all(gp, consts={"past_window": window})
 
 
-@needs_planner
 def test_generated_problems_have_branching_postdictive_plans() -> None:
     """The generator is not vacuous: plans with splits and postdiction occur."""
     stats = {
@@ -176,7 +164,6 @@ def test_reference_judges_any_plan_dict(pp) -> None:
 
 
 
-@needs_planner
 def test_door_every_answer_set_is_sound_and_postdiction_happens() -> None:
     problem = Problem.from_facts(DOOR)
     postdicted = set()

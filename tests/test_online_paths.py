@@ -1,0 +1,292 @@
+"""The path controller (hapx.online): the case study, the door, goals that arrive,
+the rolling programs against fresh ones, and soundness on random problems.
+
+Soundness here is judged against the simulated world itself: every literal of
+every knowledge state of the lived path (knowledge about the window, and about the
+initial state) is true in the real trajectory, the world never saw an action whose
+executability condition was false, and a goal is only claimed where it holds.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from hapx.api import translate
+from hapx.controller import Controller, Settings
+from hapx.online import OnlineController, make_controller
+from hapx.online import _goal_literals as goal_literals
+from hapx.world import SimulatedWorld
+from tests.reference import Problem, check_plan, failure_message
+from tests.strategies import GenProblem, problems
+
+BAALL = ("domains/baall/domain.pddl", "domains/baall/problem.pddl")
+DOOR = ("domains/door/domain.pddl", "domains/door/problem.pddl")
+
+
+def run(files, world: str, keep: bool = False, **kw) -> OnlineController:
+    facts = translate(*files)
+    settings = Settings(**{"budget": 3600, **{k: v for k, v in kw.items() if k != "rolling"}})
+    ctl = OnlineController(facts, SimulatedWorld.from_file(facts, world) if world.endswith(".lp")
+                           else SimulatedWorld(facts, world), settings, keep_history=keep,
+                           rolling=kw.get("rolling"))
+    ctl.run()
+    return ctl
+
+
+def strip(events: list[dict]) -> list[dict]:
+    return [{k: v for k, v in e.items() if k != "ms"} for e in events]
+
+
+@pytest.fixture(scope="module")
+def story() -> OnlineController:
+    return run(BAALL, "domains/baall/world.lp", keep=True, max_actions=1)
+
+
+def test_the_case_study_on_paths(story: OnlineController) -> None:
+    events = story.events
+    assert [e["horizon"] for e in events if e["event"] == "plan"] == [7, 12, 13]
+    assert [e for e in events if e["event"] == "explained"] == [
+        {"event": "explained", "action": "exoclosed(d3)", "step": 7}]
+    assert {"event": "postdicted", "literal": "ab_doopen(d1)", "step": 0} in events
+    assert events[-1] == {"event": "goal", "step": 13}
+    # the chair never tries the broken door again, and drives through d2, d3, d4
+    execs = [e["action"] for e in events if e["event"] == "exec"]
+    assert not [a for a in execs[2:] if "d1" in a]
+    assert {"drive(d2,bedroom,office)", "drive(d3,study,hallway)",
+            "drive(d4,hallway,bathroom)"} <= set(execs)
+    # a path plan assumes results; the first one assumed the door d1 would open
+    first = next(e for e in events if e["event"] == "plan")
+    assert {"literal": "open(d1)", "step": 1} in first["assumed"]
+
+
+def test_the_lived_states_of_the_case_study_are_true(story: OnlineController) -> None:
+    world = story.world
+    for step, state in story.states.items():
+        for lit, t in state.knows:
+            assert world.holds(lit, t), (step, lit, t)
+        for lit in state.initial:
+            assert world.holds(lit, 0), (step, lit)
+    # postdiction inside the window: at step 2 the abnormality of d1 is known
+    assert ("ab_doopen(d1)", 0) in story.states[2].knows
+
+
+def test_a_world_where_nothing_goes_wrong_keeps_the_first_path() -> None:
+    ctl = run(BAALL, "domains/baall/world_ok.lp", max_actions=1)
+    assert [e["horizon"] for e in ctl.events if e["event"] == "plan"] == [7]
+    assert ctl.events[-1] == {"event": "goal", "step": 7}
+
+
+@pytest.mark.parametrize("world", ["domains/baall/world.lp", "domains/baall/world_ok.lp"])
+def test_rolling_programs_give_the_same_run_as_fresh_ones(world: str) -> None:
+    """rolling.lp shifts the steps and switches the state as externals; a program per
+    decision with the state as facts must give the same events."""
+    rolling = run(BAALL, world, max_actions=1, rolling=True)
+    fresh = run(BAALL, world, max_actions=1, rolling=False)
+    assert strip(rolling.events) == strip(fresh.events)
+
+
+def test_the_door() -> None:
+    ok = run(DOOR, "")
+    assert ok.events[-1] == {"event": "goal", "step": 2}
+    assert {"event": "postdicted", "literal": "neg(ab_doopen(d1))", "step": 0} in ok.events
+    broken = run(DOOR, "true(ab_doopen(d1)).")
+    assert broken.events[-1]["event"] == "failed"
+    assert "no plan from step 2" in broken.events[-1]["reason"]
+    assert {"event": "postdicted", "literal": "ab_doopen(d1)", "step": 0} in broken.events
+
+
+def test_goals_that_arrive_while_running() -> None:
+    facts = translate(*BAALL)
+    world = SimulatedWorld.from_file(facts, "domains/baall/world_ok.lp")
+    goals = ["goal(at(bedroom)).\n", "goal(at(bathroom)).\n"]
+    ctl = OnlineController(facts, world, Settings(max_actions=1, budget=3600), goals=goals)
+    final = ctl.run()
+    reached = [e for e in ctl.events if e["event"] == "goal"]
+    assert [e["index"] for e in reached] == [0, 1, 2]
+    assert final == reached[-1]
+    for e, lit in zip(reached, ["at(bathroom)", "at(bedroom)", "at(bathroom)"], strict=True):
+        assert world.holds(lit, e["step"]), e
+    assert reached[0]["step"] < reached[1]["step"] < reached[2]["step"]
+
+
+def test_make_controller_chooses() -> None:
+    facts = translate(*DOOR)
+    world = SimulatedWorld(facts, "")
+    assert isinstance(make_controller(facts, world, Settings()), OnlineController)
+    assert isinstance(make_controller(facts, world, Settings(optimize=True)), Controller)
+    assert isinstance(make_controller(facts, world, Settings(paths=False)), Controller)
+    timed = translate("domains/commute/domain.pddl", "domains/commute/problem.pddl")
+    world = SimulatedWorld.from_file(timed, "domains/commute/world.lp")
+    assert isinstance(make_controller(timed, world, Settings()), Controller)
+
+
+def test_a_budget_that_is_too_small_ends_the_run_with_a_reason() -> None:
+    ctl = run(BAALL, "domains/baall/world.lp", max_actions=1, budget=0.0)
+    assert ctl.events[-1]["event"] == "failed"
+    assert "budget" in ctl.events[-1]["reason"]
+
+
+def test_cli_online_goals(tmp_path) -> None:
+    goals = tmp_path / "goals.txt"
+    goals.write_text("; back to bed, then the bathroom again\nweak (at bedroom)\n\n(at bathroom)\n")
+    cmd = [sys.executable, "tools/run.py", "online", *BAALL, "--world",
+           "domains/baall/world_ok.lp", "--concurrency", "1", "--json", "--goals", str(goals)]
+    out = subprocess.run(cmd, capture_output=True, text=True, check=False)
+    assert out.returncode == 0, out.stderr
+    events = [json.loads(line) for line in out.stdout.splitlines()]
+    assert [e["index"] for e in events if e["event"] == "goal"] == [0, 1, 2]
+
+
+def test_cli_online_bad_goals_file(tmp_path) -> None:
+    goals = tmp_path / "goals.txt"
+    goals.write_text("weak (at bedroom)\n(at kitchen)\n")
+    cmd = [sys.executable, "tools/run.py", "online", *BAALL, "--world",
+           "domains/baall/world_ok.lp", "--goals", str(goals)]
+    out = subprocess.run(cmd, capture_output=True, text=True, check=False)
+    assert out.returncode == 2
+    assert out.stderr.startswith(f"{goals}:2:5: error:"), out.stderr
+    assert "Traceback" not in out.stderr
+
+
+# -- soundness on random problems and worlds ------------------------------------------
+
+class Recorder:
+    """The simulated world, with every outcome kept."""
+
+    def __init__(self, world: SimulatedWorld) -> None:
+        self.world = world
+        self.failed: list[tuple[int, str]] = []
+
+    def monitor(self, step: int) -> list[str]:
+        return self.world.monitor(step)
+
+    def execute(self, step: int, actions: list[str]):
+        out = self.world.execute(step, actions)
+        self.failed += [(step, a) for a in out.failed]
+        return out
+
+
+COUNTS = {"runs": 0, "goal": 0, "states": 0, "literals": 0, "postdicted": 0, "explained": 0,
+          "replans": 0}
+
+
+def lived_plan(ctl: OnlineController) -> dict:
+    """The lived path as a SPEC §3 plan dict for the possible-worlds reference: the
+    executed and the abduced exogenous actions, every sensing result a split that the
+    path follows, and the knowledge of every state at its step."""
+    occ = [(e["step"], e["action"]) for e in ctl.events if e["event"] in ("exec", "explained")]
+    sensed = {e["step"]: e["literal"] for e in ctl.events if e["event"] == "sensed"}
+    last = max(ctl.states)
+    branch_at, branches, current = {}, [], 0
+    for t in range(last + 1):
+        branch_at[t] = current
+        if t in sensed:
+            lit = sensed[t]
+            fluent = lit[4:-1] if lit.startswith("neg(") else lit
+            child = len(branches) + 1
+            branches.append({"step": t, "parent": current, "child": child,
+                             "literal": f"neg({fluent})"})
+            if lit.startswith("neg("):
+                current = child
+    knowledge = [{"literal": lit, "step": t, "at": n, "branch": branch_at[n]}
+                 for n, state in ctl.states.items() for lit, t in state.knows]
+    knowledge += [{"literal": lit, "step": 0, "at": n, "branch": branch_at[n]}
+                  for n, state in ctl.states.items() for lit in state.initial]
+    return {"status": "plan", "horizon": last,
+            "occurrences": [{"action": a, "step": t, "branch": branch_at[t]} for t, a in occ],
+            "branches": branches,
+            "leaves": [{"branch": b, "goal": False} for b in range(len(branches) + 1)],
+            "knowledge": knowledge}
+
+
+def judge_run(facts: str, true: str, window: int, rolling: bool, exogenous: bool = False) -> None:
+    """The lived states against the possible-worlds reference (every world that agrees
+    with the sensing results, with the abduced exogenous actions) and, unless
+    exogenous actions really happen (``exogenous``: the h-approximation assumes
+    that nothing happens that is not abduced), against the real world."""
+    world = Recorder(SimulatedWorld(facts, true))
+    settings = Settings(max_horizon=5, budget=30, past_window=window, max_steps=12)
+    ctl = OnlineController(facts, world, settings, keep_history=True, rolling=rolling)
+    final = ctl.run()
+    assert final["event"] in ("goal", "failed"), final
+    assert not world.failed, (
+        f"executed with a false precondition: {world.failed}\n{facts}\n{true}\n{ctl.events}")
+    if ctl.states:
+        problem = Problem.from_facts(facts.replace("sGoal(", "goal("))
+        plan = lived_plan(ctl)
+        report = check_plan(problem, plan)
+        bad = [v for v in report.violations if v.kind == "knows"]
+        assert not bad, failure_message(problem, plan, report, bad)
+    COUNTS["runs"] += 1
+    COUNTS["postdicted"] += sum(1 for e in ctl.events if e["event"] == "postdicted")
+    COUNTS["explained"] += sum(1 for e in ctl.events if e["event"] == "explained")
+    COUNTS["replans"] += max(0, sum(1 for e in ctl.events if e["event"] == "plan") - 1)
+    if exogenous:
+        return
+    judge = world.world
+    for step, state in ctl.states.items():
+        for lit, t in state.knows:
+            assert judge.holds(lit, t), (
+                f"unsound: at step {step} known {lit} about step {t}\n{facts}\n{true}")
+        for lit in state.initial:
+            assert judge.holds(lit, 0), f"unsound initial {lit} at {step}\n{facts}\n{true}"
+        COUNTS["states"] += 1
+        COUNTS["literals"] += len(state.knows)
+    if final["event"] == "goal":
+        COUNTS["goal"] += 1
+        for lit in goal_literals(facts):
+            assert judge.holds(lit, final["step"]), (lit, final, facts, true)
+
+
+def true_state(gp: GenProblem, pick: int) -> tuple[Problem, str] | None:
+    problem = Problem.from_facts(gp.facts)
+    worlds = problem.worlds()
+    if not worlds:
+        return None
+    state = worlds[pick % len(worlds)]
+    return problem, "".join(
+        f"true({f})." for i, f in enumerate(problem.fluents) if state >> i & 1)
+
+
+@settings(max_examples=int(__import__("os").environ.get("N1","80")), deadline=None, database=None,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@given(problems(), st.integers(0, 1 << 20), st.sampled_from([1, 2, 4]), st.booleans())
+def test_path_controller_acts_soundly(gp: GenProblem, pick: int, window: int,
+                                      rolling: bool) -> None:
+    picked = true_state(gp, pick)
+    if picked is not None:
+        judge_run(gp.facts, picked[1], window, rolling)
+
+
+@settings(max_examples=60, deadline=None, database=None,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@given(problems(), st.integers(0, 1 << 20), st.integers(0, 3), st.booleans(), st.data())
+def test_path_controller_explains_soundly(gp: GenProblem, pick: int, when: int, sign: bool,
+                                          data) -> None:
+    """An exogenous action really happens: whatever is abduced, the lived states stay
+    true in the real world."""
+    normal = [f for f in gp.fluents if not f.startswith("ab_")]
+    target = data.draw(st.sampled_from(normal))
+    effect = target if sign else f"neg({target})"
+    facts = gp.facts + f"a(exo). ea(exo). hasEP(exo,ep(exo,0)). hasEff(ep(exo,0),{effect}).\n"
+    picked = true_state(GenProblem(facts, gp.fluents, gp.actions), pick)
+    if picked is not None:
+        judge_run(facts, picked[1] + f"happens(exo,{when}).", 2, data.draw(st.booleans()),
+                  exogenous=True)
+
+
+def test_the_random_runs_were_not_vacuous() -> None:
+    """Runs after the two properties above: they reached goals, re-planned, postdicted
+    and explained."""
+    assert COUNTS["runs"] >= 60, COUNTS
+    assert COUNTS["goal"] >= 20, COUNTS
+    assert COUNTS["literals"] >= 150, COUNTS
+    print(f"\nrandom runs: {COUNTS}")
+    assert COUNTS["replans"] >= 10, COUNTS
+    assert COUNTS["postdicted"] + COUNTS["explained"] >= 5, COUNTS

@@ -1,0 +1,132 @@
+"""Path plans (encodings/path.lp) and the relaxed-reachability bound (hapx.reach).
+
+* Soundness: a path plan's knowledge holds in every possible world that agrees with
+  the path's assumed sensing results.  A path is judged by the possible-worlds
+  reference as the tree it stands for: every assumed result is a split, the path
+  follows the assumed side (a child branch when the assumption is negative).
+* The bound: no path plan is shorter than hapx.reach says, and when it says no
+  number of steps can do, no path plan exists up to a horizon well beyond.
+"""
+
+from __future__ import annotations
+
+from hypothesis import HealthCheck, given, settings
+
+from hapx.paths import read_path, split_atom
+from hapx.planner import encoding_files, solve_raw
+from hapx.reach import Reachability
+from tests.reference import Problem, check_plan, failure_message
+from tests.strategies import GenProblem, problems
+
+PATH = encoding_files(["hapx_base", "path"])
+PATH_CONSTS = {"max_branch": 0, "strong_goals": 0}
+
+
+def path_as_tree(atoms: list, horizon: int) -> dict:
+    """The SPEC §3 plan dict of the tree a path stands for."""
+    occ, assumed, knows, goal = [], {}, [], False
+    for atom in atoms:
+        name, args = split_atom(str(atom))
+        if name == "occ":
+            occ.append((int(args[1]), args[0]))
+        elif name == "assumed":
+            assumed[int(args[1])] = args[0]
+        elif name == "knows":
+            knows.append((args[0], int(args[1]), int(args[2])))
+        elif name == "wGoal" and int(args[0]) == horizon:
+            goal = True
+    branch_at: dict[int, int] = {}  # step -> the path's branch id there
+    current, next_id, branches = 0, 1, []
+    for t in range(horizon + 1):
+        branch_at[t] = current
+        if t in assumed:
+            lit = assumed[t]
+            fluent = lit[4:-1] if lit.startswith("neg(") else lit
+            branches.append(
+                {"step": t, "parent": current, "child": next_id, "literal": f"neg({fluent})"}
+            )
+            if lit.startswith("neg("):
+                current = next_id
+            next_id += 1
+    leaves = [{"branch": b, "goal": goal and b == current} for b in range(next_id)]
+    return {
+        "status": "plan",
+        "horizon": horizon,
+        "occurrences": [{"action": a, "step": t, "branch": branch_at[t]} for t, a in occ],
+        "branches": branches,
+        "leaves": leaves,
+        "knowledge": [
+            {"literal": lit, "step": t, "at": t1, "branch": branch_at[t1]} for lit, t, t1 in knows
+        ],
+    }
+
+
+STATS = {"paths": 0, "assumed": 0, "negative": 0}
+
+
+@settings(max_examples=150, deadline=None, database=None,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@given(problems())
+def test_path_plans_are_sound_under_their_assumptions(gp: GenProblem) -> None:
+    # a path is a weak plan: its leaf reaches the goal, the other sides are not planned
+    problem = Problem.from_facts(gp.facts.replace("sGoal(", "goal("))
+    for h in (1, 2, 3):
+        for atoms, _ in solve_raw(gp.facts, h, PATH, PATH_CONSTS, limit=5):
+            plan = path_as_tree(atoms, h)
+            report = check_plan(problem, plan)
+            assert not report.violations, failure_message(problem, plan, report, report.violations)
+            STATS["paths"] += 1
+            assumed = [str(a.arguments[0]) for a in atoms if a.match("assumed", 3)]
+            STATS["assumed"] += len(assumed)
+            STATS["negative"] += sum(1 for lit in assumed if lit.startswith("neg("))
+
+
+def test_path_plans_sampled_were_not_vacuous() -> None:
+    """Runs after the property above (pytest keeps the file's order): it judged paths
+    that assume sensing results, positive and negative."""
+    assert STATS["paths"] >= 50, STATS
+    assert STATS["assumed"] >= 20, STATS
+    assert STATS["negative"] >= 5, STATS
+
+
+@settings(max_examples=120, deadline=None, database=None,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@given(problems())
+def test_the_bound_is_a_lower_bound(gp: GenProblem) -> None:
+    reach = Reachability(gp.facts)
+    init = [str(a.arguments[0]) for a in _atoms(gp.facts) if a.match("init", 1)]
+    bound = reach.bound(init, most=6)
+    first = None
+    for h in range(0, 5):
+        found = solve_raw(gp.facts, h, PATH, PATH_CONSTS, limit=1)
+        if found:
+            first = read_path(found[0][0], 0, h, 0.0).goal_at
+            break
+    if first is not None:
+        assert bound is not None and bound <= first, (bound, first, gp.facts)
+
+
+def _atoms(facts: str) -> list:
+    import clingo
+
+    ctl = clingo.Control(logger=lambda c, m: None)
+    ctl.add("base", [], facts)
+    ctl.ground([("base", [])])
+    return [a.symbol for a in ctl.symbolic_atoms]
+
+
+def test_door_bound_and_an_unreachable_goal() -> None:
+    from hapx.api import translate
+
+    facts = translate("domains/door/domain.pddl", "domains/door/problem.pddl")
+    reach = Reachability(facts)
+    assert reach.bound(["neg(open(d1))"]) == 1  # relaxed: sensing may give either result
+    assert reach.bound(["open(d1)"]) == 0
+    far = Reachability(facts + "fl(far). goal(far).")
+    assert far.bound(["neg(open(d1))"]) is None
+    # a sensor behind a precondition: two steps
+    near = Reachability(
+        facts + "fl(near). hasPre(senseopen(d1),near). a(walk). hasEP(walk,ep(walk,0)). "
+        "hasEff(ep(walk,0),near)."
+    )
+    assert near.bound(["neg(open(d1))", "neg(near)"]) == 2
