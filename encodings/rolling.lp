@@ -10,8 +10,8 @@ Purpose: one ground program for every decision of a long run.  The steps are
          the steps before it are empty (nothing is known about them, so nothing
          is derived about them that the steps after it do not already know).
          Run with -c initial=-1.
-Input predicates:  state/2, stateApp/2, stateInit/1, stateTouched/1, initialStep/1
-                   (#external: the controller switches them)
+Input predicates:  state/2, stateApp/2, stateInit/1, stateTouched/1, initialStep/1,
+                   goal/1  (#external: the controller switches them)
 Used predicates:   compl/2, hasEP/2 (hapx_base.lp), state.lp's rules
 Output predicates: (those of hapx_base.lp, path.lp and state.lp)
 Call:              python only (hapx.paths.RollingPlanner): hapx_base.lp path.lp
@@ -23,6 +23,10 @@ Call:              python only (hapx.paths.RollingPlanner): hapx_base.lp path.lp
 #external initialStep(T) : T = 0..start.
 #external stateInit(L) : compl(L,_).
 #external stateTouched(F) : fl(F).
+%*! goal(L)
+The goal now (weak): a long run sets one goal after the other without grounding anew.
+*%
+#external goal(L) : compl(L,_).
 
 % initialStep/1 comes from the controller, not from the constant.
 :- initial >= 0.

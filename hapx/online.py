@@ -32,7 +32,7 @@ from collections.abc import Callable, Sequence
 import clingo
 
 from hapx.controller import Controller, Settings
-from hapx.explain import earliest_steps
+from hapx.explain import earliest_steps, without_goals
 from hapx.paths import PathPlan, PathResult, RollingPlanner, plan_path, reachability
 from hapx.state import KnowledgeState, RollingUpdate, update
 from hapx.world import World
@@ -103,6 +103,9 @@ class OnlineController:
         self.goal_index = 0
         self.facts = facts
         self.goal_lits = _goal_literals(facts)
+        # the programs of a long run have no goal of their own: rolling.lp's goal/1
+        # externals say which goal holds now, so one ground program serves every goal
+        self.goalless = without_goals(facts)
         self.events: list[Event] = []
         # the lived path's state per step: the last REDERIVE + 1 of them, or all of them
         # with keep_history (tests judge every state; a lifelong run must not grow)
@@ -217,10 +220,12 @@ class OnlineController:
             before = self.exo_forgotten + sum(1 for _, at in self.explained if at < since)
             allowed = self._exo_bound(step) - before
             if base is None or not self.rolling_ok:
-                result = update(self.facts, base, narrative, step, self.consts, allowed)
+                result = update(self.goalless, base, narrative, step, self.consts, allowed)
             else:
                 if self.updater is None:
-                    self.updater = RollingUpdate(self.facts, self.window, self.consts, REDERIVE + 1)
+                    self.updater = RollingUpdate(
+                        self.goalless, self.window, self.consts, REDERIVE + 1
+                    )
                 result = self.updater.update(base, narrative, step, allowed)
             ms += result.ms
             if result.state is not None or since == 0:
@@ -273,7 +278,8 @@ class OnlineController:
         goal = self.goal_queue.pop(0)
         self.facts = _with_goal(self.base_facts, goal)
         self.goal_lits = _goal_literals(self.facts)
-        self.rolling = self.updater = None  # a new goal: new ground programs
+        # the same ground programs: the state update has no goal, and the rolling
+        # planner switches its goal/1 externals
         return None
 
     # -- planning -------------------------------------------------------------------
@@ -291,9 +297,15 @@ class OnlineController:
         res: PathResult
         if self.rolling_ok:
             if self.rolling is None:  # one ground program for the rest of this goal
-                self.rolling = RollingPlanner(self.facts, self.window, self.consts, self.s.options)
+                self.rolling = RollingPlanner(
+                    self.goalless, self.window, self.consts, self.s.options
+                )
             res = self.rolling.plan(
-                state, max_horizon=self.s.max_horizon, timeout=remaining, schedule=self.schedule
+                state,
+                max_horizon=self.s.max_horizon,
+                timeout=remaining,
+                schedule=self.schedule,
+                goal=self.goal_lits,
             )
         else:
             res = plan_path(
@@ -359,8 +371,6 @@ def _goal_literals(facts: str) -> list[str]:
 
 def _with_goal(facts: str, goal: str) -> str:
     """The facts with their goal/1 and sGoal/1 replaced by ``goal`` (ASP facts)."""
-    from hapx.explain import without_goals
-
     return without_goals(facts) + goal
 
 

@@ -69,11 +69,14 @@ def reachability(facts: str) -> Reachability:
     return Reachability(facts)
 
 
-def lower_bound(facts: str, state: KnowledgeState, max_layer: int) -> int | None:
+def lower_bound(
+    facts: str, state: KnowledgeState, max_layer: int, goal: Sequence[str] | None = None
+) -> int | None:
     """hapx.reach: the fewest steps after ``state.step`` at which every goal literal
-    may be known; None when no number of steps up to ``max_layer`` can."""
+    (the facts' own, or ``goal``) may be known; None when no number of steps up to
+    ``max_layer`` can."""
     known = {lit for lit, _ in state.knows} | set(state.initial)
-    return reachability(facts).bound(known, most=max_layer)
+    return reachability(facts).bound(known, goal=goal, most=max_layer)
 
 
 def horizons(bound: int, most: int, schedule: str = "linear") -> Iterator[int]:
@@ -258,8 +261,9 @@ class RollingPlanner:
         self.planner.extend(window)  # the window's slice: the externals exist from here on
         self.on: set[clingo.Symbol] = set()  # the state externals now true
 
-    def _switch(self, state: KnowledgeState) -> int:
-        """Make ``state`` the state of the program; the offset of its steps."""
+    def _switch(self, state: KnowledgeState, goal: Sequence[str]) -> int:
+        """Make ``state`` the state and ``goal`` the goal of the program; the offset of
+        the state's steps."""
         offset = state.step - self.window
         new = {
             clingo.Function("state", [_lit(lit), clingo.Number(t - offset)])
@@ -271,6 +275,7 @@ class RollingPlanner:
             if t - offset >= 0
         }
         new |= state_externals(state)
+        new |= {clingo.Function("goal", [_lit(lit)]) for lit in goal}
         if offset <= 0:  # the initial state (step 0) lies in the window
             new.add(clingo.Function("initialStep", [clingo.Number(-offset)]))
         ctl = self.planner.ctl
@@ -288,12 +293,16 @@ class RollingPlanner:
         max_horizon: int,
         timeout: float | None = None,
         schedule: str = "linear",
+        goal: Sequence[str] = (),
     ) -> PathResult:
+        """A path from ``state`` to ``goal`` (literals, weak: the goal/1 externals of
+        rolling.lp; the facts' own goals when empty)."""
         began = time.perf_counter()
-        bound = lower_bound(self.facts, state, max_horizon)
+        goal = list(goal) or reachability(self.facts).goal
+        bound = lower_bound(self.facts, state, max_horizon, goal)
         if bound is None:
             return PathResult("no-plan", None, None, None, (time.perf_counter() - began) * 1000)
-        offset = self._switch(state)
+        offset = self._switch(state, goal)
         tried: list[int] = []
         status = "no-plan"
         for length in horizons(bound, max_horizon, schedule):
