@@ -288,6 +288,9 @@ def job_path_online(
     window: int = -1,
     goals: list[str] | None = None,
     max_steps: int = 0,
+    schedule: str = "linear",
+    options: list[str] | None = None,
+    rolling: bool | None = None,
 ) -> None:
     """One run of the path controller (hapx.online) against a simulated world."""
     from hapx import api
@@ -302,9 +305,11 @@ def job_path_online(
         budget=budget,
         past_window=window,
         max_steps=max_steps,
+        options=options or (),
     )
     start = time.perf_counter()
-    ctl = OnlineController(facts, SimulatedWorld(facts, world), settings, goals=goals or ())
+    ctl = OnlineController(facts, SimulatedWorld(facts, world), settings, goals=goals or (),
+                           schedule=schedule, rolling=rolling)
     final = ctl.run()
     plans = [e for e in ctl.events if e["event"] == "plan"]
     emit(
@@ -922,6 +927,21 @@ def section_paths(args: argparse.Namespace) -> str:
     runs = {
         "paths (default)": run_child(
             {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0}, 420),
+        "paths, geometric horizons": run_child(
+            {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
+             "schedule": "geometric"}, 420),
+        "paths, no domain heuristic": run_child(
+            {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
+             "options": ["--heuristic=Vsids"]}, 420),
+        "paths, a program per decision": run_child(
+            {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
+             "rolling": False}, 420),
+        "paths, W = 2": run_child(
+            {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
+             "window": 2}, 420),
+        "paths, W = 8": run_child(
+            {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
+             "window": 8}, 420),
         "tree (Settings(paths=False))": run_child(
             {"job": "online", **base, "k": 7, "max_horizon": 20, "budget": 300.0}, 420),
         "tree, W = 3": run_child(
@@ -946,7 +966,10 @@ def section_paths(args: argparse.Namespace) -> str:
             "run (s)", "process (s)", "peak RSS (MB)"]
     parts.append(
         "### 0a. The case study: domains/baall, world.lp, `Settings(max_actions=1)`\n\n"
-        "The three runs one after the other, nothing else running. *first plan* = the first "
+        "The runs one after the other, nothing else running; the first row is the default "
+        "(window 4 for the state, 2 for the rolling planner, linear horizons from the "
+        "relaxed-reachability bound, `--heuristic=Domain` with hapx_base.lp's "
+        "`#heuristic`, one rolling program). *first plan* = the first "
         "`plan` event's `ms` (from the start of `run()`, the initial state update included); "
         "*re-plan* = `replan_ms`: from the world's answer to the next decision, for every "
         "step at which the controller made a new plan (state update, bound and solve); "

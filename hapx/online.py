@@ -45,6 +45,9 @@ Event = dict
 #: 4 leaves room for one more step of sensing (bench/run.py, "window").
 DEFAULT_WINDOW = 4
 
+#: The past window of the rolling path planner (at most the state's window).
+PLAN_WINDOW = int(__import__("os").environ.get("HAPX_PLAN_WINDOW", "2"))
+
 #: How many steps before the last one a state update re-derives: an observation
 #: at step N+1 may be explained by an exogenous action at step N-1 as well as N
 #: (a sensing result of step N is about N; what changed it happened before N).
@@ -86,6 +89,9 @@ class OnlineController:
         self.s = settings or Settings()
         self.on_event = on_event or (lambda e: None)
         self.window = self.s.past_window if self.s.past_window > 0 else DEFAULT_WINDOW
+        # a path plan needs little of the past (its postdiction is about its own steps
+        # and the last ones); the lived path's state keeps the whole window
+        self.plan_window = min(self.window, PLAN_WINDOW)
         self.consts = {
             "past_window": self.window,
             "max_actions": self.s.max_actions,
@@ -298,7 +304,7 @@ class OnlineController:
         if self.rolling_ok:
             if self.rolling is None:  # one ground program for the rest of this goal
                 self.rolling = RollingPlanner(
-                    self.goalless, self.window, self.consts, self.s.options
+                    self.goalless, self.plan_window, self.consts, self.s.options
                 )
             res = self.rolling.plan(
                 state,
