@@ -232,3 +232,21 @@ def test_incremental_with_debian_clingo(door_facts: Path, tmp_path: Path) -> Non
     assert result_line(out) == "SATISFIABLE", out
     assert summary(out, "Calls") == "3", out  # horizons 0, 1 and 2
     assert "occ(doopen(d1),0,0)" in out.split()
+
+
+# -- path plans from a knowledge state (path.lp, state.lp), drop-in too ----------------------
+
+
+def test_path_plans_from_a_state_same_models(door_facts: Path, tmp_path: Path) -> None:
+    """hapx_base.lp + path.lp + state.lp: a path from the state at step 3 (door closed),
+    the same models everywhere; without the state there is no plan at that horizon."""
+    state = tmp_path / "state.lp"
+    state.write_text("state(neg(open(d1)),3). state(neg(open(d1)),2).\n")
+    files = [BASE, str(ENC / "path.lp"), str(ENC / "state.lp"), str(door_facts), str(state)]
+    consts = ["-c", "start=3", "-c", "past_window=2", "-c", "max_branch=0", "-c",
+              "strong_goals=0"]
+    outs = solvers([*files, *consts], 5, ["0"])
+    for name, out in outs.items():
+        assert result_line(out) == "SATISFIABLE", name
+    models = {name: summary(out, "Models") for name, out in outs.items()}
+    assert len(set(models.values())) == 1, models
