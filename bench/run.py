@@ -913,6 +913,7 @@ KREPLANNER = {"doors5": 0.96, "unix1": 0.71, "medpks010": 0.22, "colorballs2-2":
               "wumpus05": 0.93}
 PATH_STATES = 10  # sampled true states per instance for the path controller
 HEAVY = {"doors15", "wumpus10"}  # 1680 / 1000+ ground actions: fewer states
+WIDE = {"medpks010": 12}  # also run with this window
 
 
 def section_paths(args: argparse.Namespace) -> str:
@@ -991,6 +992,9 @@ def section_paths(args: argparse.Namespace) -> str:
                    "max_horizon": 60, "budget": TIME_LIMIT}
             jobs.append((job, TIME_LIMIT + 60))
             keys.append((d.name, i + 1))
+            if d.name in WIDE:  # the same states with the window the instance needs
+                jobs.append(({**job, "window": WIDE[d.name]}, TIME_LIMIT + 60))
+                keys.append((f"{d.name}, W = {WIDE[d.name]}", i + 1))
     results: dict[str, list[dict]] = {}
     for (name, _), r in zip(keys, parallel(jobs, args.jobs), strict=True):
         results.setdefault(name, []).append(r)
@@ -1002,7 +1006,7 @@ def section_paths(args: argparse.Namespace) -> str:
                           for r in rs if not r.get("goal")} - {""})
         rows.append([name, f"{len(ok)}/{len(rs)}", statistics.median(walls),
                      statistics.median([r["wall_s"] for r in ok]) if ok else None,
-                     max(walls), KREPLANNER.get(name),
+                     max(walls), KREPLANNER.get(name.split(",")[0]),
                      statistics.median([len(r.get("actions", [])) for r in rs]),
                      statistics.median([len(r.get("replan_ms", [])) for r in rs]),
                      max((r.get("rss_mb") or 0) for r in rs), "; ".join(reasons) or None])

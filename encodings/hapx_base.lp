@@ -5,10 +5,12 @@ Purpose: the h-approximation (HPX) of Eppe, Bhatt & Dylla (LPNMR 2013) as used b
          postdiction.  A stable model is a conditional plan (a tree of branches).
 Input predicates:  fl/1, a/1, ea/1, hasEP/2, hasCond/2, hasEff/2, hasPre/2, hasKP/2,
                    init/1, oneof/2, orClause/2, goal/1, sGoal/1   (translator, SPEC §2)
-Used predicates:   exec/3, sensed/2, brInvalid/2  (the narrative, defined by online.lp)
+Used predicates:   exec/3, sensed/2, brInvalid/2  (the narrative, defined by online.lp);
+                   assumeResults/0 (path.lp: no splits)
 Output predicates: occ/3, apply/3, sRes/3, knows/4, kw/4, nextBr/3, uBr/2, wGoal/2,
-                   notGoal/2
+                   notGoal/2, knowsInit/3, touched/3, sensing/3
 Call (one shot):   clingo encodings/hapx_base.lp FACTS -c horizon=N
+                   (from a knowledge state: with state.lp and -c start=N; see its header)
 
 Time.  Horizon N: actions at steps 0..N-1, goals checked at step N.
        knows(L,T,T1,B): at step T1 in branch B it is known that L held at step T, T <= T1.

@@ -45,8 +45,10 @@ Event = dict
 #: 4 leaves room for one more step of sensing (bench/run.py, "window").
 DEFAULT_WINDOW = 4
 
-#: The past window of the rolling path planner (at most the state's window).
-PLAN_WINDOW = int(__import__("os").environ.get("HAPX_PLAN_WINDOW", "2"))
+#: The past window of the rolling path planner when the caller does not choose one
+#: (bench/RESULTS.md, section 0a: the case study re-plans in 46-64 ms with 2, in
+#: 150-260 ms with 6-12).
+PLAN_WINDOW = 2
 
 #: How many steps before the last one a state update re-derives: an observation
 #: at step N+1 may be explained by an exogenous action at step N-1 as well as N
@@ -89,9 +91,11 @@ class OnlineController:
         self.s = settings or Settings()
         self.on_event = on_event or (lambda e: None)
         self.window = self.s.past_window if self.s.past_window > 0 else DEFAULT_WINDOW
-        # a path plan needs little of the past (its postdiction is about its own steps
-        # and the last ones); the lived path's state keeps the whole window
-        self.plan_window = min(self.window, PLAN_WINDOW)
+        # by default a path plan gets a shorter window than the state (its postdiction is
+        # mostly about its own steps; the lived path's state keeps the whole window);
+        # a window the caller chose is used for both (medpks010 needs 12: a path that
+        # inspects ten stains after one staining postdicts over ten steps)
+        self.plan_window = self.window if self.s.past_window > 0 else PLAN_WINDOW
         self.consts = {
             "past_window": self.window,
             "max_actions": self.s.max_actions,

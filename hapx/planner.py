@@ -97,8 +97,10 @@ DEFAULT_OPTIONS = ("--heuristic=Domain",)
 
 
 def _options(options: Sequence[str]) -> list[str]:
-    """clingo options: ours first, so that the caller's override them."""
-    return [*DEFAULT_OPTIONS, *options]
+    """clingo options: ours first, so that the caller's override them (an option
+    clingo refuses to see twice, like --heuristic, is left to the caller's)."""
+    given = {o.split("=", 1)[0] for o in options}
+    return [*(o for o in DEFAULT_OPTIONS if o.split("=", 1)[0] not in given), *options]
 
 
 def _consts(consts: dict[str, object]) -> list[str]:
