@@ -23,7 +23,7 @@ import clingo
 
 from hapx.planner import Planner, encoding_files
 from hapx.reach import Reachability
-from hapx.state import KnowledgeState, state_externals
+from hapx.state import KnowledgeState, rolling_consts, state_externals
 
 PATH_ENCODINGS = ("hapx_base", "path", "state")
 ROLLING_ENCODINGS = (*PATH_ENCODINGS, "rolling")
@@ -124,27 +124,40 @@ def plan_path(
         options,
         extra_program=state.facts() + extra_program,
     )
+    return search(planner, state.step, 0, bound, max_horizon, schedule, began, timeout)
+
+
+def search(
+    planner: Planner,
+    start: int,
+    offset: int,
+    bound: int,
+    max_horizon: int,
+    schedule: str,
+    began: float,
+    timeout: float | None,
+) -> PathResult:
+    """Try the path lengths of ``horizons`` in ``planner`` (whose program starts at step
+    ``start``; ``offset`` is added to the steps it reports): the first plan found, or
+    no plan, or a time-out (grounding is checked slice by slice, solving by clingo)."""
     tried: list[int] = []
     status = "no-plan"
     for length in horizons(bound, max_horizon, schedule):
-        remaining = None
-        if timeout is not None:
-            remaining = timeout - (time.perf_counter() - began)
-            if remaining <= 0:
-                status = "timeout"
-                break
-        horizon = state.step + length
+        horizon = start + length
         if not _ground_until(planner, horizon, began, timeout):
             status = "timeout"
             break
         remaining = None if timeout is None else timeout - (time.perf_counter() - began)
+        if remaining is not None and remaining <= 0:
+            status = "timeout"
+            break
         tried.append(length)
         found: list[list[clingo.Symbol]] = []
         res = planner.solve(horizon, timeout=remaining, on_model=_keeper(found))
         if found:
             ms = (time.perf_counter() - began) * 1000
-            return PathResult("plan", read_path(found[0], state.step, horizon, ms), length,
-                              bound, ms, tried)
+            path = read_path(found[0], start, horizon, ms, offset)
+            return PathResult("plan", path, length, bound, ms, tried)
         if res.status == "timeout":
             status = "timeout"
             break
@@ -246,15 +259,7 @@ class RollingPlanner:
     ) -> None:
         self.facts = facts
         self.window = window
-        all_consts = {
-            **(consts or {}),
-            "start": window,
-            "past_window": window,
-            "initial": -1,
-            "max_branch": 0,
-            "strong_goals": 0,
-            "weak_path": 0,
-        }
+        all_consts = rolling_consts(consts, window)
         self.planner = Planner(
             facts, encoding_files(ROLLING_ENCODINGS), all_consts, options, extra_program
         )
@@ -265,19 +270,8 @@ class RollingPlanner:
         """Make ``state`` the state and ``goal`` the goal of the program; the offset of
         the state's steps."""
         offset = state.step - self.window
-        new = {
-            clingo.Function("state", [_lit(lit), clingo.Number(t - offset)])
-            for lit, t in state.knows
-            if t - offset >= 0
-        } | {
-            clingo.Function("stateApp", [_lit(e), clingo.Number(t - offset)])
-            for e, t in state.applied
-            if t - offset >= 0
-        }
-        new |= state_externals(state)
+        new = state_externals(state, offset)
         new |= {clingo.Function("goal", [_lit(lit)]) for lit in goal}
-        if offset <= 0:  # the initial state (step 0) lies in the window
-            new.add(clingo.Function("initialStep", [clingo.Number(-offset)]))
         ctl = self.planner.ctl
         for atom in self.on - new:
             ctl.assign_external(atom, False)
@@ -303,30 +297,6 @@ class RollingPlanner:
         if bound is None:
             return PathResult("no-plan", None, None, None, (time.perf_counter() - began) * 1000)
         offset = self._switch(state, goal)
-        tried: list[int] = []
-        status = "no-plan"
-        for length in horizons(bound, max_horizon, schedule):
-            remaining = None
-            if timeout is not None:
-                remaining = timeout - (time.perf_counter() - began)
-                if remaining <= 0:
-                    status = "timeout"
-                    break
-            if not _ground_until(self.planner, self.window + length, began, timeout):
-                status = "timeout"
-                break
-            remaining = None if timeout is None else timeout - (time.perf_counter() - began)
-            tried.append(length)
-            found: list[list[clingo.Symbol]] = []
-            res = self.planner.solve(
-                self.window + length, timeout=remaining, on_model=_keeper(found)
-            )
-            if found:
-                ms = (time.perf_counter() - began) * 1000
-                path = read_path(found[0], self.window, self.window + length, ms, offset)
-                return PathResult("plan", path, length, bound, ms, tried)
-            if res.status == "timeout":
-                status = "timeout"
-                break
-        ms = (time.perf_counter() - began) * 1000
-        return PathResult(status, None, tried[-1] if tried else None, bound, ms, tried)
+        return search(
+            self.planner, self.window, offset, bound, max_horizon, schedule, began, timeout
+        )

@@ -159,10 +159,40 @@ def _solve_update(
     return Update(state, explained, ms)
 
 
-def state_externals(state: KnowledgeState) -> set[clingo.Symbol]:
-    """The stateInit/1 and stateTouched/1 externals of rolling.lp for ``state``."""
-    return {clingo.Function("stateInit", [clingo.parse_term(lit)]) for lit in state.initial} | {
-        clingo.Function("stateTouched", [clingo.parse_term(f)]) for f in state.touched
+def state_externals(state: KnowledgeState, offset: int) -> set[clingo.Symbol]:
+    """The externals of rolling.lp that make ``state`` the state of the program, its
+    steps shifted by ``-offset`` (what falls before step 0 is left out): state/2,
+    stateApp/2, stateInit/1, stateTouched/1, and initialStep/1 while the initial step
+    is in the window."""
+    num, term = clingo.Number, clingo.parse_term
+    out = {
+        clingo.Function("state", [term(lit), num(t - offset)])
+        for lit, t in state.knows
+        if t - offset >= 0
+    }
+    out |= {
+        clingo.Function("stateApp", [term(e), num(t - offset)])
+        for e, t in state.applied
+        if t - offset >= 0
+    }
+    out |= {clingo.Function("stateInit", [term(lit)]) for lit in state.initial}
+    out |= {clingo.Function("stateTouched", [term(f)]) for f in state.touched}
+    if offset <= 0:  # the initial state (step 0) lies in the window
+        out.add(clingo.Function("initialStep", [num(-offset)]))
+    return out
+
+
+def rolling_consts(consts: dict[str, object] | None, window: int) -> dict[str, object]:
+    """The constants of a rolling.lp program: the present is step ``window``, the
+    window reaches back to step 0, the initial step comes as an external, one branch."""
+    return {
+        **(consts or {}),
+        "start": window,
+        "past_window": window,
+        "initial": -1,
+        "max_branch": 0,
+        "strong_goals": 0,
+        "weak_path": 0,
     }
 
 
@@ -173,14 +203,7 @@ class RollingUpdate:
 
     def __init__(self, facts: str, window: int, consts: dict[str, object], steps: int) -> None:
         self.window, self.steps = window, steps
-        all_consts = {
-            **consts,
-            "start": window,
-            "past_window": window,
-            "initial": -1,
-            "max_branch": 0,
-            "strong_goals": 0,
-        }
+        all_consts = rolling_consts(consts, window)
         self.planner = Planner(facts, encoding_files(ROLLING_UPDATE), all_consts, ())
         self.planner.extend(window + steps)
         self.on: set[clingo.Symbol] = set()
@@ -197,18 +220,7 @@ class RollingUpdate:
             raise ValueError(f"a rolling update covers 1..{self.steps} steps")
         offset = state.step - self.window
         num = clingo.Number
-        new = {
-            clingo.Function("state", [clingo.parse_term(lit), num(t - offset)])
-            for lit, t in state.knows
-            if t - offset >= 0
-        } | {
-            clingo.Function("stateApp", [clingo.parse_term(e), num(t - offset)])
-            for e, t in state.applied
-            if t - offset >= 0
-        }
-        new |= state_externals(state)
-        if offset <= 0:
-            new.add(clingo.Function("initialStep", [num(-offset)]))
+        new = state_externals(state, offset)
         for atom in narrative:
             args = list(atom.arguments)
             where = 0 if atom.name == "idle" else 1

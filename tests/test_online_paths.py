@@ -23,6 +23,7 @@ from hapx.controller import Controller, Settings
 from hapx.online import OnlineController, make_controller
 from hapx.online import _goal_literals as goal_literals
 from hapx.world import SimulatedWorld
+from tests.recorder import Recorder
 from tests.reference import Problem, check_plan, failure_message
 from tests.strategies import GenProblem, problems
 
@@ -156,22 +157,6 @@ def test_cli_online_bad_goals_file(tmp_path) -> None:
 
 
 # -- soundness on random problems and worlds ------------------------------------------
-
-class Recorder:
-    """The simulated world, with every outcome kept."""
-
-    def __init__(self, world: SimulatedWorld) -> None:
-        self.world = world
-        self.failed: list[tuple[int, str]] = []
-
-    def monitor(self, step: int) -> list[str]:
-        return self.world.monitor(step)
-
-    def execute(self, step: int, actions: list[str]):
-        out = self.world.execute(step, actions)
-        self.failed += [(step, a) for a in out.failed]
-        return out
-
 
 COUNTS = {"runs": 0, "goal": 0, "states": 0, "literals": 0, "postdicted": 0, "explained": 0,
           "replans": 0}

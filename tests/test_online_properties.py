@@ -23,27 +23,9 @@ from hypothesis import strategies as st
 from hapx.controller import Controller, Settings
 from hapx.planner import encoding_files, solve_raw
 from hapx.world import SimulatedWorld
+from tests.recorder import Recorder
 from tests.reference import Problem, check_plan
 from tests.strategies import GenProblem, problems
-
-
-class Recorder:
-    """The simulated world, with every outcome kept."""
-
-    def __init__(self, world: SimulatedWorld) -> None:
-        self.world = world
-        self.failed: list[tuple[int, str]] = []
-
-    def monitor(self, step: int) -> list[str]:
-        return self.world.monitor(step)
-
-    def execute(self, step: int, actions: list[str]):
-        out = self.world.execute(step, actions)
-        self.failed += [(step, a) for a in out.failed]
-        return out
-
-    def state(self, step: int):
-        return self.world.state(step)
 
 
 def compl(lit: clingo.Symbol) -> clingo.Symbol:
