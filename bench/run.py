@@ -937,9 +937,9 @@ def section_paths(args: argparse.Namespace) -> str:
         "paths, a program per decision": run_child(
             {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
              "rolling": False}, 420),
-        "paths, W = 2": run_child(
+        "paths, W = 4": run_child(
             {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
-             "window": 2}, 420),
+             "window": 4}, 420),
         "paths, W = 8": run_child(
             {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
              "window": 8}, 420),
@@ -968,7 +968,7 @@ def section_paths(args: argparse.Namespace) -> str:
     parts.append(
         "### 0a. The case study: domains/baall, world.lp, `Settings(max_actions=1)`\n\n"
         "The runs one after the other, nothing else running; the first row is the default "
-        "(window 4 for the state, 2 for the rolling planner, linear horizons from the "
+        "(window 2, linear horizons from the "
         "relaxed-reachability bound, `--heuristic=Domain` with hapx_base.lp's "
         "`#heuristic`, one rolling program). *first plan* = the first "
         "`plan` event's `ms` (from the start of `run()`, the initial state update included); "

@@ -40,10 +40,11 @@ from hapx.world import World
 Event = dict
 
 #: The past window of the path controller when Settings.past_window is -1: the
-#: smallest that the case study and the spec tests need is 2 (the broken door's
-#: abnormality at step 0 is postdicted from the sensing result known at step 2);
-#: 4 leaves room for one more step of sensing (bench/run.py, "window").
-DEFAULT_WINDOW = 4
+#: smallest that the case study needs (the broken door's abnormality at step 0 is
+#: postdicted from the sensing result known at step 2).  bench/RESULTS.md, section 0a:
+#: the case study re-plans in 46 ms (median) with 2, 66 ms with 4, 156 ms with 8;
+#: section 0b: medpks010 needs 12 (a path that inspects ten stains after one staining).
+DEFAULT_WINDOW = 2
 
 #: The past window of the rolling path planner when the caller does not choose one
 #: (bench/RESULTS.md, section 0a: the case study re-plans in 46-64 ms with 2, in
