@@ -34,7 +34,7 @@ import clingo
 from hapx.controller import Controller, Settings
 from hapx.explain import earliest_steps, without_goals
 from hapx.paths import PathPlan, PathResult, RollingPlanner, plan_path, reachability
-from hapx.state import KnowledgeState, RollingUpdate, update
+from hapx.state import KnowledgeState, RollingUpdate, Update, update
 from hapx.world import World
 
 Event = dict
@@ -242,6 +242,8 @@ class OnlineController:
             if result.state is not None or since == 0:
                 break
         self.update_ms.append(ms)
+        if (result is None or result.state is None) and step > 0:
+            result = self._believe_observations(step, result)
         if result is None or result.state is None:
             self._fail(
                 f"contradiction at step {step}: the observations contradict what is known"
@@ -272,6 +274,65 @@ class OnlineController:
                 self.reported.add(lit)
                 self.emit({"event": "postdicted", "literal": lit, "step": earliest})
         return result.state
+
+    def _believe_observations(self, step: int, failed: Update | None) -> Update | None:
+        """A contradiction (SPEC §5): the observations of the last step contradict what
+        the lived path knows and no exogenous action within the bound explains them.
+        Print a ``contradiction`` event per observed literal whose complement was known,
+        and believe the observation (below): the knowledge that conflicts with it ends
+        at the step before, what it implies is derived from it."""
+        base = self.states.get(step - 1)
+        if base is None:
+            return failed
+        observed = [
+            (str(a.arguments[0]), a.arguments[1].number)
+            for a in self.narrative
+            if a.match("sensed", 2) and a.arguments[1].number >= step - 1
+        ]
+        doubted = set()
+        for lit, at in observed:
+            fluent = lit[4:-1] if lit.startswith("neg(") else lit
+            opposite = fluent if lit.startswith("neg(") else f"neg({fluent})"
+            # what the state knew about that step (or, for the step after it, about now)
+            if (opposite, min(at, base.step)) in base.knows and fluent not in doubted:
+                doubted.add(fluent)
+                self.emit({"event": "contradiction", "step": at, "literal": lit,
+                           "known": opposite})
+        if not doubted:
+            return failed
+
+        # Believe it: the fluent changed over the last step for a reason the model does
+        # not know.  That change is an action of its own, executed in the last step
+        # (unexplained(F), an effect proposition with the observed literal as effect and
+        # no condition): inertia over the step is blocked, what was known before stays
+        # (and with it the executability of what was executed), and the update derives
+        # the rest as usual.  It is not an explanation and does not count as one.
+        changes = ""
+        for lit, at in observed:
+            f = _fluent(lit)
+            if f in doubted and at == step:
+                act = f"unexplained({f})"
+                changes += (f"a({act}). ea({act}). hasEP({act},ep({act},0)). "
+                            f"hasEff(ep({act},0),{lit}). exec({act},{step - 1},0).\n")
+        if not changes:
+            return failed
+        narrative = [a for a in self.narrative if _step_of(a) >= step - 1]
+        allowed = self._exo_bound(step) - self.exo_forgotten - sum(
+            1 for _, at in self.explained if at < step - 1)
+        result = update(self.goalless + changes, base, narrative, step, self.consts, allowed)
+        if result.state is None:
+            return result
+        # the planner does not know the unexplained change: it gets no knowledge about
+        # the doubted fluents before the change to carry over it
+        st = result.state
+        result.state = KnowledgeState(
+            st.step,
+            frozenset((lit, t) for lit, t in st.knows if t >= step or _fluent(lit) not in doubted),
+            frozenset((e, t) for e, t in st.applied if "unexplained(" not in e),
+            frozenset(lit for lit in st.initial if _fluent(lit) not in doubted),
+            st.touched | doubted,
+        )
+        return result
 
     def _goal_known(self, state: KnowledgeState) -> bool:
         now = state.now()
@@ -363,6 +424,10 @@ class OnlineController:
             }
         )
         return plan
+
+
+def _fluent(lit: str) -> str:
+    return lit[4:-1] if lit.startswith("neg(") else lit
 
 
 def _step_of(atom: clingo.Symbol) -> int:

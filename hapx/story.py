@@ -31,6 +31,9 @@ def story_line(event: dict) -> str:
         return f"step {event['step']:>2}  sensed {event['literal']}"
     if kind == "postdicted":
         return f"         postdicted {event['literal']} (held at step {event['step']})"
+    if kind == "contradiction":
+        return (f"step {event['step']:>2}  CONTRADICTION: sensed {event['literal']}, "
+                f"but {event['known']} was known; believing the observation")
     if kind == "explained":
         return f"         explained: {event['action']} happened at step {event['step']}"
     if kind == "goal":

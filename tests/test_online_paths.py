@@ -289,3 +289,56 @@ def test_the_random_runs_were_not_vacuous() -> None:
     print(f"\nrandom runs: {COUNTS}")
     assert COUNTS["replans"] >= 10, COUNTS
     assert COUNTS["postdicted"] >= 2, COUNTS  # explanation: the case study tests it
+
+
+# -- contradictions (SPEC §5): a sensor that lies ---------------------------------------
+
+
+class LyingDoorSensor:
+    """The simulated world, but from ``since`` on door d1 is reported closed."""
+
+    def __init__(self, world: SimulatedWorld, since: int) -> None:
+        self.world, self.since = world, since
+
+    def _flip(self, lits: list[str], step: int) -> list[str]:
+        return ["neg(open(d1))" if lit == "open(d1)" and step >= self.since else lit
+                for lit in lits]
+
+    def monitor(self, step: int) -> list[str]:
+        return self._flip(self.world.monitor(step), step)
+
+    def execute(self, step: int, actions: list[str]):
+        import dataclasses
+
+        out = self.world.execute(step, actions)
+        return dataclasses.replace(out, sensed=self._flip(out.sensed, step))
+
+
+def lying_run(**kw) -> OnlineController:
+    facts = translate(*BAALL)
+    world = LyingDoorSensor(SimulatedWorld.from_file(facts, "domains/baall/world_ok.lp"), 3)
+    ctl = OnlineController(facts, world, Settings(max_actions=1, budget=3600, **kw))
+    ctl.run()
+    return ctl
+
+
+def test_a_lying_sensor_is_a_contradiction_and_the_chair_goes_on() -> None:
+    """d1 is seen open, the chair drives through, then the sensor says closed and no
+    exogenous action may explain it: a contradiction event in one update, the
+    observation is believed, and the chair reaches the bathroom from the corridor."""
+    ctl = lying_run(max_exo=0)
+    events = ctl.events
+    assert {"event": "contradiction", "step": 3, "literal": "neg(open(d1))",
+            "known": "open(d1)"} in events
+    assert events[-1] == {"event": "goal", "step": 7}
+    assert not [e for e in events if e["event"] == "explained"]
+    # the believed observation is knowledge now, the old one is gone from the state
+    assert ("neg(open(d1))", 7) in ctl.states[7].knows
+    assert not [k for k in ctl.states[7].knows if k[0] == "open(d1)"]
+
+
+def test_with_exogenous_actions_allowed_the_same_report_is_explained() -> None:
+    ctl = lying_run()
+    assert not [e for e in ctl.events if e["event"] == "contradiction"]
+    assert {"event": "explained", "action": "exoclosed(d1)", "step": 2} in ctl.events
+    assert ctl.events[-1] == {"event": "goal", "step": 7}
