@@ -104,11 +104,6 @@ class OnlineController:
             "max_exo": self.s.max_exo,
         }
         self.schedule = schedule
-        self.rolling: RollingPlanner | None = None  # after the first window steps
-        if rolling is None:  # rolling.lp grounds every action at every step: small domains
-            rolling = len(reachability(facts).actions) <= ROLLING_MAX_ACTIONS
-        self.rolling_ok = rolling
-        self.updater: RollingUpdate | None = None
         # the goals: the problem's own (in the facts), then the ones that arrive
         self.goal_queue = list(goals)
         self.goal_index = 0
@@ -117,6 +112,11 @@ class OnlineController:
         # the programs of a long run have no goal of their own: rolling.lp's goal/1
         # externals say which goal holds now, so one ground program serves every goal
         self.goalless = without_goals(facts)
+        self.rolling: RollingPlanner | None = None
+        if rolling is None:  # rolling.lp grounds every action at every step: small domains
+            rolling = len(reachability(self.goalless).actions) <= ROLLING_MAX_ACTIONS
+        self.rolling_ok = rolling
+        self.updater: RollingUpdate | None = None
         self.events: list[Event] = []
         # the lived path's state per step: the last REDERIVE + 1 of them, or all of them
         # with keep_history (tests judge every state; a lifelong run must not grow)
@@ -126,7 +126,6 @@ class OnlineController:
         self.plan: PathPlan | None = None
         self.replan_ms: list[float] = []  # planning time of every re-plan
         self.decision_ms: list[float] = []  # from the world's answer to the next action
-        self.update_ms: list[float] = []  # every state update
         self.step_ms: list[float] = []  # every step: the world's answer to the next action
         self.reported: set[str] = set()  # postdicted literals already reported
         self.explained: list[tuple[str, int]] = []  # abduced exogenous actions, in order
@@ -215,21 +214,25 @@ class OnlineController:
         """The seed's bound on exogenous actions at horizon ``step``."""
         return self.s.max_exo if self.s.max_exo >= 0 else step % self.s.exo_mod
 
+    def _exo_allowed(self, step: int, since: int) -> int:
+        """How many exogenous actions an update of the steps from ``since`` to ``step``
+        may abduce: the bound less those abduced before ``since``."""
+        before = self.exo_forgotten + sum(1 for _, at in self.explained if at < since)
+        return self._exo_bound(step) - before
+
     def _update(self, step: int) -> KnowledgeState | None:
         """The state at ``step`` from the state one step before (or REDERIVE steps
         before, when the last step alone cannot explain what was observed) and the
         narrative since; events for what was explained and postdicted.  None (and a
         failed event): a contradiction no exogenous action within the bound explains."""
         result = None
-        ms = 0.0
         for back in range(1, REDERIVE + 2) if step > 0 else [0]:
             since = max(step - back, 0)
             base = self.states.get(since) if step > 0 else None
             if step > 0 and base is None:
                 break
             narrative = [a for a in self.narrative if _step_of(a) >= since]
-            before = self.exo_forgotten + sum(1 for _, at in self.explained if at < since)
-            allowed = self._exo_bound(step) - before
+            allowed = self._exo_allowed(step, since)
             if base is None or not self.rolling_ok:
                 result = update(self.goalless, base, narrative, step, self.consts, allowed)
             else:
@@ -238,10 +241,8 @@ class OnlineController:
                         self.goalless, self.window, self.consts, REDERIVE + 1
                     )
                 result = self.updater.update(base, narrative, step, allowed)
-            ms += result.ms
             if result.state is not None or since == 0:
                 break
-        self.update_ms.append(ms)
         if (result is None or result.state is None) and step > 0:
             result = self._believe_observations(step, result)
         if result is None or result.state is None:
@@ -251,14 +252,13 @@ class OnlineController:
             )
             return None
         self.states[step] = result.state
-        for old in [t for t in self.states if t < step - REDERIVE]:
-            if not self.keep_history:
+        if not self.keep_history:  # a lifelong run keeps what the next update needs
+            for old in [t for t in self.states if t < step - REDERIVE]:
                 del self.states[old]
-        if not self.keep_history:  # what lies before the window is only counted
+            # abduced exogenous actions before the window are only counted
             old_exo = [x for x in self.explained if x[1] < step - self.window]
             self.exo_forgotten += len(old_exo)
             self.explained = [x for x in self.explained if x not in old_exo]
-        if not self.keep_history:  # the narrative before the next update's base
             self.narrative = [a for a in self.narrative if _step_of(a) >= step - REDERIVE]
         for action, at in result.explained:
             if (action, at) not in self.explained:
@@ -291,7 +291,7 @@ class OnlineController:
         ]
         doubted = set()
         for lit, at in observed:
-            fluent = lit[4:-1] if lit.startswith("neg(") else lit
+            fluent = _fluent(lit)
             opposite = fluent if lit.startswith("neg(") else f"neg({fluent})"
             # what the state knew about that step (or, for the step after it, about now)
             if (opposite, min(at, base.step)) in base.knows and fluent not in doubted:
@@ -317,8 +317,7 @@ class OnlineController:
         if not changes:
             return failed
         narrative = [a for a in self.narrative if _step_of(a) >= step - 1]
-        allowed = self._exo_bound(step) - self.exo_forgotten - sum(
-            1 for _, at in self.explained if at < step - 1)
+        allowed = self._exo_allowed(step, step - 1)
         result = update(self.goalless + changes, base, narrative, step, self.consts, allowed)
         if result.state is None:
             return result
@@ -391,7 +390,7 @@ class OnlineController:
             )
         ms = (time.perf_counter() - since) * 1000
         self.decision_ms.append(ms)
-        if state.step > 0 or self.plan is not None:
+        if self.plan is not None:  # every plan after the first
             self.replan_ms.append(ms)
         if res.plan is None:
             if res.status == "timeout":

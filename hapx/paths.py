@@ -23,7 +23,7 @@ import clingo
 
 from hapx.planner import Planner, encoding_files
 from hapx.reach import Reachability
-from hapx.state import KnowledgeState, rolling_consts, state_externals
+from hapx.state import KnowledgeState, rolling_consts, state_externals, switch_externals
 
 PATH_ENCODINGS = ("hapx_base", "path", "state")
 ROLLING_ENCODINGS = (*PATH_ENCODINGS, "rolling")
@@ -40,7 +40,6 @@ class PathPlan:
     assumed: dict[int, str]  # step -> the sensing result the plan assumes
     projected: dict[int, frozenset[tuple[str, int]]]  # step -> knowledge there
     ms: float = 0.0
-    atoms: list[clingo.Symbol] = field(default_factory=list, repr=False)
 
     @property
     def length(self) -> int:
@@ -48,9 +47,6 @@ class PathPlan:
 
     def actions_at(self, step: int) -> list[str]:
         return self.actions.get(step, [])
-
-    def occurrences(self) -> list[tuple[int, str]]:
-        return [(t, a) for t in sorted(self.actions) for a in self.actions[t]]
 
 
 @dataclass
@@ -102,7 +98,6 @@ def plan_path(
     options: Sequence[str] = (),
     timeout: float | None = None,
     schedule: str = "linear",
-    extra_program: str = "",
 ) -> PathResult:
     """A path plan from ``state`` reaching the goal within ``max_horizon`` steps of it
     (the longest path tried; horizons are absolute in the plan)."""
@@ -122,7 +117,7 @@ def plan_path(
         encoding_files(PATH_ENCODINGS),
         all_consts,
         options,
-        extra_program=state.facts() + extra_program,
+        extra_program=state.facts(),
     )
     return search(planner, state.step, 0, bound, max_horizon, schedule, began, timeout)
 
@@ -239,7 +234,6 @@ def read_path(
         assumed,
         {t: frozenset(v) for t, v in projected.items()},
         ms,
-        atoms,
     )
 
 
@@ -255,13 +249,12 @@ class RollingPlanner:
         window: int,
         consts: dict[str, object] | None = None,
         options: Sequence[str] = (),
-        extra_program: str = "",
     ) -> None:
         self.facts = facts
         self.window = window
         all_consts = rolling_consts(consts, window)
         self.planner = Planner(
-            facts, encoding_files(ROLLING_ENCODINGS), all_consts, options, extra_program
+            facts, encoding_files(ROLLING_ENCODINGS), all_consts, options
         )
         self.planner.extend(window)  # the window's slice: the externals exist from here on
         self.on: set[clingo.Symbol] = set()  # the state externals now true
@@ -272,12 +265,7 @@ class RollingPlanner:
         offset = state.step - self.window
         new = state_externals(state, offset)
         new |= {clingo.Function("goal", [_lit(lit)]) for lit in goal}
-        ctl = self.planner.ctl
-        for atom in self.on - new:
-            ctl.assign_external(atom, False)
-        for atom in new - self.on:
-            ctl.assign_external(atom, True)
-        self.on = new
+        self.on = switch_externals(self.planner.ctl, self.on, new)
         return offset
 
     def plan(

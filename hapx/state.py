@@ -57,9 +57,6 @@ class KnowledgeState:
         """The literals known to hold at ``step``."""
         return {lit for lit, t in self.knows if t == self.step}
 
-    def holds(self, literal: str, step: int | None = None) -> bool:
-        return (literal, self.step if step is None else step) in self.knows
-
 
 @dataclass
 class Update:
@@ -182,6 +179,18 @@ def state_externals(state: KnowledgeState, offset: int) -> set[clingo.Symbol]:
     return out
 
 
+def switch_externals(
+    ctl: clingo.Control, on: set[clingo.Symbol], new: set[clingo.Symbol]
+) -> set[clingo.Symbol]:
+    """Make exactly the externals ``new`` true (of those switched before, ``on``);
+    the set now true."""
+    for atom in on - new:
+        ctl.assign_external(atom, False)
+    for atom in new - on:
+        ctl.assign_external(atom, True)
+    return new
+
+
 def rolling_consts(consts: dict[str, object] | None, window: int) -> dict[str, object]:
     """The constants of a rolling.lp program: the present is step ``window``, the
     window reaches back to step 0, the initial step comes as an external, one branch."""
@@ -228,10 +237,5 @@ class RollingUpdate:
             new.add(clingo.Function(atom.name, args))
         for t in range(upto - offset, self.window + self.steps + 1):  # nothing planned
             new.add(clingo.Function("idle", [num(t), num(0)]))
-        ctl = self.planner.ctl
-        for atom in self.on - new:
-            ctl.assign_external(atom, False)
-        for atom in new - self.on:
-            ctl.assign_external(atom, True)
-        self.on = new
-        return _solve_update(ctl, upto, offset, exo_allowed, began)
+        self.on = switch_externals(self.planner.ctl, self.on, new)
+        return _solve_update(self.planner.ctl, upto, offset, exo_allowed, began)
