@@ -524,6 +524,12 @@ class Controller:
             "m_value": p["m_value"],
             "exogenous": p["exogenous"],
             "actions": p["actions"],
+            # where it was adopted, and the tree itself (hapx.report draws it)
+            "from": step,
+            "branch": branch,
+            "occurrences": p["occurrences"],
+            "branches": p["branches"],
+            "leaves": p["leaves"],
         }
         if self.timed and self.deadlines:
             event["deadlines"] = self.arrivals(model, step, branch)

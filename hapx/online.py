@@ -420,6 +420,12 @@ class OnlineController:
                 "assumed": [
                     {"literal": str(lit), "step": t} for t, lit in sorted(plan.assumed.items())
                 ],
+                # the path itself (hapx.report draws it)
+                "occurrences": [
+                    {"action": a, "step": t, "branch": 0}
+                    for t, acts in sorted(plan.actions.items())
+                    for a in acts
+                ],
             }
         )
         return plan

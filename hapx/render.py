@@ -111,7 +111,7 @@ def plan_tree(plan: dict[str, Any]) -> Node | None:
             node.next = successor
         return path[0]
 
-    return branch_from(0, 0, frozenset({0}))
+    return branch_from(0, plan.get("start", 0), frozenset({0}))
 
 
 def _chain(node: Node | None):
@@ -215,11 +215,25 @@ def _node_id(node: Node) -> str:
     return f"s{node.step}b{node.branch}" + ("_leaf" if node.is_leaf else "")
 
 
-def plan_graph(plan: dict[str, Any]) -> graphviz.Digraph:
-    """The plan as a ``graphviz.Digraph``: nodes (step, branch), labelled splits."""
+def plan_graph(
+    plan: dict[str, Any],
+    *,
+    lived: frozenset[tuple[int, int]] = frozenset(),
+    marked: tuple[int, int] | None = None,
+    marked_label: str = "",
+    id_prefix: str = "",
+) -> graphviz.Digraph:
+    """The plan as a ``graphviz.Digraph``: nodes (step, branch), labelled splits.
+
+    A path plan (``hapx.online``) starts at ``plan["start"]`` and labels the edge
+    after a sensing step with the result it assumes (``plan["assumed"]``).  For a
+    run report (``hapx.report``): the nodes ``lived`` (step, branch) and the edges
+    between them are drawn bold blue, the node ``marked`` (where the world
+    disagreed) orange with ``marked_label``; every SVG id starts with ``id_prefix``.
+    """
     dot = graphviz.Digraph(
         "plan",
-        graph_attr={"rankdir": "TB"},
+        graph_attr={"rankdir": "TB", **({"id": f"{id_prefix}graph"} if id_prefix else {})},
         node_attr={"shape": "box", "style": "rounded", "fontsize": "11"},
         edge_attr={"fontsize": "10"},
     )
@@ -233,37 +247,45 @@ def plan_graph(plan: dict[str, Any]) -> graphviz.Digraph:
     dot.attr(label=title, labelloc="t")
 
     starts = _starts(plan)
+    assumed = {a["step"]: a["literal"] for a in plan.get("assumed", [])}
+
+    def look(n: Node) -> dict[str, str]:
+        """Attributes of a lived or marked node (and its SVG id)."""
+        attrs = {"id": id_prefix + _node_id(n)} if id_prefix else {}
+        if (n.step, n.branch) == marked:
+            attrs.update(color="darkorange3", penwidth="3")
+            if not n.goal:  # a goal leaf stays green
+                attrs.update(style="filled,bold", fillcolor="orange")
+        elif (n.step, n.branch) in lived:
+            attrs.update(color="royalblue3", penwidth="3")
+        return attrs
+
+    def edge(a: Node, b: Node, label: str | None) -> None:
+        on_path = {(a.step, a.branch), (b.step, b.branch)} <= lived | {marked}
+        attrs = {"color": "royalblue3", "penwidth": "3"} if on_path else {}
+        dot.edge(_node_id(a), _node_id(b), **({"label": label} if label else {}), **attrs)
 
     def add(node: Node) -> None:
         for n in _chain(node):
             label = f"step {n.step}, b{n.branch}"
             if (n.step, n.branch) in starts:
                 label += f", t={starts[(n.step, n.branch)]} s"
+            extra = [marked_label] if marked_label and (n.step, n.branch) == marked else []
             if n.is_leaf:
-                if n.goal:
-                    dot.node(
-                        _node_id(n),
-                        f"{label}\\nGOAL",
-                        shape="doublecircle",
-                        style="filled",
-                        fillcolor="palegreen",
-                        color="darkgreen",
-                    )
-                else:
-                    dot.node(
-                        _node_id(n),
-                        f"{label}\\nno goal",
-                        shape="box",
-                        style="filled,dashed",
-                        fillcolor="mistyrose",
-                        color="red3",
-                    )
+                shape = {"shape": "doublecircle", "style": "filled", "fillcolor": "palegreen",
+                         "color": "darkgreen"} if n.goal else {
+                         "shape": "box", "style": "filled,dashed", "fillcolor": "mistyrose",
+                         "color": "red3"}
+                lines = [label, "GOAL" if n.goal else "no goal", *extra]
+                dot.node(_node_id(n), "\\n".join(lines), **{**shape, **look(n)})
             else:
-                dot.node(_node_id(n), "\\n".join([label, *(n.actions or ["(no action)"])]))
+                lines = [label, *(n.actions or ["(no action)"]), *extra]
+                dot.node(_node_id(n), "\\n".join(lines), **look(n))
             if n.next is not None:
-                dot.edge(_node_id(n), _node_id(n.next))
+                sensed = assumed.get(n.step)
+                edge(n, n.next, f"assume {sensed}" if sensed else None)
             for literal, sub in n.outcomes:
-                dot.edge(_node_id(n), _node_id(sub), label=literal)
+                edge(n, sub, literal)
                 add(sub)
 
     add(root)

@@ -14,6 +14,10 @@ import argparse
 import json
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from hapx.report import RunReport
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
@@ -72,6 +76,7 @@ def build_parser() -> Parser:
         "--dot", metavar="FILE", help="write the plan tree as Graphviz (.dot/.png/.svg)"
     )
     pl.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
+    pl.add_argument("--report", metavar="FILE", help="write an HTML report of the plan")
 
     ex = sub.add_parser("explain", help="postdictions and explanations of a narrative")
     problem_args(ex)
@@ -107,6 +112,8 @@ def build_parser() -> Parser:
         help="re-ground and re-solve from scratch after every event (baseline)",
     )
     on.add_argument("--json", action="store_true", help="one SPEC §3 event per line")
+    on.add_argument("--report", metavar="FILE",
+                    help="write an HTML report of the run (timeline, plans, pictures)")
     on.add_argument("--goals", metavar="FILE",
                     help="goals that arrive while running, one a line (SPEC §5)")
     on.add_argument(
@@ -172,6 +179,21 @@ def write_output(path: str, text: str) -> None:
         raise InputError(path, 1, 1, f"cannot write the output file: {err.strerror}") from err
 
 
+def command_line() -> str:
+    """The command as the user typed it (shown in a report)."""
+    return " ".join(["hapx", *sys.argv[1:]])
+
+
+def save_report(report: RunReport, path: str) -> None:
+    from hapx.report import write_report
+    from translator import InputError
+
+    try:
+        write_report(report, path)
+    except OSError as err:
+        raise InputError(path, 1, 1, f"cannot write the report: {err.strerror}") from err
+
+
 def cmd_translate(args: argparse.Namespace) -> int:
     from hapx.api import translate
 
@@ -223,6 +245,12 @@ def cmd_plan(args: argparse.Namespace, clingo_args: list[str], limit: float | No
             raise InputError(args.dot, 1, 1, f"cannot write the picture: {err.strerror}") from err
         if not args.quiet:
             print(f"hapx: {written.message}", file=sys.stderr)
+    if args.report:
+        from hapx.report import RunReport
+
+        report = RunReport(f"hapx plan: {Path(args.problem).name}", command_line())
+        report.add_plan(result)
+        save_report(report, args.report)
     return {"plan": EXIT_OK, "timeout": EXIT_TIMEOUT}.get(result["status"], EXIT_NO_PLAN)
 
 
@@ -275,10 +303,20 @@ def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | 
         paths=False if args.tree else None,
     )
 
+    report = None
+    if args.report:
+        from hapx.report import RunReport
+
+        report = RunReport(f"hapx online: {Path(args.problem).name}", command_line())
+
     def show(event: dict) -> None:
         print(json.dumps(event) if args.json else story_line(event), flush=True)
+        if report is not None:
+            report.add(event)
 
     final = make_controller(facts, world, settings, on_event=show, goals=goals).run()
+    if report is not None:
+        save_report(report, args.report)
     return EXIT_OK if final["event"] == "goal" else EXIT_NO_PLAN
 
 
