@@ -3,7 +3,7 @@ PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 
-.PHONY: venv demo check test lint bench clean
+.PHONY: venv demo report docs check test lint bench clean
 
 venv: $(VENV)/.installed
 
@@ -16,6 +16,16 @@ $(VENV)/.installed: requirements.txt
 demo: venv
 	$(PY) tools/run.py online domains/baall/domain.pddl domains/baall/problem.pddl \
 	    --world domains/baall/world.lp --concurrency 1
+
+# The case study's run report (hapx/report.py) and its screenshot, shown in README.md.
+report: venv
+	$(PY) tools/run.py online domains/baall/domain.pddl domains/baall/problem.pddl \
+	    --world domains/baall/world.lp --concurrency 1 --report docs/baall-report.html >/dev/null
+	$(PY) -m hapx.report --screenshot docs/baall-report.html docs/baall-report.png
+
+# docs/PREDICATES.md from the encodings' comments (tests/test_encdoc.py checks it is current).
+docs: venv
+	$(PY) -m hapx.encdoc > docs/PREDICATES.md
 
 lint: venv
 	$(PY) -m ruff check .

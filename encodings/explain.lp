@@ -5,9 +5,19 @@ Purpose: explanation of unexpected change by exogenous actions (seed, "Exogenous
          abduced to have happened at T; nothing is abduced where sensing agrees.
 Input predicates:  ea/1, hasEP/2, hasEff/2, sensed/2
 Used predicates:   knows/4, compl/2, uBr/2, time/1
-Output predicates: exoHappened/3, occ/3 (of exogenous actions), numExo/2, maxExo/2
+Output predicates: exoHappened/3   (#show)
+Defined predicates: occ/3 (of exogenous actions), numExo/2, maxExo/2
 Call:              clingo encodings/hapx_base.lp encodings/online.lp encodings/explain.lp
                    FACTS NARRATIVE -c horizon=N -c strong_goals=0
+*%
+
+%# Interface: inputs and shown outputs (docs/PREDICATES.md) -------------------------------
+%*! exoHappened(A,T,B)
+Exogenous action A is abduced to have happened at step T in branch B.
+Args:
+  - A: an exogenous action (ea/1)
+  - T: a step
+  - B: a branch (0 is the root)
 *%
 
 %*! exo_mod

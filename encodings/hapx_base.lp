@@ -7,8 +7,10 @@ Input predicates:  fl/1, a/1, ea/1, hasEP/2, hasCond/2, hasEff/2, hasPre/2, hasK
                    init/1, oneof/2, orClause/2, goal/1, sGoal/1   (translator, SPEC §2)
 Used predicates:   exec/3, sensed/2, brInvalid/2  (the narrative, defined by online.lp);
                    assumeResults/0 (path.lp: no splits)
-Output predicates: occ/3, apply/3, sRes/3, knows/4, kw/4, nextBr/3, uBr/2, wGoal/2,
-                   notGoal/2, knowsInit/3, touched/3, sensing/3
+Output predicates: occ/3, nextBr/3, sRes/3, uBr/2, wGoal/2, knows/4   (#show)
+Defined predicates: apply/3, app/4, kw/4, notGoal/2, knowsInit/3, touched/3, sensing/3,
+                   split/3, compl/2, fluentOf/2, time/1, br/1, possible/3, executed/2
+                   (read by the other encodings; not shown)
 Call (one shot):   clingo encodings/hapx_base.lp FACTS -c horizon=N
                    (from a knowledge state: with state.lp and -c start=N; see its header)
 
@@ -21,6 +23,122 @@ is known).  Rules never look at atoms of a later step than K, so the runner can
 ground the rules of step K when it extends the horizon to K (it rewrites time(K) to
 K = t inside `#program step(t)`); rules that mention `horizon` are the goal checks
 of `#program check(t)`.  One shot, time/1 simply ranges over 0..horizon.
+*%
+
+%# Interface: inputs and shown outputs (docs/PREDICATES.md) -------------------------------
+%*! fl(F)
+F is a fluent.
+Args:
+  - F: a fluent (fl/1)
+*%
+%*! a(A)
+A is an action (endogenous or exogenous).
+Args:
+  - A: a ground action term
+*%
+%*! ea(A)
+Action A is exogenous: it is never planned, only abduced (explain.lp).
+Args:
+  - A: an action (a/1)
+*%
+%*! hasEP(A,E)
+E is an effect proposition of action A.
+Args:
+  - A: an action (a/1)
+  - E: an effect proposition, ep(A,I)
+*%
+%*! hasCond(E,L)
+L is a condition of effect proposition E.
+Args:
+  - E: an effect proposition, ep(A,I)
+  - L: a literal, F or neg(F)
+*%
+%*! hasEff(E,L)
+L is the effect of effect proposition E (one literal per EP).
+Args:
+  - E: an effect proposition, ep(A,I)
+  - L: a literal, F or neg(F)
+*%
+%*! hasPre(A,L)
+Action A is executable only where L is known (executability condition).
+Args:
+  - A: an action (a/1)
+  - L: a literal, F or neg(F)
+*%
+%*! hasKP(A,F)
+Action A senses fluent F (a knowledge proposition).
+Args:
+  - A: an action (a/1)
+  - F: a fluent (fl/1)
+*%
+%*! init(L)
+L is known to hold at the initial step.
+Args:
+  - L: a literal, F or neg(F)
+*%
+%*! oneof(G,L)
+Exactly one literal of group G holds initially.
+Args:
+  - G: the group (an integer)
+  - L: a literal, F or neg(F)
+*%
+%*! orClause(G,L)
+At least one literal of group G holds initially.
+Args:
+  - G: the clause (an integer)
+  - L: a literal, F or neg(F)
+*%
+%*! goal(L)
+L is a weak goal literal: known in at least one leaf.
+Args:
+  - L: a literal, F or neg(F)
+*%
+%*! sGoal(L)
+L is a strong goal literal: known in every leaf (with strong_goals = 1).
+Args:
+  - L: a literal, F or neg(F)
+*%
+%*! occ(A,T,B)
+Action A occurs at step T in branch B (planned, executed or, with explain.lp, abduced).
+Args:
+  - A: an action (a/1)
+  - T: a step
+  - B: a branch (0 is the root)
+*%
+%*! nextBr(T,B,B1)
+Sensing at step T in branch B created the child branch B1 (the negative result).
+Args:
+  - T: the step of the sensing action
+  - B: the parent branch
+  - B1: the child branch
+*%
+%*! sRes(L,T,B)
+L is the (projected) result of sensing at step T in branch B.
+Args:
+  - L: the result, F or neg(F)
+  - T: the step of the sensing action
+  - B: the branch that takes the result
+*%
+%*! uBr(T,B)
+Node (T,B) is valid: branch B exists at step T.
+Args:
+  - T: a step
+  - B: a branch (0 is the root)
+*%
+%*! wGoal(T,B)
+Every goal literal is known at step T in branch B.
+Args:
+  - T: a step
+  - B: a branch (0 is the root)
+*%
+%*! knows(L,T,T1,B)
+At step T1 in branch B it is known that literal L held at step T (T <= T1): the
+h-approximation's knowledge, by inertia, causation, sensing and postdiction.
+Args:
+  - L: a literal, F or neg(F)
+  - T: the step L is about
+  - T1: the step at which it is known (T <= T1)
+  - B: a branch (0 is the root)
 *%
 
 %*! horizon

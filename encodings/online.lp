@@ -6,7 +6,8 @@ Purpose: the execution narrative of online control (seed, "Narrativised Online R
 Input predicates:  exec/3, sensed/2, idle/2  (#external: the controller switches them)
 Used predicates:   a/1, fl/1, hasKP/2, occ/3, uBr/2, nextBr/3, compl/2, fluentOf/2, time/1,
                    br/1
-Output predicates: brInvalid/2, executed/2, kEst/4 (monitoring reports: known at once)
+Output predicates: (none shown of its own: it changes what hapx_base.lp shows)
+Defined predicates: brInvalid/2, executed/2, knows/4 (monitoring reports: known at once)
 Call:              clingo encodings/hapx_base.lp encodings/online.lp FACTS NARRATIVE
                    -c horizon=N -c strong_goals=0    (narrative as plain facts)
 
@@ -14,6 +15,27 @@ Rules 6, 7 and 9 of the seed live in hapx_base.lp (plan generation only where
 nothing was executed, sensing projections disabled by real results, branches that
 persist or are created only when valid): without a narrative they are the offline
 h-approximation.
+*%
+
+%# Interface: inputs and shown outputs (docs/PREDICATES.md) -------------------------------
+%*! exec(A,T,B)
+Action A was physically executed at step T in branch B (the narrative).
+Args:
+  - A: an action (a/1)
+  - T: a step
+  - B: a branch (0 is the root)
+*%
+%*! sensed(L,T)
+The real sensing (or a monitoring report) at step T gave literal L.
+Args:
+  - L: a literal, F or neg(F)
+  - T: a step
+*%
+%*! idle(T,B)
+The agent did nothing at step T in branch B.
+Args:
+  - T: a step
+  - B: a branch (0 is the root)
 *%
 
 %# Narrative input ----------------------------------------------------------------------

@@ -8,7 +8,8 @@ Purpose: weak plans as paths with assumed sensing results.  A sensing action who
          (hapx_base.lp alone) remains the plan for strength and quality.
 Input predicates:  sensed/2 (a real result, when there is one: assumed as it is)
 Used predicates:   sensing/3, compl/2, time/1 (hapx_base.lp)
-Output predicates: assumeResults/0, assumed/3, sRes/3
+Output predicates: assumed/3   (#show)
+Defined predicates: assumeResults/0, sRes/3
 Call:              clingo encodings/hapx_base.lp encodings/path.lp FACTS
                    -c horizon=N -c max_branch=0 -c strong_goals=0
 *%

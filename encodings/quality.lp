@@ -4,8 +4,34 @@ Purpose: plan quality (seed, "Assessing Plan Quality", rules 14-15) and the seed
          highest m-value @2, fewest actions @1.  Plain integer arithmetic, drop-in.
 Input predicates:  mGoal/1, ea/1
 Used predicates:   uBr/2, wGoal/2, knows/4, occ/3, numExo/2 (explain.lp, optional)
-Output predicates: leafs/2, goals/2, strength/2, nodes/2, mSum/2, mVal/2, numAct/2
+Output predicates: strength/2, mVal/2, numAct/2   (#show; it also shows explain.lp's numExo)
+Defined predicates: leafs/2, goals/2, nodes/2, mSum/2
 Call:              clingo encodings/hapx_base.lp encodings/quality.lp FACTS -c horizon=N
+*%
+
+%# Interface: inputs and shown outputs (docs/PREDICATES.md) -------------------------------
+%*! mGoal(L)
+L is a maintenance goal literal (soft: the m-value counts where it is known).
+Args:
+  - L: a literal, F or neg(F)
+*%
+%*! strength(S,T)
+S percent of the leaves of the plan of horizon T reach the goal.
+Args:
+  - S: the strength, 0..100
+  - T: the horizon
+*%
+%*! mVal(V,T)
+The m-value of the plan of horizon T (the seed's rule 15).
+Args:
+  - V: the m-value
+  - T: the horizon
+*%
+%*! numAct(N,T)
+N endogenous action occurrences in the plan of horizon T.
+Args:
+  - N: the number
+  - T: the horizon
 *%
 
 #defined mGoal/1.

@@ -18,6 +18,23 @@ Call:              python only (hapx.paths.RollingPlanner): hapx_base.lp path.lp
                    state.lp rolling.lp -c start=W -c past_window=W -c initial=-1
 *%
 
+%# Interface: inputs and shown outputs (docs/PREDICATES.md) -------------------------------
+%*! stateInit(L)
+The lived path knows that L held in the initial state.
+Args:
+  - L: a literal, F or neg(F)
+*%
+%*! stateTouched(F)
+Before the present the lived path applied an effect proposition on F.
+Args:
+  - F: a fluent (fl/1)
+*%
+%*! initialStep(T)
+The initial state is about step T of the shifted program.
+Args:
+  - T: a step
+*%
+
 #external state(L,T) : compl(L,_), T = 0..start.
 #external stateApp(E,T) : hasEP(_,E), T = 0..start-1.
 #external initialStep(T) : T = 0..start.

@@ -8,10 +8,21 @@ Purpose: start from a knowledge state instead of the initial state.  With
          running these same encodings over the last executed step (hapx/state.py).
 Input predicates:  state/2, stateApp/2, stateInit/1, stateTouched/1
 Used predicates:   time/1 (hapx_base.lp), the constant start (hapx_base.lp)
-Output predicates: knows/4, app/4, knowsInit/3, touched/3 at step start (the rest is
-                   hapx_base.lp's)
+Output predicates: app/4, knowsInit/3, touched/3 at step start   (#show; knows is
+                   shown by hapx_base.lp)
+Defined predicates: knows/4 at step start (the rest is hapx_base.lp's)
 Call:              clingo encodings/hapx_base.lp encodings/state.lp FACTS STATE
                    -c start=N -c horizon=M -c past_window=W
+*%
+
+%# Interface: inputs and shown outputs (docs/PREDICATES.md) -------------------------------
+%*! app(E,T,T1,B)
+At step T1 in branch B it is known that E was applied at step T < T1.
+Args:
+  - E: an effect proposition, ep(A,I)
+  - T: the step of its action
+  - T1: the step at which it is known
+  - B: a branch (0 is the root)
 *%
 
 #defined state/2.

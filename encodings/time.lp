@@ -6,7 +6,8 @@ Purpose: time for conditional plans: action durations, deadlines and the makespa
 Input predicates:  duration/3, deadline/2   (translator: duration(A,Min,Max) seconds of
                    ground action A; deadline(L,S): L known to hold within S seconds)
 Used predicates:   uBr/2, nextBr/3, occ/3, knows/4, wGoal/2, time/1   (hapx_base.lp)
-Output predicates: actDur/2, nodeDur/3, pred/3, kSeen/3, firstKnown/3
+Output predicates: nodeDur/3   (#show; start times: clingo-dl's variables s(T,B))
+Defined predicates: actDur/2, pred/3, kSeen/3, firstKnown/3
 Externals (online): measured/2 (set by the part took(t,b,d)), relaxDeadlines
 Integer variables: s(T,B)       start time (seconds) of the valid node (T,B); s(0,0) = 0
                    dk(L,T,B)    start of the first node on (T,B)'s path where L is known
@@ -40,6 +41,28 @@ turned into a failure leaf: it rules the plan out.
 
 Incremental grounding.  As in hapx_base.lp: every rule that depends on time has one
 atom time(K), K the step of its head; the rules that mention `horizon` are goal checks.
+*%
+
+%# Interface: inputs and shown outputs (docs/PREDICATES.md) -------------------------------
+%*! duration(A,Min,Max)
+Action A takes between Min and Max seconds.
+Args:
+  - A: an action (a/1)
+  - Min: the shortest duration (seconds)
+  - Max: the longest duration (seconds)
+*%
+%*! deadline(L,S)
+In every goal leaf, L is known to hold within S seconds of the start.
+Args:
+  - L: a literal, F or neg(F)
+  - S: seconds
+*%
+%*! nodeDur(T,B,D)
+Node (T,B) takes D seconds (the longest duration of its actions).
+Args:
+  - T: a step
+  - B: a branch (0 is the root)
+  - D: seconds
 *%
 
 %*! time_bound

@@ -7,7 +7,8 @@ Purpose: update the knowledge state of the lived path with the steps just execut
          or idle, and no goal is checked.
 Input predicates:  (the narrative of online.lp; the state of state.lp)
 Used predicates:   exoHappened/3 (explain.lp)
-Output predicates: (knows/4 and app/4 at the last step: the new state)
+Output predicates: (none of its own: the new state is what hapx_base.lp and state.lp
+                   show at the last step)
 Call:              python only (hapx.state): hapx_base.lp online.lp explain.lp
                    state.lp path.lp update.lp [rolling.lp]
 *%
