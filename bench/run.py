@@ -43,7 +43,6 @@ ROOT = BENCH.parent
 GENERATED = BENCH / "generated"
 CONTINGENT = families.CONTINGENT
 BAALL = ROOT / "domains" / "baall"
-sys.path.insert(0, str(ROOT))  # hapx, imported where it is used
 
 TIME_LIMIT = 60.0  # seconds per offline instance and budget of every online run
 MAX_HORIZON = 20

@@ -18,12 +18,30 @@ import sys
 import time
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
+from importlib import resources
 from pathlib import Path
 
 import clingo
 
-ROOT = Path(__file__).resolve().parents[1]
-ENCODINGS = ROOT / "encodings"
+
+def encodings_dir() -> Path:
+    """The directory of the drop-in encodings (``hapx encodings`` prints it).
+
+    Installed, they are the package data ``hapx.encodings`` (pyproject.toml maps the
+    checkout's top-level ``encodings/`` there), found with importlib.resources; in a
+    checkout that is not installed, the ``encodings/`` next to the package.
+    """
+    try:
+        base = resources.files("hapx.encodings").joinpath("hapx_base.lp")
+        with resources.as_file(base) as path:
+            if path.is_file():
+                return path.parent
+    except ModuleNotFoundError:
+        pass
+    return Path(__file__).resolve().parents[1] / "encodings"
+
+
+ENCODINGS = encodings_dir()
 BASE = ENCODINGS / "hapx_base.lp"
 
 

@@ -18,14 +18,13 @@ import sys
 import time
 from pathlib import Path
 
+import clingo
+
+from hapx.api import plan_facts, translate
+from hapx.planner import DEFAULT_OPTIONS, encoding_files
+from hapx.timed import TimedSolver
+
 ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT))
-
-import clingo  # noqa: E402
-
-from hapx.api import plan_facts, translate  # noqa: E402
-from hapx.planner import DEFAULT_OPTIONS, encoding_files  # noqa: E402
-from hapx.timed import TimedSolver  # noqa: E402
 
 DOMAIN = ROOT / "domains" / "baall_timed" / "domain.pddl"
 PROBLEM = ROOT / "domains" / "baall_timed" / "problem.pddl"

@@ -1,0 +1,375 @@
+"""hapx command line: translate, plan, explain, online (SPEC §3).
+
+The console script ``hapx`` (pyproject.toml) and ``tools/run.py`` both call ``main``;
+``hapx encodings`` prints the directory of the drop-in encodings
+(``clingo $(hapx encodings)/hapx_base.lp FACTS -c horizon=N``).
+
+Everything after ``--`` goes to clingo unchanged (``-- --parallel-mode=2``);
+``--time-limit=N`` there bounds the whole search (wall clock, seconds).
+
+Exit status: 0 plan found / goal reached, 1 no plan / failed, 2 bad input or usage,
+3 solver time-out.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from hapx.report import RunReport
+
+EXIT_OK, EXIT_NO_PLAN, EXIT_INPUT, EXIT_TIMEOUT = 0, 1, 2, 3
+
+
+class UsageError(Exception):
+    pass
+
+
+class Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # argparse would exit with status 2 too
+        raise UsageError(f"{self.prog}: error: {message}")
+
+
+def build_parser() -> Parser:
+    p = Parser(
+        prog="hapx", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    sub = p.add_subparsers(dest="command", required=True, parser_class=Parser)
+
+    def problem_args(q: argparse.ArgumentParser) -> None:
+        q.add_argument("domain")
+        q.add_argument("problem")
+        q.add_argument(
+            "--closed-init",
+            action="store_true",
+            default=None,
+            help="unlisted fluents are known false (contingent PDDL)",
+        )
+
+    t = sub.add_parser("translate", help="print the ASP facts of a problem")
+    problem_args(t)
+    t.add_argument("-o", "--output", help="write the facts to this file")
+
+    pl = sub.add_parser("plan", help="find a conditional plan")
+    problem_args(pl)
+    g = pl.add_mutually_exclusive_group()
+    g.add_argument("--horizon", type=int, help="plan at exactly this horizon")
+    g.add_argument("--max-horizon", type=int, default=12, help="iterative deepening bound")
+    pl.add_argument("--branches", type=int, default=7, help="branch ids 0..N (max splits)")
+    pl.add_argument("--weak", action="store_true", help="treat strong goals as weak")
+    pl.add_argument("--concurrency", type=int, default=0,
+                    help="at most N actions per step (0: no limit)")
+    pl.add_argument("--optimize", action="store_true", help="optimise plan quality (quality.lp)")
+    pl.add_argument("--past-window", type=int, default=-1, metavar="W",
+                    help="knowledge about at most W steps back (-1: no bound, the seed's)")
+    pl.add_argument(
+        "--timed",
+        action="store_true",
+        help="durations and deadlines with clingo-dl (encodings/time.lp): start times, "
+        "makespan (minimised last with --optimize)",
+    )
+    pl.add_argument("--json", action="store_true", help="print the SPEC §3 JSON object")
+    pl.add_argument(
+        "--dot", metavar="FILE", help="write the plan tree as Graphviz (.dot/.png/.svg)"
+    )
+    pl.add_argument("-q", "--quiet", action="store_true", help="no progress on stderr")
+    pl.add_argument("--report", metavar="FILE", help="write an HTML report of the plan")
+
+    ex = sub.add_parser("explain", help="postdictions and explanations of a narrative")
+    problem_args(ex)
+    ex.add_argument("--narrative", required=True, help="exec/3, sensed/2, idle/2 facts")
+    ex.add_argument("--horizon", type=int, help="default: one past the narrative's last step")
+    ex.add_argument("--branches", type=int, default=7, help="branch ids 0..N (max splits)")
+    ex.add_argument("--max-exo", type=int, default=-1,
+                    help="at most N exogenous actions (default: the seed's horizon mod 10)")
+    ex.add_argument("--json", action="store_true")
+
+    on = sub.add_parser("online", help="control a (simulated) robot online")
+    problem_args(on)
+    on.add_argument("--world", required=True, help="world file: true/1, happens/2 facts")
+    on.add_argument("--max-horizon", type=int, default=20)
+    on.add_argument("--branches", type=int, default=4,
+                    help="branch ids 0..N (splits on the path; default 4)")
+    on.add_argument(
+        "--concurrency", type=int, default=0, help="at most N own actions per step (0: no limit)"
+    )
+    on.add_argument("--optimize", action="store_true", help="choose plans by quality.lp")
+    on.add_argument("--past-window", type=int, default=-1, metavar="W",
+                    help="knowledge about at most W steps back (-1: no bound, the seed's)")
+    on.add_argument(
+        "--opt-budget",
+        type=float,
+        default=1.0,
+        help="seconds of optimisation per re-plan after the first plan",
+    )
+    on.add_argument("--budget", type=float, default=120.0, help="wall-clock budget (s)")
+    on.add_argument(
+        "--from-scratch",
+        action="store_true",
+        help="re-ground and re-solve from scratch after every event (baseline)",
+    )
+    on.add_argument("--json", action="store_true", help="one SPEC §3 event per line")
+    on.add_argument("--report", metavar="FILE",
+                    help="write an HTML report of the run (timeline, plans, pictures)")
+    on.add_argument("--goals", metavar="FILE",
+                    help="goals that arrive while running, one a line (SPEC §5)")
+    on.add_argument(
+        "--tree",
+        action="store_true",
+        help="plan branching trees over the whole narrative instead of paths from the "
+        "knowledge state (implied by --optimize, --from-scratch and time)",
+    )
+    on.add_argument("--exo-mod", type=int, default=10,
+                    help="at most (step mod N) exogenous actions (the seed's bound)")
+    on.add_argument("--max-exo", type=int, default=-1,
+                    help="at most N exogenous actions instead (-1: the seed's bound)")
+
+    inc = sub.add_parser("incremental", help="print the multi-shot form of the encodings")
+    inc.add_argument("files", nargs="*", help="encodings (default: encodings/hapx_base.lp)")
+
+    sub.add_parser("encodings", help="print the directory of the drop-in encodings")
+    return p
+
+
+def split_clingo_args(argv: list[str]) -> tuple[list[str], list[str], float | None]:
+    if "--" not in argv:
+        return argv, [], None
+    i = argv.index("--")
+    ours, theirs = argv[:i], argv[i + 1 :]
+    limit = None
+    rest = []
+    for opt in theirs:
+        if opt.startswith("--time-limit="):
+            value = opt.split("=", 1)[1]
+            try:
+                limit = float(value)
+            except ValueError:
+                raise UsageError(f"hapx: error: --time-limit={value}: expected seconds") from None
+        else:
+            rest.append(opt)
+    return ours, rest, limit
+
+
+def check_numbers(args: argparse.Namespace) -> None:
+    for name in ("horizon", "max_horizon", "branches", "concurrency", "max_exo"):
+        value = getattr(args, name, None)
+        low = -1 if name == "max_exo" else 0
+        if value is not None and value < low:
+            flag = "--" + name.replace("_", "-")
+            raise UsageError(f"hapx: error: {flag} {value}: expected a number >= {low}")
+    window = getattr(args, "past_window", -1)
+    if window == 0 or window < -1:
+        raise UsageError(
+            f"hapx: error: --past-window {window}: expected -1 (no bound) or a number >= 1"
+        )
+
+
+def window_options(args: argparse.Namespace) -> list[str]:
+    """``-c past_window=W`` for clingo, unless unbounded (the encodings' default)."""
+    return [] if args.past_window == -1 else ["-c", f"past_window={args.past_window}"]
+
+
+def write_output(path: str, text: str) -> None:
+    try:
+        Path(path).write_text(text)
+    except OSError as err:
+        from translator import InputError
+
+        raise InputError(path, 1, 1, f"cannot write the output file: {err.strerror}") from err
+
+
+def command_line() -> str:
+    """The command as the user typed it (shown in a report)."""
+    return " ".join(["hapx", *sys.argv[1:]])
+
+
+def save_report(report: RunReport, path: str) -> None:
+    from hapx.report import write_report
+    from translator import InputError
+
+    try:
+        write_report(report, path)
+    except OSError as err:
+        raise InputError(path, 1, 1, f"cannot write the report: {err.strerror}") from err
+
+
+def cmd_translate(args: argparse.Namespace) -> int:
+    from hapx.api import translate
+
+    facts = translate(args.domain, args.problem, args.closed_init)
+    if args.output:
+        write_output(args.output, facts)
+    else:
+        sys.stdout.write(facts)
+    return EXIT_OK
+
+
+def cmd_plan(args: argparse.Namespace, clingo_args: list[str], limit: float | None) -> int:
+    """``plan``; with ``--timed`` hapx.timed.plan_timed, whose text adds the start times."""
+    from hapx.api import plan_facts, translate
+    from hapx.planner import stderr_progress
+    from hapx.render import plan_tree_text
+
+    facts = translate(args.domain, args.problem, args.closed_init)
+    solve = plan_facts
+    if args.timed:
+        from hapx.timed import plan_timed as solve
+    result = solve(
+        facts,
+        horizon=args.horizon,
+        max_horizon=args.max_horizon,
+        max_branch=args.branches,
+        max_actions=args.concurrency,
+        weak=args.weak,
+        optimize=args.optimize,
+        options=[*clingo_args, *window_options(args)],
+        time_limit=limit,
+        progress=None if args.quiet else stderr_progress,
+    )
+    if args.json:
+        print(json.dumps(result))
+    elif args.timed:
+        from hapx.timed import start_times_text
+
+        print(plan_tree_text(result).rstrip("\n") + "\n" + start_times_text(result), end="")
+    else:
+        print(plan_tree_text(result))
+    if args.dot and result.get("status") == "plan":
+        from hapx.render import write_dot
+        from translator import InputError
+
+        try:
+            written = write_dot(result, args.dot)
+        except OSError as err:
+            raise InputError(args.dot, 1, 1, f"cannot write the picture: {err.strerror}") from err
+        if not args.quiet:
+            print(f"hapx: {written.message}", file=sys.stderr)
+    if args.report:
+        from hapx.report import RunReport
+
+        report = RunReport(f"hapx plan: {Path(args.problem).name}", command_line())
+        report.add_plan(result)
+        save_report(report, args.report)
+    return {"plan": EXIT_OK, "timeout": EXIT_TIMEOUT}.get(result["status"], EXIT_NO_PLAN)
+
+
+def cmd_explain(args: argparse.Namespace) -> int:
+    from hapx.api import translate
+    from hapx.explain import explain, explanation_text, read_narrative
+
+    facts = translate(args.domain, args.problem, args.closed_init)
+    try:
+        text = Path(args.narrative).read_text()
+    except (OSError, UnicodeDecodeError) as err:
+        from translator import InputError
+
+        raise InputError(args.narrative, 1, 1, f"cannot read the narrative: {err}") from err
+    narrative, last = read_narrative(text, args.narrative)
+    horizon = args.horizon if args.horizon is not None else last + 1
+    result = explain(facts, narrative, horizon, args.branches, args.max_exo)
+    print(json.dumps(result) if args.json else explanation_text(result))
+    return EXIT_OK if result["status"] == "explained" else EXIT_NO_PLAN
+
+
+def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | None) -> int:
+    from hapx.api import translate
+    from hapx.controller import Settings
+    from hapx.online import make_controller
+    from hapx.story import story_line
+    from hapx.world import SimulatedWorld
+    from translator import translate_goals
+
+    facts = translate(args.domain, args.problem, args.closed_init)
+    goals = []
+    if args.goals:
+        goals = translate_goals(args.domain, args.problem, args.goals, args.closed_init)
+    if goals and (args.tree or args.optimize or args.from_scratch):
+        raise UsageError("hapx online: error: --goals needs path plans "
+                         "(not --tree, --optimize or --from-scratch)")
+    world = SimulatedWorld.from_file(facts, args.world)
+    settings = Settings(
+        max_horizon=args.max_horizon,
+        max_branch=args.branches,
+        max_actions=args.concurrency,
+        optimize=args.optimize,
+        opt_budget=args.opt_budget,
+        budget=limit if limit is not None else args.budget,
+        from_scratch=args.from_scratch,
+        past_window=args.past_window,
+        options=clingo_args,
+        exo_mod=args.exo_mod,
+        max_exo=args.max_exo,
+        paths=False if args.tree else None,
+    )
+
+    report = None
+    if args.report:
+        from hapx.report import RunReport
+
+        report = RunReport(f"hapx online: {Path(args.problem).name}", command_line())
+
+    def show(event: dict) -> None:
+        print(json.dumps(event) if args.json else story_line(event), flush=True)
+        if report is not None:
+            report.add(event)
+
+    final = make_controller(facts, world, settings, on_event=show, goals=goals).run()
+    if report is not None:
+        save_report(report, args.report)
+    return EXIT_OK if final["event"] == "goal" else EXIT_NO_PLAN
+
+
+def cmd_incremental(args: argparse.Namespace) -> int:
+    from hapx.incremental import incremental_program
+    from hapx.planner import encoding_files
+
+    sys.stdout.write(incremental_program(args.files or encoding_files(), incmode=True))
+    return EXIT_OK
+
+
+def cmd_encodings() -> int:
+    from hapx.planner import ENCODINGS
+
+    print(ENCODINGS)
+    return EXIT_OK
+
+
+def main(argv: list[str] | None = None) -> int:
+    from translator import InputError
+
+    try:
+        ours, clingo_args, limit = split_clingo_args(
+            list(sys.argv[1:] if argv is None else argv)
+        )
+        args = build_parser().parse_args(ours)
+        check_numbers(args)
+        if args.command == "translate":
+            return cmd_translate(args)
+        if args.command == "plan":
+            return cmd_plan(args, clingo_args, limit)
+        if args.command == "explain":
+            return cmd_explain(args)
+        if args.command == "online":
+            return cmd_online(args, clingo_args, limit)
+        if args.command == "incremental":
+            return cmd_incremental(args)
+        if args.command == "encodings":
+            return cmd_encodings()
+    except UsageError as err:
+        print(err, file=sys.stderr)
+        return EXIT_INPUT
+    except InputError as err:
+        print(err, file=sys.stderr)
+        return EXIT_INPUT
+    except RuntimeError as err:  # clingo reports bad options and programs this way
+        print(f"hapx: error: {err}", file=sys.stderr)
+        return EXIT_INPUT
+    return EXIT_INPUT
+
+
+if __name__ == "__main__":
+    sys.exit(main())
