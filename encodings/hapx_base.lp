@@ -8,7 +8,7 @@ Input predicates:  fl/1, a/1, ea/1, hasEP/2, hasCond/2, hasEff/2, hasPre/2, hasK
 Used predicates:   exec/3, sensed/2, brInvalid/2  (the narrative, defined by online.lp);
                    assumeResults/0 (path.lp: no splits)
 Output predicates: occ/3, nextBr/3, sRes/3, uBr/2, wGoal/2, knows/4   (#show)
-Defined predicates: apply/3, app/4, kw/4, notGoal/2, knowsInit/3, touched/3, sensing/3,
+Defined predicates: apply/3, app/4, appEff/4, kw/4, notGoal/2, knowsInit/3, touched/3, sensing/3,
                    split/3, compl/2, fluentOf/2, time/1, br/1, possible/3, executed/2
                    (read by the other encodings; not shown)
 Call (one shot):   clingo encodings/hapx_base.lp FACTS -c horizon=N
@@ -410,15 +410,30 @@ of its conditions is known to have been false at T.
 *%
 kNotFire(E,T,T1,B) :- app(E,T,T1,B), hasCond(E,C), compl(C,CC), knows(CC,T,T1,B), time(T1).
 
+%*! appEff(L,T,T1,B)
+At step T1 in branch B it is known that an EP with effect L was applied at step T.
+*%
+appEff(L,T,T1,B) :- app(E,T,T1,B), hasEff(E,L), time(T1).
+
+% Inertia (T4, T5) asks that *every* applied EP with an effect on L be known not to
+% fire.  At most one EP with a given effect literal is applied at a node (the
+% concurrency constraint above; on a child's path its ancestors' nodes), so "every"
+% is "none was applied, or the one applied is known not to fire": two plain rules
+% instead of one with a conditional literal (the same answer sets; it grounds two to
+% four times faster, bench/RESULTS.md).
 % - forward inertia (T4): L persists from T to T+1 when every applied EP with the
 %   complementary effect is known not to fire ----
-knows(L,T+1,T1,B) :- knows(L,T,T1,B), T < T1, time(T1),
-                     kNotFire(E,T,T1,B) : app(E,T,T1,B), hasEff(E,LC), compl(L,LC).
+knows(L,T+1,T1,B) :- knows(L,T,T1,B), T < T1, time(T1), compl(L,LC),
+                     not appEff(LC,T,T1,B).
+knows(L,T+1,T1,B) :- knows(L,T,T1,B), T < T1, time(T1), compl(L,LC),
+                     hasEff(E,LC), app(E,T,T1,B), kNotFire(E,T,T1,B).
 
 % - backward inertia (T5): L held at T if it holds at T+1 and every applied EP with
 %   effect L is known not to fire at T ----
 knows(L,T,T1,B) :- knows(L,T2,T1,B), T = T2-1, recall(T,T1), time(T1),
-                   kNotFire(E,T,T1,B) : app(E,T,T1,B), hasEff(E,L).
+                   not appEff(L,T,T1,B).
+knows(L,T,T1,B) :- knows(L,T2,T1,B), T = T2-1, recall(T,T1), time(T1),
+                   hasEff(E,L), app(E,T,T1,B), kNotFire(E,T,T1,B).
 
 % - causation (T6a): an applied EP whose conditions are all known makes its effect
 %   known after the step ----
