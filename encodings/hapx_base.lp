@@ -196,6 +196,13 @@ to -1 and says where the initial state is with the external initialStep/1.
 *%
 #const initial = 0.
 
+%*! show_past
+1 (default): show knows/4 about every step; 0: only what is known about the present,
+knows(L,T1,T1,B): a path planner reads no more (hapx.paths), and reading the model is
+then three times cheaper.
+*%
+#const show_past = 1.
+
 #defined ea/1.      #defined hasPre/2.  #defined hasKP/2.   #defined hasCond/2.
 #defined init/1.    #defined oneof/2.   #defined orClause/2.
 #defined goal/1.    #defined sGoal/1.   #defined exec/3.    #defined sensed/2.
@@ -503,4 +510,6 @@ onGoalPath(T,B,horizon) :- onGoalPath(T+1,C,horizon), nextBr(T,B,C), T >= 0, wea
 #show sRes/3.
 #show uBr/2.
 #show wGoal/2.
-#show knows/4.
+% knows/4 about every step (show_past = 1), or only about the present (0).
+#show knows(L,T,T1,B) : knows(L,T,T1,B), time(T1), show_past = 1.
+#show knows(L,T1,T1,B) : knows(L,T1,T1,B), time(T1), show_past = 0.

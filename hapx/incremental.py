@@ -41,6 +41,7 @@ BODY_STATEMENTS = (
     ast.ASTType.Minimize,
     ast.ASTType.External,
     ast.ASTType.Heuristic,
+    ast.ASTType.ShowTerm,  # #show t : body  (a time/1 atom in its body: shown per step)
 )
 
 

@@ -33,17 +33,24 @@ import clingo
 
 from hapx.controller import Controller, Settings
 from hapx.explain import earliest_steps, without_goals
-from hapx.paths import PathPlan, PathResult, RollingPlanner, plan_path, reachability
+from hapx.paths import (
+    PathPlan,
+    PathResult,
+    RollingPlanner,
+    plan_path,
+    reachability,
+    split_atom,
+)
 from hapx.state import KnowledgeState, RollingUpdate, Update, update
 from hapx.world import World
 
 Event = dict
 
-#: The past window of the path controller when Settings.past_window is -1: the
-#: smallest that the case study needs (the broken door's abnormality at step 0 is
-#: postdicted from the sensing result known at step 2).  bench/RESULTS.md, section 0a:
-#: the case study re-plans in 46 ms (median) with 2, 66 ms with 4, 156 ms with 8;
-#: section 0b: medpks010 needs 12 (a path that inspects ten stains after one staining).
+#: The past window of the path controller when Settings.past_window is -1 and the
+#: problem needs no more (``postdiction_window``): the smallest that the case study
+#: needs (the broken door's abnormality at step 0 is postdicted from the sensing
+#: result known at step 2).  bench/RESULTS.md, section 0a: the case study re-plans in
+#: 46 ms (median) with 2, 66 ms with 4, 156 ms with 8.
 DEFAULT_WINDOW = 2
 
 #: The past window of the rolling path planner when the caller does not choose one
@@ -73,6 +80,41 @@ def _num(n: int) -> clingo.Symbol:
     return clingo.Number(n)
 
 
+def postdiction_window(facts: str) -> int:
+    """The default past window for a problem: DEFAULT_WINDOW, or wider when the problem
+    learns a oneof group only by postdiction.  That is a group none of whose fluents is
+    sensed, whose fluents are conditions of EPs with sensed effects (medpks010: the
+    illness is the condition of the stain's colour; a stain is inspected, the illness
+    never).  One action may then be followed by one sensing action per member, each
+    postdicting about that action's step: the window must reach back over all of them
+    (size + 1 steps).  A heuristic of the window's size only: every window is sound."""
+    def fluent(lit: str) -> str:
+        return lit[4:-1] if lit.startswith("neg(") else lit
+
+    sensed: set[str] = set()
+    effect: dict[str, str] = {}
+    conditions: dict[str, set[str]] = {}
+    groups: dict[str, set[str]] = {}
+    for line in facts.splitlines():
+        name, args = split_atom(line.strip().rstrip("."))
+        if name == "hasKP" and len(args) == 2:
+            sensed.add(args[1])
+        elif name == "hasEff" and len(args) == 2:
+            effect[args[0]] = fluent(args[1])
+        elif name == "hasCond" and len(args) == 2:
+            conditions.setdefault(args[0], set()).add(fluent(args[1]))
+        elif name == "oneof" and len(args) == 2:
+            groups.setdefault(args[0], set()).add(fluent(args[1]))
+    indirect = set()
+    for ep, f in effect.items():
+        if f in sensed:
+            indirect |= conditions.get(ep, set())
+    size = max(
+        (len(m) for m in groups.values() if m & indirect and not m & sensed), default=0
+    )
+    return max(DEFAULT_WINDOW, size + 1 if size else 0)
+
+
 class OnlineController:
     """Plan a path, act, update the knowledge state, re-plan when the world disagrees."""
 
@@ -91,12 +133,15 @@ class OnlineController:
         self.world = world
         self.s = settings or Settings()
         self.on_event = on_event or (lambda e: None)
-        self.window = self.s.past_window if self.s.past_window > 0 else DEFAULT_WINDOW
+        self.window = (
+            self.s.past_window if self.s.past_window > 0 else postdiction_window(facts)
+        )
         # by default a path plan gets a shorter window than the state (its postdiction is
         # mostly about its own steps; the lived path's state keeps the whole window);
-        # a window the caller chose is used for both (medpks010 needs 12: a path that
-        # inspects ten stains after one staining postdicts over ten steps)
-        self.plan_window = self.window if self.s.past_window > 0 else PLAN_WINDOW
+        # a wider window (the caller's, or the problem's postdiction_window) is used for
+        # both: medpks010 needs 12, a path that inspects ten stains after one staining
+        # postdicts over ten steps
+        self.plan_window = self.window if self.window > DEFAULT_WINDOW else PLAN_WINDOW
         self.consts = {
             "past_window": self.window,
             "max_actions": self.s.max_actions,
@@ -355,13 +400,17 @@ class OnlineController:
 
     # -- planning -------------------------------------------------------------------
     def _agrees(self, plan: PathPlan, state: KnowledgeState) -> bool:
-        """The path still holds: the state knows all the path projected for now (so
-        the rest of it stays executable and reaches the goal: knowledge is monotone
-        in what is known), and the path goes on from here."""
+        """The path still holds: the state knows all the path projected about the
+        present (so this step's actions are executable: their conditions are about the
+        present; every step is checked anew, so no action whose conditions are unknown
+        is executed), the sensing result it assumed at the last step came, and the path
+        goes on from here."""
         if state.step > plan.horizon:
             return False
         projected = plan.projected.get(state.step, frozenset())
-        return projected <= state.knows
+        # what the path assumed of the sensing it did: known one step after it
+        assumed = {(lit, t) for t, lit in plan.assumed.items() if t == state.step - 1}
+        return projected <= state.knows and assumed <= state.knows
 
     def _new_plan(self, state: KnowledgeState, since: float) -> PathPlan | None:
         remaining = max(self._remaining(), 0.0)

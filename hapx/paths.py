@@ -38,7 +38,7 @@ class PathPlan:
     goal_at: int
     actions: dict[int, list[str]]  # step -> the agent's actions (sorted)
     assumed: dict[int, str]  # step -> the sensing result the plan assumes
-    projected: dict[int, frozenset[tuple[str, int]]]  # step -> knowledge there
+    projected: dict[int, frozenset[tuple[str, int]]]  # step -> knowledge about it there
     ms: float = 0.0
 
     @property
@@ -111,6 +111,7 @@ def plan_path(
         "max_branch": 0,
         "strong_goals": 0,
         "weak_path": 0,
+        "show_past": 0,  # a path is checked against what it projected about each present
     }
     planner = Planner(
         facts,
@@ -217,7 +218,7 @@ def read_path(
         name, args = split_atom(str(atom))
         if name == "occ" and args[2] == "0":
             actions.setdefault(int(args[1]) + offset, []).append(args[0])
-        elif name == "knows" and args[3] == "0":
+        elif name == "knows" and args[3] == "0":  # about the present only (show_past = 0)
             about = int(args[1]) + offset
             if about >= 0:  # rolling.lp: nothing about the steps before the initial state
                 projected.setdefault(int(args[2]) + offset, set()).add((args[0], about))
@@ -252,7 +253,7 @@ class RollingPlanner:
     ) -> None:
         self.facts = facts
         self.window = window
-        all_consts = rolling_consts(consts, window)
+        all_consts = {**rolling_consts(consts, window), "show_past": 0}
         self.planner = Planner(
             facts, encoding_files(ROLLING_ENCODINGS), all_consts, options
         )

@@ -224,7 +224,10 @@ def test_branching_plan_schedule_on_every_branch() -> None:
     """A strong plan with a split: both branches scheduled, both leaves in time."""
     domain = DOOR_TIMED.format(doopen=3, senseopen="(1 2)", force=4)
     problem = DOOR_TIMED_PROBLEM.format(deadline=9).replace("(:goal weak", "(:goal strong")
-    plan = plan_timed(translate_text(domain, problem).program, horizon=3)
+    # forcing the door at once is a strong plan too (one leaf); which plan the solver
+    # finds first is its business, so branch 0 may not force: the plan must split
+    facts = translate_text(domain, problem).program + ":- occ(force(d1),_,0).\n"
+    plan = plan_timed(facts, horizon=3)
     assert plan["status"] == "plan" and len(plan["leaves"]) == 2
     durations = {"doopen(d1)": 3, "senseopen(d1)": 2, "force(d1)": 4}
     check_schedule(plan, durations, {"open(d1)": 9})
