@@ -199,7 +199,7 @@ to -1 and says where the initial state is with the external initialStep/1.
 %*! show_past
 1 (default): show knows/4 about every step; 0: only what is known about the present,
 knows(L,T1,T1,B): a path planner reads no more (hapx.paths), and reading the model is
-then three times cheaper.
+then three times cheaper; -1: none (update.lp shows the step it reads).
 *%
 #const show_past = 1.
 

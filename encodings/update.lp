@@ -5,12 +5,24 @@ Purpose: update the knowledge state of the lived path with the steps just execut
          the explanation with the fewest exogenous actions (the seed's criterion @4).
          Nothing is planned: the controller makes every step of the program executed
          or idle, and no goal is checked.
-Input predicates:  (the narrative of online.lp; the state of state.lp)
-Used predicates:   exoHappened/3 (explain.lp)
+Input predicates:  readAt/1 (#external: the step the controller reads); the narrative
+                   of online.lp, the state of state.lp
+Used predicates:   exoHappened/3 (explain.lp), knows/4, time/1 (hapx_base.lp)
 Output predicates: (none of its own: the new state is what hapx_base.lp and state.lp
-                   show at the last step)
+                   show; run with -c show_past=-1, knowledge is shown here, at the
+                   step read only)
 Call:              python only (hapx.state): hapx_base.lp online.lp explain.lp
                    state.lp path.lp update.lp [rolling.lp]
 *%
 
 #minimize { 1@4,A,T,B : exoHappened(A,T,B), time(T) }.
+
+%*! readAt(T)
+The controller reads the state at step T (it sets this external): knows/4 is shown
+only there (with -c show_past=-1, hapx_base.lp shows none), which spares reading the
+knowledge of every other step of the program.
+Args:
+  - T: a step
+*%
+#external readAt(T) : time(T).
+#show knows(L,T,T1,0) : knows(L,T,T1,0), readAt(T1), time(T1).

@@ -114,7 +114,7 @@ def update(
     too many, no explanation within the bound exists."""
     began = time.perf_counter()
     start = 0 if state is None else state.step
-    consts = {**consts, "start": start, "max_branch": 0, "strong_goals": 0}
+    consts = {**consts, "start": start, "max_branch": 0, "strong_goals": 0, "show_past": -1}
     program = "" if state is None else state.facts()
     planner = Planner(facts, encoding_files(UPDATE_ENCODINGS), consts, (), extra_program=program)
     planner.extend(upto)
@@ -123,7 +123,12 @@ def update(
     # nothing is decided at the step reached: its actions are the planner's business
     idle = clingo.Function("idle", [clingo.Number(upto), clingo.Number(0)])
     planner.ctl.assign_external(idle, True)
+    planner.ctl.assign_external(_read_at(upto), True)
     return _solve_update(planner.ctl, upto, 0, exo_allowed, began)
+
+
+def _read_at(step: int) -> clingo.Symbol:
+    return clingo.Function("readAt", [clingo.Number(step)])
 
 
 def _solve_update(
@@ -212,7 +217,7 @@ class RollingUpdate:
 
     def __init__(self, facts: str, window: int, consts: dict[str, object], steps: int) -> None:
         self.window, self.steps = window, steps
-        all_consts = rolling_consts(consts, window)
+        all_consts = {**rolling_consts(consts, window), "show_past": -1}
         self.planner = Planner(facts, encoding_files(ROLLING_UPDATE), all_consts, ())
         self.planner.extend(window + steps)
         self.on: set[clingo.Symbol] = set()
@@ -237,5 +242,6 @@ class RollingUpdate:
             new.add(clingo.Function(atom.name, args))
         for t in range(upto - offset, self.window + self.steps + 1):  # nothing planned
             new.add(clingo.Function("idle", [num(t), num(0)]))
+        new.add(_read_at(upto - offset))  # update.lp: knowledge is shown there only
         self.on = switch_externals(self.planner.ctl, self.on, new)
         return _solve_update(self.planner.ctl, upto, offset, exo_allowed, began)
