@@ -17,10 +17,15 @@ from hapx import planner
 
 
 def translate(domain: str, problem: str, closed_init: bool | None = None) -> str:
-    """The ASP facts (SPEC §2) of a domain and problem file."""
+    """The ASP facts (SPEC §2) of a domain and problem file; warnings go to stderr."""
+    import sys
+
     from translator import translate_files
 
-    return translate_files(domain, problem, closed_init=closed_init).program
+    translation = translate_files(domain, problem, closed_init=closed_init)
+    for warning in translation.warnings:  # e.g. a problem for a misspelt domain name
+        print(warning, file=sys.stderr)
+    return translation.program
 
 
 def plan_problem(

@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 import clingo
 
 from hapx.planner import Planner, encoding_files, plan_from_atoms
-from hapx.world import World
+from hapx.world import World, WorldError
 
 Event = dict
 
@@ -285,6 +285,14 @@ class Controller:
 
     # -- the loop -------------------------------------------------------------------
     def run(self) -> Event:
+        """Act until the goal (the ``goal`` event) or a failure (``failed``; a fault of
+        the world, ``WorldError``, is one: its message is the reason)."""
+        try:
+            return self._run()
+        except WorldError as fault:
+            return self._fail(f"world fault: {fault}")
+
+    def _run(self) -> Event:
         t0 = time.perf_counter()
         self._monitor(0)
         status, model, horizon = self._plan_growing(0, 0)

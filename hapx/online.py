@@ -35,7 +35,7 @@ from hapx.controller import Controller, Settings
 from hapx.explain import earliest_steps, without_goals
 from hapx.paths import PathPlan, PathResult, RollingPlanner, plan_path, reachability
 from hapx.state import KnowledgeState, RollingUpdate, Update, update
-from hapx.world import World
+from hapx.world import World, WorldError
 
 Event = dict
 
@@ -148,6 +148,14 @@ class OnlineController:
 
     # -- the loop -------------------------------------------------------------------
     def run(self) -> Event:
+        """Act until the goal (the ``goal`` event) or a failure (``failed``; a fault of
+        the world, ``WorldError``, is one: its message is the reason)."""
+        try:
+            return self._run()
+        except WorldError as fault:
+            return self._fail(f"world fault: {fault}")
+
+    def _run(self) -> Event:
         began = time.perf_counter()
         self._monitor(0)
         first = self._update(0)

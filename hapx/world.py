@@ -23,7 +23,7 @@ World file: ASP facts ``true(F).`` (F true at step 0, every other fluent false),
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Protocol
@@ -31,9 +31,9 @@ from typing import Protocol
 import clingo
 import clingo.ast as cast
 
-from translator import InputError
+from translator import HiddenLiteral, InputError, hidden_state
 
-__all__ = ["Outcome", "SimulatedWorld", "World", "WorldError"]
+__all__ = ["Outcome", "SimulatedWorld", "World", "WorldError", "is_pddl_world", "load_world"]
 
 
 class WorldError(Exception):
@@ -167,6 +167,10 @@ class _Fact:
     line: int
     column: int
 
+    @property
+    def position(self) -> tuple[int, int]:
+        return self.line, self.column
+
 
 def _term(node: cast.AST) -> Symbol | None:
     """The symbol of a ground, operator-free term, else None."""
@@ -255,6 +259,7 @@ class SimulatedWorld:
         world_file: str = "<world>",
         *,
         durations: Mapping[str, int] | None = None,
+        initial: Sequence[HiddenLiteral] | None = None,
     ) -> None:
         self.world_file = world_file
         self._p = _Problem(facts)
@@ -298,8 +303,14 @@ class SimulatedWorld:
                     f"unknown predicate {sym.name}/{len(args)}: "
                     "expected true/1, happens/2 or took/3"
                 )
+        mentioned = true  # where each fluent's value at step 0 comes from
+        if initial is not None:  # a CLG hidden state: the fluents known true in init, plus
+            if true:           # the hidden literals' (which the world file must not repeat)
+                raise InputError(world_file, *next(iter(true.values())).position,
+                                 "true/1 facts and a hidden state: give one of them")
+            true, mentioned = self._hidden(initial)
         state0 = frozenset(true)
-        self._check_initial(state0, true)
+        self._check_initial(state0, mentioned)
         self._states: list[frozenset[Symbol]] = [state0]
 
     @classmethod
@@ -315,14 +326,36 @@ class SimulatedWorld:
 
     # -- initial state ----------------------------------------------------
 
-    def _check_initial(self, state: frozenset[Symbol], true: dict[Symbol, _Fact]) -> None:
+    def _hidden(
+        self, initial: Sequence[HiddenLiteral]
+    ) -> tuple[dict[Symbol, _Fact], dict[Symbol, _Fact]]:
+        """The state at step 0 of a CLG hidden state (SPEC §5): the fluents known true in
+        the problem's init plus the hidden positive literals, less the negative ones;
+        and where each hidden literal is.  Hidden fluents that no action, sensor or goal
+        mentions (not in fl/1) cannot matter and are left out."""
+        here = _Fact(clingo.Function("init"), 1, 1)
+        true = {lit: here for lit in self._p.init if not _is_neg(lit)}
+        mentioned: dict[Symbol, _Fact] = {}
+        for hidden in initial:
+            fluent = clingo.parse_term(hidden.fluent)
+            if fluent not in self._p.fluents:
+                continue
+            fact = _Fact(fluent, hidden.line, hidden.column)
+            mentioned[fluent] = fact
+            if hidden.positive:
+                true[fluent] = fact
+            else:
+                true.pop(fluent, None)
+        return true, mentioned
+
+    def _check_initial(self, state: frozenset[Symbol], mentioned: dict[Symbol, _Fact]) -> None:
         def fail(what: str, lits: list[Symbol]) -> None:
-            # point at the true(F) fact that makes a literal false, if there is one
+            # point at the fact that makes a literal false (true(F), a hidden literal)
             pos = (1, 1)
             for lit in lits:
                 f = _fluent(lit)
-                if _is_neg(lit) and f in true:
-                    pos = (true[f].line, true[f].column)
+                if f in mentioned and not _holds(lit, state):
+                    pos = mentioned[f].position
                     break
             raise InputError(
                 self.world_file,
@@ -445,3 +478,43 @@ class SimulatedWorld:
                 neg[f] = act
         self._states.append(frozenset((state - set(neg)) | set(pos)))
         return out
+
+
+def is_pddl_world(path: str | Path) -> bool:
+    """A CLG world (a problem with ``:hidden``, a file of ``(:hidden ...)`` clauses): a
+    ``.pddl`` file, or one whose first character beyond blanks and ``;`` comments is
+    ``(`` (an ASP world file starts with a fact or a ``%`` comment)."""
+    if str(path).lower().endswith(".pddl"):
+        return True
+    try:
+        text = Path(path).read_bytes().decode("utf-8", "replace")
+    except OSError:
+        return False
+    for line in text.splitlines():
+        line = line.strip()
+        if line and not line.startswith(";"):
+            return line.startswith("(")
+    return False
+
+
+def load_world(
+    facts: str,
+    path: str | Path,
+    *,
+    domain: str | Path | None = None,
+    problem: str | Path | None = None,
+    state: int | None = None,
+    durations: Mapping[str, int] | None = None,
+) -> SimulatedWorld:
+    """The simulated world of a world file (SPEC §3) or of a CLG file's ``state``-th
+    hidden state (SPEC §5; 1-based, default 1), whose literals are read against
+    ``domain`` and ``problem`` (the files ``facts`` were translated from)."""
+    if is_pddl_world(path):
+        if domain is None or problem is None:
+            raise ValueError("a CLG world needs the domain and problem files")
+        literals = hidden_state(domain, problem, path, 1 if state is None else state)
+        return SimulatedWorld(facts, "", str(path), durations=durations, initial=literals)
+    if state is not None:
+        raise InputError(str(path), 1, 1, f"--state {state}: only a CLG world (a .pddl "
+                         "file of hidden states) has numbered states")
+    return SimulatedWorld.from_file(facts, path, durations=durations)

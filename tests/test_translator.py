@@ -305,8 +305,6 @@ DOOR = DOOR_DOMAIN
      DOOR_PROBLEM, "domain.pddl:4:56", "duplicate predicate open"),
     (DOOR, DOOR_PROBLEM.replace("d1 - door", "d1 d1 - door"), "problem.pddl:2:16",
      "duplicate object d1"),
-    (DOOR, DOOR_PROBLEM.replace("(:domain door)", "(:domain dooor)"), "problem.pddl:1:34",
-     "problem is for domain dooor"),
     (DOOR, DOOR_PROBLEM.replace("d1 - door", "d1 2d - door"), "problem.pddl:2:16",
      "cannot become an ASP constant"),
     (DOOR, DOOR_PROBLEM.replace("d1 - door", "d1 d$ - door"), "problem.pddl:2:16",

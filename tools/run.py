@@ -12,8 +12,14 @@ from __future__ import annotations
 
 import argparse
 import json
+import shlex
+import signal
 import sys
+import threading
+import time
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
@@ -84,7 +90,23 @@ def build_parser() -> Parser:
 
     on = sub.add_parser("online", help="control a (simulated) robot online")
     problem_args(on)
-    on.add_argument("--world", required=True, help="world file: true/1, happens/2 facts")
+    worlds = on.add_mutually_exclusive_group(required=True)
+    worlds.add_argument(
+        "--world",
+        metavar="FILE",
+        help="simulated world: true/1, happens/2, took/3 facts, or a CLG file of "
+        "(:hidden ...) states (.pddl; see --state)",
+    )
+    worlds.add_argument(
+        "--world-cmd",
+        metavar="CMD",
+        help="a world in another process: CMD talks JSON lines on stdin/stdout "
+        "(SPEC §5, docs/WORLD_PROTOCOL.md)",
+    )
+    on.add_argument("--world-timeout", type=float, default=10.0, metavar="S",
+                    help="seconds the --world-cmd process has for each answer (default 10)")
+    on.add_argument("--state", type=int, metavar="N",
+                    help="the N-th hidden state of a CLG --world (1-based; default 1)")
     on.add_argument("--max-horizon", type=int, default=20)
     on.add_argument("--branches", type=int, default=4,
                     help="branch ids 0..N (splits on the path; default 4)")
@@ -151,6 +173,14 @@ def check_numbers(args: argparse.Namespace) -> None:
         if value is not None and value < low:
             flag = "--" + name.replace("_", "-")
             raise UsageError(f"run.py: error: {flag} {value}: expected a number >= {low}")
+    timeout = getattr(args, "world_timeout", None)
+    if timeout is not None and not 0 < timeout < float("inf"):
+        raise UsageError(f"run.py: error: --world-timeout {timeout}: expected seconds > 0")
+    state = getattr(args, "state", None)
+    if state is not None and state < 1:
+        raise UsageError(f"run.py: error: --state {state}: expected a number >= 1")
+    if state is not None and getattr(args, "world", None) is None:
+        raise UsageError("run.py: error: --state needs a CLG --world FILE")
     window = getattr(args, "past_window", -1)
     if window == 0 or window < -1:
         raise UsageError(
@@ -249,7 +279,8 @@ def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | 
     from hapx.controller import Settings
     from hapx.online import make_controller
     from hapx.story import story_line
-    from hapx.world import SimulatedWorld
+    from hapx.world import load_world
+    from hapx.worldproc import ProcessWorld, WorldFault, fluents_of
     from translator import translate_goals
 
     facts = translate(args.domain, args.problem, args.closed_init)
@@ -259,14 +290,14 @@ def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | 
     if goals and (args.tree or args.optimize or args.from_scratch):
         raise UsageError("run.py online: error: --goals needs path plans "
                          "(not --tree, --optimize or --from-scratch)")
-    world = SimulatedWorld.from_file(facts, args.world)
+    budget = limit if limit is not None else args.budget
     settings = Settings(
         max_horizon=args.max_horizon,
         max_branch=args.branches,
         max_actions=args.concurrency,
         optimize=args.optimize,
         opt_budget=args.opt_budget,
-        budget=limit if limit is not None else args.budget,
+        budget=budget,
         from_scratch=args.from_scratch,
         past_window=args.past_window,
         options=clingo_args,
@@ -278,7 +309,49 @@ def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | 
     def show(event: dict) -> None:
         print(json.dumps(event) if args.json else story_line(event), flush=True)
 
-    final = make_controller(facts, world, settings, on_event=show, goals=goals).run()
+    if args.world_cmd is None:
+        world = load_world(facts, args.world, domain=args.domain, problem=args.problem,
+                           state=args.state)
+        return run_online(make_controller(facts, world, settings, on_event=show, goals=goals),
+                          None, show)
+    try:
+        argv = shlex.split(args.world_cmd)
+    except ValueError as err:
+        raise UsageError(f"run.py: error: --world-cmd: {err}") from None
+    if not argv:
+        raise UsageError("run.py: error: --world-cmd: expected a command")
+    try:
+        world = ProcessWorld(argv, timeout=args.world_timeout,
+                             deadline=time.perf_counter() + budget, fluents=fluents_of(facts))
+    except WorldFault as fault:
+        show({"event": "failed", "reason": f"world fault: {fault}"})
+        return EXIT_NO_PLAN
+    try:
+        controller = make_controller(facts, world, settings, on_event=show, goals=goals)
+        return run_online(controller, world, show)
+    finally:
+        world.close()  # on every way out: nothing the world started outlives the run
+
+
+def run_online(controller: Any, world: Any, show: Callable[[dict], None]) -> int:
+    """Run the controller to its last event (``goal`` or ``failed``); an interrupt
+    (Ctrl-C, SIGTERM) is a ``failed`` event too.  ``world``: a ProcessWorld to tell."""
+    def terminate(signum: int, frame: object) -> None:
+        raise KeyboardInterrupt
+
+    main = threading.current_thread() is threading.main_thread()  # signals: main only
+    previous = signal.signal(signal.SIGTERM, terminate) if main else None
+    try:
+        try:
+            final = controller.run()
+        except KeyboardInterrupt:
+            final = {"event": "failed", "reason": "interrupted"}
+            show(final)
+        if world is not None:
+            world.end(final["event"])
+    finally:
+        if main:
+            signal.signal(signal.SIGTERM, previous)
     return EXIT_OK if final["event"] == "goal" else EXIT_NO_PLAN
 
 

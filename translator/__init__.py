@@ -13,15 +13,17 @@ from pathlib import Path
 
 from .errors import InputError
 from .ground import ground
-from .pddl import Reader
+from .pddl import Lit, Reader
 from .sexpr import Node, SList, Symbol, parse, read_source
 
-__all__ = ["InputError", "Translation", "translate_files", "translate_goals", "translate_text"]
+__all__ = ["HiddenLiteral", "InputError", "Translation", "hidden_state", "translate_files",
+           "translate_goals", "translate_text"]
 
 
 @dataclass(frozen=True)
 class Translation:
     facts: list[str]
+    warnings: tuple[str, ...] = ()  # "FILE:LINE:COL: warning: ..." (the run goes on)
 
     @property
     def program(self) -> str:
@@ -35,7 +37,7 @@ def translate_text(domain_text: str, problem_text: str,
     reader = Reader()
     reader.read_domain(parse(domain_text, domain_name), domain_name)
     reader.read_problem(parse(problem_text, problem_name), problem_name)
-    return Translation(ground(reader.task, closed_init))
+    return Translation(ground(reader.task, closed_init), tuple(reader.warnings))
 
 
 def translate_files(domain_path: str | Path, problem_path: str | Path,
@@ -92,3 +94,82 @@ def translate_goals(domain_path: str | Path, problem_path: str | Path,
 
 def _depth(node: Node) -> int:
     return node.depth if isinstance(node, SList) else 0
+
+
+@dataclass(frozen=True)
+class HiddenLiteral:
+    """A literal of a CLG hidden state: a fluent (ASP term), its value, where it is."""
+
+    fluent: str
+    positive: bool
+    line: int
+    column: int
+
+
+def hidden_state(domain_path: str | Path, problem_path: str | Path,
+                 hidden_path: str | Path, state: int = 1) -> list[HiddenLiteral]:
+    """The ``state``-th (1-based) ``(:hidden LITERAL...)`` clause of a CLG file (SPEC §5):
+    a problem with ``:hidden`` sections, or a file of ``(:hidden ...)`` clauses.
+
+    Literals are read against the domain and problem (declared predicates, arities,
+    objects and types); only fluents are returned.  A static literal must agree with
+    ``:init`` (the world cannot differ from what the problem fixes)."""
+    from .ground import Grounder, atom_term
+
+    reader = Reader()
+    reader.read_domain(parse(read_source(domain_path), str(domain_path)), str(domain_path))
+    reader.read_problem(parse(read_source(problem_path), str(problem_path)), str(problem_path))
+    name = str(hidden_path)
+    clauses = _hidden_clauses(parse(read_source(hidden_path), name), name)
+    if not clauses:
+        raise InputError(name, 1, 1, "no hidden state: expected a problem with a "
+                         "(:hidden LITERAL...) section or a file of (:hidden ...) clauses")
+    if not 1 <= state <= len(clauses):
+        raise InputError(name, 1, 1, f"--state {state}: the file has {len(clauses)} hidden "
+                         f"state(s), numbered from 1")
+    reader.file = name
+    checked = len(reader._arg_types)
+    literals: list[tuple[Node, Lit]] = []
+    for item in _flatten_and(clauses[state - 1].items[1:]):
+        literals.append((item, reader._literal(item, None)))
+    task = reader.task
+    for obj, typ, pos in reader._arg_types[checked:]:
+        if not task.is_subtype(task.objects[obj], typ):
+            raise InputError.at(pos, f"{obj} is of type {task.objects[obj]}, "
+                                f"but a {typ} is expected here")
+    grounder = Grounder(task)
+    out: list[HiddenLiteral] = []
+    for node, lit in literals:
+        if grounder.is_fluent(lit):
+            out.append(HiddenLiteral(atom_term(lit.atom), lit.positive, node.line, node.column))
+        elif not grounder.holds(lit):
+            raise InputError(name, node.line, node.column,
+                             f"{'' if lit.positive else 'not '}{atom_term(lit.atom)} is "
+                             "static (no action changes it) and :init says otherwise")
+    return out
+
+
+def _hidden_clauses(nodes: list[Node], file: str) -> list[SList]:
+    """The (:hidden ...) clauses at the top level or among a (define ...)'s sections."""
+    clauses: list[SList] = []
+    for node in nodes:
+        head = node.head() if isinstance(node, SList) else None
+        if head == ":hidden":
+            clauses.append(node)
+        elif head == "define":
+            clauses += [s for s in node.items[2:]
+                        if isinstance(s, SList) and s.head() == ":hidden"]
+        else:
+            raise InputError(file, node.line, node.column,
+                             "expected (:hidden LITERAL...) or (define (problem ...) ...)")
+    return clauses
+
+
+def _flatten_and(items: tuple[Node, ...]) -> list[Node]:
+    out: list[Node] = []
+    for item in items:
+        if isinstance(item, SList) and item.head() == "and":
+            out += _flatten_and(item.items[1:])
+        else:
+            out.append(item)
+    return out

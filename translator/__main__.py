@@ -20,10 +20,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("-o", "--output", metavar="FILE", help="write the facts to FILE")
     args = parser.parse_args(argv)
     try:
-        program = translate_files(args.domain, args.problem, args.closed_init).program
+        translation = translate_files(args.domain, args.problem, args.closed_init)
     except InputError as e:
         print(e, file=sys.stderr)
         return 2
+    for warning in translation.warnings:
+        print(warning, file=sys.stderr)
+    program = translation.program
     if args.output is None:
         sys.stdout.write(program)
         return 0

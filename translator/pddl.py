@@ -119,6 +119,7 @@ class Reader:
         self._type_uses: list[tuple[str, Pos]] = []  # checked once objects are known
         self._arg_types: list[tuple[str, str, Pos]] = []  # (object, expected type, where)
         self._action = ""  # the action being read, for messages
+        self.warnings: list[str] = []  # "FILE:LINE:COL: warning: ..." (not errors)
 
     # -- helpers -------------------------------------------------------------
 
@@ -452,8 +453,9 @@ class Reader:
     def read_problem(self, nodes: list[Node], file: str) -> None:
         self.file = file
         _, sections = self._define(nodes, "problem")
+        # :hidden (CLG): the true states of a world, for hapx.world, not for planning
         known = (":domain", ":requirements", ":objects", ":init", ":goal", ":maintain",
-                 ":deadline")
+                 ":deadline", ":hidden")
         for section in sections:
             if section.head() not in known:
                 raise self.error(section, f"unknown problem section {section.head()} "
@@ -465,9 +467,10 @@ class Reader:
             if len(section.items) != 2:
                 raise self.error(section, "expected (:domain NAME)")
             name = self._symbol(section.items[1], "a domain name")
-            if name.name != self.task.domain:
-                raise self.error(name, f"problem is for domain {name.name}, "
-                                 f"but the domain file defines {self.task.domain}")
+            if name.name != self.task.domain:  # a typo of several public benchmarks
+                self.warnings.append(f"{self.file}:{name.line}:{name.column}: warning: "
+                                     f"problem is for domain {name.name}, but the domain "
+                                     f"file defines {self.task.domain}")
         for section in sections:
             if section.head() == ":objects":
                 self._objects(section, "object")
