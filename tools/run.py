@@ -391,6 +391,9 @@ def main(argv: list[str] | None = None) -> int:
     except RuntimeError as err:  # clingo reports bad options and programs this way
         print(f"run.py: error: {err}", file=sys.stderr)
         return EXIT_INPUT
+    except KeyboardInterrupt:  # online turns it into its failed event; elsewhere:
+        print("run.py: interrupted", file=sys.stderr)
+        return EXIT_NO_PLAN
     return EXIT_INPUT
 
 

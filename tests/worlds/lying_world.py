@@ -1,0 +1,41 @@
+#!/usr/bin/env python3
+"""The world server of examples/world_server.py with a lying door sensor: from step 3
+on, door d1 is reported closed (as LyingDoorSensor in tests/test_online_paths.py).
+
+    lying_world.py DOMAIN PROBLEM WORLD
+"""
+
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "examples"))
+
+from world_server import serve  # noqa: E402
+
+from hapx.world import load_world  # noqa: E402
+from translator import translate_files  # noqa: E402
+
+
+class LyingDoorSensor:
+    def __init__(self, world, since: int) -> None:
+        self.world, self.since = world, since
+
+    def _flip(self, lits, step):
+        return ["neg(open(d1))" if lit == "open(d1)" and step >= self.since else lit
+                for lit in lits]
+
+    def monitor(self, step):
+        return self._flip(self.world.monitor(step), step)
+
+    def execute(self, step, actions):
+        out = self.world.execute(step, actions)
+        out.sensed = self._flip(out.sensed, step)
+        return out
+
+
+if __name__ == "__main__":
+    domain, problem, world = sys.argv[1:4]
+    facts = translate_files(domain, problem).program
+    serve(LyingDoorSensor(load_world(facts, world), 3))
