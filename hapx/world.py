@@ -349,12 +349,13 @@ class SimulatedWorld:
         return true, mentioned
 
     def _check_initial(self, state: frozenset[Symbol], mentioned: dict[Symbol, _Fact]) -> None:
-        def fail(what: str, lits: list[Symbol]) -> None:
-            # point at the fact that makes a literal false (true(F), a hidden literal)
+        def fail(what: str, lits: list[Symbol], culprit: bool = False) -> None:
+            # point at the fact (true(F), a hidden literal) that makes a literal false,
+            # or (culprit: too many true) the last that makes one true
             pos = (1, 1)
-            for lit in lits:
+            for lit in reversed(lits) if culprit else lits:
                 f = _fluent(lit)
-                if f in mentioned and not _holds(lit, state):
+                if f in mentioned and _holds(lit, state) == culprit:
                     pos = mentioned[f].position
                     break
             raise InputError(
@@ -372,7 +373,8 @@ class SimulatedWorld:
             n = sum(_holds(lit, state) for lit in lits)
             if n != 1:
                 shown = ", ".join(str(x) for x in lits)
-                fail(f"oneof group {g} ({shown}) has {n} true literals, not exactly 1", lits)
+                fail(f"oneof group {g} ({shown}) has {n} true literals, not exactly 1", lits,
+                     culprit=n > 1)
         for g, lits in sorted(p.orclause.items()):
             if not any(_holds(lit, state) for lit in lits):
                 shown = ", ".join(str(x) for x in lits)
