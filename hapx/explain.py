@@ -49,8 +49,10 @@ def read_narrative(text: str, name: str = "<narrative>") -> tuple[str, int]:
             raise InputError(*where, f"the step {step_arg} is not a number") from err
         last = max(last, step)
 
+    from hapx.world import ascii_facts
+
     try:
-        ast.parse_string(text, on_statement)
+        ast.parse_string(ascii_facts(text, name), on_statement)
     except RuntimeError as err:
         raise InputError(name, 1, 1, f"not a narrative of ASP facts: {err}") from err
     return text, last

@@ -33,7 +33,15 @@ import clingo.ast as cast
 
 from translator import HiddenLiteral, InputError, hidden_state
 
-__all__ = ["Outcome", "SimulatedWorld", "World", "WorldError", "is_pddl_world", "load_world"]
+__all__ = [
+    "Outcome",
+    "SimulatedWorld",
+    "World",
+    "WorldError",
+    "ascii_facts",
+    "is_pddl_world",
+    "load_world",
+]
 
 
 class WorldError(Exception):
@@ -192,8 +200,34 @@ def _term(node: cast.AST) -> Symbol | None:
     return None
 
 
+_CONTROL = re.compile(r"[\x00-\x08\x0e-\x1f\x7f]")
+
+
+def ascii_facts(text: str, file: str) -> str:
+    """``text`` made safe for clingo's parser: InputError for binary data and for a
+    character beyond ASCII outside a ``%`` comment (facts of hapx terms are ASCII; clingo
+    5.8 aborts the process on a message that quotes a cut UTF-8 character), and each
+    such character inside a comment replaced by a blank (columns stay true)."""
+    lines = text.removeprefix("\ufeff").split("\n")
+    for number, line in enumerate(lines, start=1):
+        bad = _CONTROL.search(line)
+        if bad:
+            raise InputError(file, number, bad.start() + 1,
+                             f"binary data: control character U+{ord(bad.group()):04X}")
+        if line.isascii():
+            continue
+        comment = line.find("%")
+        for column, char in enumerate(line, start=1):
+            if not char.isascii() and (comment < 0 or column - 1 < comment):
+                raise InputError(file, number, column, f"character {char!r} is not ASCII "
+                                 "(ASP facts of hapx terms are ASCII; others only in % comments)")
+        lines[number - 1] = "".join(c if c.isascii() else " " for c in line)
+    return "\n".join(lines)
+
+
 def _parse_world(text: str, file: str) -> list[_Fact]:
     """The facts of a world file with their positions; InputError for anything else."""
+    text = ascii_facts(text, file)
     stmts: list[cast.AST] = []
     messages: list[str] = []
 

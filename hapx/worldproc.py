@@ -314,6 +314,9 @@ class ProcessWorld:
         if not isinstance(text, str):
             raise WorldFault(f"the world's answer to {what}: {text!r} is not a string "
                              f"({kind} is a printed clingo term)")
+        if not (text.isascii() and text.isprintable()):  # clingo stops at a NUL
+            raise WorldFault(f"the world's answer to {what}: {text!r} is not {kind} "
+                             "(printable ASCII)")
         try:
             return str(clingo.parse_term(text, logger=_quiet))
         except (RuntimeError, ValueError):
