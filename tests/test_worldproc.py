@@ -208,6 +208,23 @@ def test_the_tree_controller_turns_a_fault_into_the_failed_event() -> None:
     assert [e["event"] for e in ctl.events[:-1]] == ["plan", "exec"]
 
 
+@pytest.mark.parametrize("mode, tree", [("hang", False), ("slow", False), ("hang", True)])
+def test_a_run_ends_within_its_budget_whatever_the_world_does(mode: str, tree: bool) -> None:
+    """SPEC §5: a run ends in goal or failed within the budget (plus a second), however
+    long the world's timeout: a hanging world is cut at the end of the budget."""
+    facts = translate(*(DOOR if tree else BAALL))  # the tree planner: a problem it plans fast
+    budget = 1.0
+    began = time.perf_counter()
+    with ProcessWorld(faulty(mode, 3), timeout=60, deadline=began + budget) as world:
+        settings = Settings(max_actions=1, budget=budget, paths=False if tree else None)
+        ctl = (Controller if tree else OnlineController)(facts, world, settings)
+        final = ctl.run()
+    assert time.perf_counter() - began < budget + 1
+    assert final["event"] == "failed" and ctl.events[-1] is final
+    if mode == "hang":
+        assert final["reason"].startswith("world fault: time budget exhausted while waiting")
+
+
 # -- the command line -----------------------------------------------------------------
 
 

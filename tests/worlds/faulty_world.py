@@ -14,6 +14,7 @@ request 2, ...), where it does MODE:
   alien      senses flying(pig)       badterm    senses "open(d1"
   spawn      starts a grandchild (its pid in PIDFILE too), then hangs
   deaf       answers well, ignores "end" and stdin's end (must be killed)
+  slow       answers well, each answer from request K on after 0.3 s
   ok         answers well to the end
 
 PIDFILE gets this process's pid (one line), then the grandchild's, if any.  No
@@ -47,6 +48,8 @@ def main() -> None:
             reply = {"literals": []}
         else:
             reply = {"sensed": [], "took": {a: 1 for a in request["actions"]}}
+        if mode == "slow" and n >= k:
+            time.sleep(0.3)
         if n == k:
             if mode == "hang":
                 time.sleep(3600)
