@@ -98,6 +98,7 @@ class ProcessWorld:
         self._lines: queue.Queue[bytes | None] = queue.Queue()
         self._step = 0  # the step of the next request
         self._closed = False
+        self.faulted = False  # it raised a WorldFault: not to be trusted with more
         try:
             self.process = subprocess.Popen(
                 list(argv),
@@ -117,12 +118,23 @@ class ProcessWorld:
 
     def monitor(self, step: int) -> list[str]:
         """The world's ``literals`` for ``step``."""
-        self._check_step(step, "monitor")
-        answer = self._request({"op": "monitor", "step": step}, f"monitor at step {step}")
-        return self._literals(answer, "literals", f"monitor at step {step}")
+        try:
+            self._check_step(step, "monitor")
+            answer = self._request({"op": "monitor", "step": step}, f"monitor at step {step}")
+            return self._literals(answer, "literals", f"monitor at step {step}")
+        except WorldFault:
+            self.faulted = True
+            raise
 
     def execute(self, step: int, actions: list[str]) -> Outcome:
         """The world's ``sensed``, ``took`` and ``failed`` for ``actions`` at ``step``."""
+        try:
+            return self._execute(step, actions)
+        except WorldFault:
+            self.faulted = True
+            raise
+
+    def _execute(self, step: int, actions: list[str]) -> Outcome:
         self._check_step(step, "execute")
         what = f"execute at step {step}"
         answer = self._request({"op": "execute", "step": step, "actions": list(actions)}, what)
@@ -160,8 +172,10 @@ class ProcessWorld:
 
     def end(self, result: str) -> None:
         """Tell the world the run is over (``goal`` or ``failed``; no answer), give it
-        END_GRACE seconds to exit, then kill its process group."""
-        if self._closed:
+        END_GRACE seconds to exit, then kill its process group.  A world that faulted
+        is not told: its group is killed at once."""
+        if self._closed or self.faulted:
+            self.close()
             return
         try:
             self._send({"op": "end", "result": result})
