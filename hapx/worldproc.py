@@ -42,6 +42,8 @@ MAX_LINE = 1 << 20
 END_GRACE = 0.5
 #: How much of a line is quoted in a message.
 QUOTE = 80
+#: How much of a world's error text goes into the failed event's reason.
+MAX_ERROR = 500
 
 
 class WorldFault(WorldError):  # noqa: N818 - a fault of the world, not of hapx
@@ -266,7 +268,11 @@ class ProcessWorld:
             raise WorldFault(f"the world's answer to {what} is not a JSON object: "
                              f"{_quote(line)}")
         if "error" in answer:
-            raise WorldFault(f"the world reported an error at {what}: {answer['error']}")
+            text = answer["error"] if isinstance(answer["error"], str) else \
+                json.dumps(answer["error"])
+            if len(text) > MAX_ERROR:
+                text = text[:MAX_ERROR] + "..."
+            raise WorldFault(f"the world reported an error at {what}: {text}")
         if "step" in answer:
             at = answer["step"]
             if isinstance(at, bool) or not isinstance(at, int) or at != request["step"]:

@@ -14,9 +14,12 @@ import signal
 import subprocess
 import sys
 import time
+from collections import Counter
 from pathlib import Path
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from hapx.api import translate
 from hapx.controller import Controller, Settings
@@ -343,3 +346,57 @@ def test_cli_world_cmd_usage(tmp_path) -> None:
         assert re.search(re.escape(message), proc.stderr), (bad, proc.stderr)
         assert "Traceback" not in proc.stderr
     assert os.path.exists(FAULTY)
+
+
+# -- whatever the world answers ---------------------------------------------------------
+
+JSON = st.recursive(
+    st.none() | st.booleans() | st.integers(-3, 3) | st.floats(allow_nan=False)
+    | st.sampled_from(["open(d1)", "neg(open(d1))", "doopen(d1)", "open(d1", "neg(x)",
+                       "", "é", "1", "neg(neg(open(d1)))", '"open(d1)"']),
+    lambda inner: st.lists(inner, max_size=3)
+    | st.dictionaries(st.sampled_from(["literals", "sensed", "took", "failed", "step",
+                                       "error", "doopen(d1)", "x"]), inner, max_size=4),
+    max_leaves=8)
+LITERALS = st.lists(st.sampled_from(["open(d1)", "neg(open(d1))", "ab_doopen(d1)",
+                                     "neg( ab_doopen(d1) )"]), max_size=3)
+VALID = st.fixed_dictionaries(
+    {"literals": LITERALS, "sensed": LITERALS},
+    optional={"took": st.fixed_dictionaries({"doopen(d1)": st.integers(0, 9)}),
+              "failed": st.just(["doopen(d1)"]), "step": st.just(0)})
+ANSWER = st.one_of(
+    VALID.map(json.dumps),
+    JSON.map(json.dumps),
+    st.dictionaries(st.sampled_from(["literals", "sensed", "took", "failed", "step"]), JSON,
+                    min_size=1).map(json.dumps),
+    st.text(alphabet=st.characters(blacklist_categories=["Cs"], blacklist_characters="\n\r"),
+            max_size=40),
+)
+OUTCOMES: Counter[str] = Counter()
+
+
+@settings(max_examples=60, derandomize=True, deadline=None, database=None)
+@given(answer=ANSWER, op=st.sampled_from(["monitor", "execute"]))
+def test_any_answer_is_a_result_or_a_fault(answer: str, op: str) -> None:
+    """One answer line, any line: the world call returns what the protocol allows, or
+    raises WorldFault; nothing else escapes."""
+    # a shell world: reads the request, writes the line, then waits for stdin's end
+    argv = ["sh", "-c", 'read -r request; printf "%s\\n" "$1"; cat >/dev/null', "sh", answer]
+    with ProcessWorld(argv, timeout=5, fluents=DOOR_FLUENTS) as world:
+        try:
+            if op == "monitor":
+                result = world.monitor(0)
+                assert all(lit.startswith(("open(", "ab_", "neg(")) for lit in result)
+            else:
+                out = world.execute(0, ["doopen(d1)"])
+                assert set(out.took) | set(out.failed) <= {"doopen(d1)"}
+                assert all(isinstance(s, int) and s >= 0 for s in out.took.values())
+            OUTCOMES["answer"] += 1
+        except WorldFault as fault:
+            assert str(fault)
+            OUTCOMES["fault"] += 1
+    assert gone(world.pid)
+
+
+def test_the_answers_were_not_vacuous() -> None:
+    assert OUTCOMES["answer"] >= 3 and OUTCOMES["fault"] >= 20, OUTCOMES
