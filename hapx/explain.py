@@ -15,6 +15,7 @@ import clingo
 from clingo import ast
 
 from hapx.planner import encoding_files, solve_raw
+from hapx.world import parse_statements
 from translator import InputError
 
 NARRATIVE = {("exec", 3), ("sensed", 2), ("idle", 2)}
@@ -49,12 +50,8 @@ def read_narrative(text: str, name: str = "<narrative>") -> tuple[str, int]:
             raise InputError(*where, f"the step {step_arg} is not a number") from err
         last = max(last, step)
 
-    from hapx.world import ascii_facts
-
-    try:
-        ast.parse_string(ascii_facts(text, name), on_statement)
-    except RuntimeError as err:
-        raise InputError(name, 1, 1, f"not a narrative of ASP facts: {err}") from err
+    for stm in parse_statements(text, name, "the narrative"):
+        on_statement(stm)
     return text, last
 
 

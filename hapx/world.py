@@ -41,6 +41,7 @@ __all__ = [
     "ascii_facts",
     "is_pddl_world",
     "load_world",
+    "parse_statements",
 ]
 
 
@@ -225,8 +226,11 @@ def ascii_facts(text: str, file: str) -> str:
     return "\n".join(lines)
 
 
-def _parse_world(text: str, file: str) -> list[_Fact]:
-    """The facts of a world file with their positions; InputError for anything else."""
+def parse_statements(text: str, file: str, what: str = "world file") -> list[cast.AST]:
+    """The statements of an ASP file (a world, a narrative), read by clingo's parser;
+    a syntax error is an InputError at clingo's line and column.  Statements are
+    checked by the caller afterwards: an exception raised inside clingo's callback
+    would not come out as itself."""
     text = ascii_facts(text, file)
     stmts: list[cast.AST] = []
     messages: list[str] = []
@@ -243,8 +247,13 @@ def _parse_world(text: str, file: str) -> list[_Fact]:
                 raise InputError(
                     file, int(m.group(1)), int(m.group(2)), m.group(3).strip()
                 ) from None
-        raise InputError(file, 1, 1, f"cannot parse world file: {exc}") from None
+        raise InputError(file, 1, 1, f"cannot parse {what}: {exc}") from None
+    return stmts
 
+
+def _parse_world(text: str, file: str) -> list[_Fact]:
+    """The facts of a world file with their positions; InputError for anything else."""
+    stmts = parse_statements(text, file)
     facts: list[_Fact] = []
     for st in stmts:
         loc = st.location.begin

@@ -20,6 +20,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from hapx.api import translate
+from hapx.explain import read_narrative
 from hapx.world import load_world
 from translator import InputError, translate_files, translate_text
 
@@ -179,6 +180,27 @@ def test_cli_bad_files_exit_2_with_file_line_and_column(tmp_path) -> None:
         assert proc.stderr.startswith(where), (args, proc.stderr)
         assert re.match(r"\S+:\d+:\d+: error: ", proc.stderr), proc.stderr
         assert "Traceback" not in proc.stderr
+
+
+NARRATIVE = (ROOT / "domains/baall/narrative.lp").read_text()
+
+
+@FUZZ
+@given(text=mutated(NARRATIVE))
+def test_mutated_narratives(text: str) -> None:
+    judged(lambda: read_narrative(text, "narrative.lp"), "narrative.lp", text)
+
+
+def test_a_narrative_fact_of_another_predicate_is_an_error_not_a_crash() -> None:
+    """Regression (found by the fuzzer): an InputError raised inside clingo's parse
+    callback came out as a TypeError (clingo re-creates the exception from its
+    message); the statements are checked after the parse now."""
+    try:
+        read_narrative("exec(a,0,0).\nfoo(1).\n", "narrative.lp")
+    except InputError as err:
+        assert (err.line, err.column) == (2, 1) and "unknown narrative fact foo/1" in str(err)
+    else:
+        raise AssertionError("no error")
 
 
 def test_the_fuzzers_were_not_vacuous() -> None:
