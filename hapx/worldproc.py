@@ -24,6 +24,7 @@ from __future__ import annotations
 import json
 import os
 import queue
+import shlex
 import signal
 import subprocess
 import threading
@@ -79,9 +80,9 @@ class ProcessWorld:
 
     ``argv``: the command and its arguments.  ``timeout``: seconds per answer.
     ``deadline``: a ``time.perf_counter()`` value after which no request waits (the
-    end of the run's budget; None: only ``timeout``).  ``fluents`` and ``actions``
-    (printed clingo terms), if given, are what answers may name: a literal of another
-    fluent, or a ``took``/``failed`` entry for an action not executed, is a fault."""
+    end of the run's budget; None: only ``timeout``).  ``fluents`` (printed clingo
+    terms), if given, are what literals may name: a literal of another fluent is a
+    fault, as is a ``took`` or ``failed`` entry for an action that was not executed."""
 
     def __init__(
         self,
@@ -93,7 +94,7 @@ class ProcessWorld:
     ) -> None:
         if not argv:
             raise WorldFault("no world command given")
-        self.command = " ".join(argv)
+        self.command = shlex.join(argv)
         self.timeout = timeout
         self.deadline = deadline
         self.fluents = fluents
