@@ -3,7 +3,8 @@
 Layer K over-approximates the literals that can be *known* K steps after the
 knowledge state: every literal the state knows (about any step, or about the
 initial state); the effects of possible actions whose conditions are reachable
-(causation); both results of a sensing action (sensing); both signs of the
+or sensed in the same layer (causation: a sensing result about step T is known
+at T+1, as is an effect applied at T); both results of a sensing action (sensing); both signs of the
 conditions of an applied effect proposition (postdiction); every literal of a
 oneof/or group one of whose literals is reachable.  Nothing is ever deleted, so
 the layers only grow; an action is possible in a layer when its executability
@@ -69,9 +70,11 @@ class Reachability:
             a: [(cond[e], eff[e]) for e in eps[a] if e in eff] for a in self.actions
         }
         self.gives: dict[str, set[str]] = {a: set() for a in self.actions}
+        self.senses: dict[str, set[str]] = {a: set() for a in self.actions}
         for a, f in pairs("hasKP"):
             if a in self.gives:
                 self.gives[a] |= set(_both(f))
+                self.senses[a] |= set(_both(f))
         for a in self.actions:
             for conds, _ in self.effects[a]:
                 for c in conds:
@@ -107,10 +110,17 @@ class Reachability:
             if all(g in reached for g in goal):
                 return k
             new: set[str] = set()
-            for a in self.actions:
-                if all(p in reached for p in self.pre.get(a, ())):
-                    new |= self.gives[a]
-                    new |= {e for conds, e in self.effects[a] if all(c in reached for c in conds)}
+            possible = [a for a in self.actions
+                        if all(p in reached for p in self.pre.get(a, ()))]
+            # what sensing in this layer tells about this very step is known at the next
+            # one, in time for causation by effects applied at this step (an action that
+            # senses its own condition, or a sensing action beside it, reaches the effect
+            # in one step)
+            now = set(reached)
+            self._close(now, (lit for a in possible for lit in self.senses[a]))
+            for a in possible:
+                new |= self.gives[a]
+                new |= {e for conds, e in self.effects[a] if all(c in now for c in conds)}
             size = len(reached)
             self._close(reached, new)
             if len(reached) == size:
