@@ -3,19 +3,32 @@ PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 
-.PHONY: venv demo check test lint bench clean
+.PHONY: venv demo report docs check test lint bench clean
 
 venv: $(VENV)/.installed
 
-$(VENV)/.installed: requirements.txt
+# the pinned dependencies, then this checkout as an editable package (the `hapx`
+# command; tools/run.py imports hapx from it)
+$(VENV)/.installed: requirements.txt pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --disable-pip-version-check -r requirements.txt
+	$(PY) -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
 	touch $@
 
 # The seed's case study: Paul, the wheelchair, a broken door and Mary.
 demo: venv
 	$(PY) tools/run.py online domains/baall/domain.pddl domains/baall/problem.pddl \
 	    --world domains/baall/world.lp --concurrency 1
+
+# The case study's run report (hapx/report.py) and its screenshot, shown in README.md.
+report: venv
+	$(PY) tools/run.py online domains/baall/domain.pddl domains/baall/problem.pddl \
+	    --world domains/baall/world.lp --concurrency 1 --report docs/baall-report.html >/dev/null
+	$(PY) -m hapx.report --screenshot docs/baall-report.html docs/baall-report.png
+
+# docs/PREDICATES.md from the encodings' comments (tests/test_encdoc.py checks it is current).
+docs: venv
+	$(PY) -m hapx.encdoc > docs/PREDICATES.md
 
 lint: venv
 	$(PY) -m ruff check .

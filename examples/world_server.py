@@ -16,6 +16,7 @@ be run and tested with the simulator:
 
 A bridge to a real robot has the same loop with its own ``monitor``/``execute``
 (docs/WORLD_PROTOCOL.md).  Bad input files: the message on stderr, exit status 2.
+Needs hapx importable, as tools/run.py does (``make venv``, or ``PYTHONPATH=.``).
 """
 
 from __future__ import annotations
@@ -23,12 +24,9 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-
-from hapx.world import SimulatedWorld, WorldError, load_world  # noqa: E402
-from translator import InputError, translate_files  # noqa: E402
+from hapx.world import SimulatedWorld, WorldError, load_world
+from translator import InputError, translate_files
 
 
 def answer(world: SimulatedWorld, request: object) -> dict | None:

@@ -5,17 +5,16 @@ on, door d1 is reported closed (as LyingDoorSensor in tests/test_online_paths.py
     lying_world.py DOMAIN PROBLEM WORLD
 """
 
+import runpy
 import sys
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(ROOT / "examples"))
+from hapx.world import load_world
+from translator import translate_files
 
-from world_server import serve  # noqa: E402
-
-from hapx.world import load_world  # noqa: E402
-from translator import translate_files  # noqa: E402
+# examples/ is no package: its server's serve() by path
+serve = runpy.run_path(str(Path(__file__).resolve().parents[2] / "examples" / "world_server.py"),
+                       run_name="world_server")["serve"]
 
 
 class LyingDoorSensor:
