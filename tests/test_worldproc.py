@@ -282,15 +282,18 @@ def test_cli_the_case_study_through_world_cmd_is_the_same_as_with_world() -> Non
     assert events(remote)[-1] == {"event": "goal", "step": 13}
 
 
-def test_cli_a_lying_world_is_a_contradiction_and_the_chair_goes_on() -> None:
+def test_cli_a_lying_world_is_a_contradiction_and_the_chair_goes_on(tmp_path) -> None:
     """The lying door sensor of test_online_paths.py, in another process."""
-    cmd = command([sys.executable, str(LYING), *BAALL, "domains/baall/world_ok.lp"])
+    pidfile = tmp_path / "pid"
+    cmd = command([sys.executable, str(LYING), *BAALL, "domains/baall/world_ok.lp",
+                   str(pidfile)])
     proc, _ = online(*BAALL, "--world-cmd", cmd, "--max-exo", "0", "--concurrency", "1")
     assert proc.returncode == 0, proc.stderr
     evs = events(proc)
     assert {"event": "contradiction", "step": 3, "literal": "neg(open(d1))",
             "known": "open(d1)"} in evs
     assert evs[-1] == {"event": "goal", "step": 7}
+    assert gone(pids(pidfile, 1)[0])
 
 
 def test_cli_a_hanging_world_is_cut_by_the_budget(tmp_path) -> None:

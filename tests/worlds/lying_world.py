@@ -2,9 +2,12 @@
 """The world server of examples/world_server.py with a lying door sensor: from step 3
 on, door d1 is reported closed (as LyingDoorSensor in tests/test_online_paths.py).
 
-    lying_world.py DOMAIN PROBLEM WORLD
+    lying_world.py DOMAIN PROBLEM WORLD [PIDFILE]
+
+PIDFILE gets this process's pid.
 """
 
+import os
 import runpy
 import sys
 from pathlib import Path
@@ -36,5 +39,7 @@ class LyingDoorSensor:
 
 if __name__ == "__main__":
     domain, problem, world = sys.argv[1:4]
+    if len(sys.argv) > 4:
+        Path(sys.argv[4]).write_text(f"{os.getpid()}\n")
     facts = translate_files(domain, problem).program
     serve(LyingDoorSensor(load_world(facts, world), 3))
