@@ -15,9 +15,14 @@ from __future__ import annotations
 
 import argparse
 import json
+import shlex
+import signal
 import sys
+import threading
+import time
+from collections.abc import Callable
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     from hapx.report import RunReport
@@ -90,7 +95,23 @@ def build_parser() -> Parser:
 
     on = sub.add_parser("online", help="control a (simulated) robot online")
     problem_args(on)
-    on.add_argument("--world", required=True, help="world file: true/1, happens/2 facts")
+    worlds = on.add_mutually_exclusive_group(required=True)
+    worlds.add_argument(
+        "--world",
+        metavar="FILE",
+        help="simulated world: true/1, happens/2, took/3 facts, or a CLG file of "
+        "(:hidden ...) states (.pddl; see --state)",
+    )
+    worlds.add_argument(
+        "--world-cmd",
+        metavar="CMD",
+        help="a world in another process: CMD talks JSON lines on stdin/stdout "
+        "(SPEC §5, docs/WORLD_PROTOCOL.md)",
+    )
+    on.add_argument("--world-timeout", type=float, default=10.0, metavar="S",
+                    help="seconds the --world-cmd process has for each answer (default 10)")
+    on.add_argument("--state", type=int, metavar="N",
+                    help="the N-th hidden state of a CLG --world (1-based; default 1)")
     on.add_argument("--max-horizon", type=int, default=20)
     on.add_argument("--branches", type=int, default=4,
                     help="branch ids 0..N (splits on the path; default 4)")
@@ -161,6 +182,14 @@ def check_numbers(args: argparse.Namespace) -> None:
         if value is not None and value < low:
             flag = "--" + name.replace("_", "-")
             raise UsageError(f"hapx: error: {flag} {value}: expected a number >= {low}")
+    timeout = getattr(args, "world_timeout", None)
+    if timeout is not None and not 0 < timeout < float("inf"):
+        raise UsageError(f"hapx: error: --world-timeout {timeout}: expected seconds > 0")
+    state = getattr(args, "state", None)
+    if state is not None and state < 1:
+        raise UsageError(f"hapx: error: --state {state}: expected a number >= 1")
+    if state is not None and getattr(args, "world", None) is None:
+        raise UsageError("hapx: error: --state needs a CLG --world FILE")
     window = getattr(args, "past_window", -1)
     if window == 0 or window < -1:
         raise UsageError(
@@ -280,7 +309,8 @@ def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | 
     from hapx.controller import Settings
     from hapx.online import make_controller
     from hapx.story import story_line
-    from hapx.world import SimulatedWorld
+    from hapx.world import load_world
+    from hapx.worldproc import ProcessWorld, WorldFault, fluents_of
     from translator import translate_goals
 
     facts = translate(args.domain, args.problem, args.closed_init)
@@ -290,14 +320,14 @@ def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | 
     if goals and (args.tree or args.optimize or args.from_scratch):
         raise UsageError("hapx online: error: --goals needs path plans "
                          "(not --tree, --optimize or --from-scratch)")
-    world = SimulatedWorld.from_file(facts, args.world)
+    budget = limit if limit is not None else args.budget
     settings = Settings(
         max_horizon=args.max_horizon,
         max_branch=args.branches,
         max_actions=args.concurrency,
         optimize=args.optimize,
         opt_budget=args.opt_budget,
-        budget=limit if limit is not None else args.budget,
+        budget=budget,
         from_scratch=args.from_scratch,
         past_window=args.past_window,
         options=clingo_args,
@@ -317,9 +347,54 @@ def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | 
         if report is not None:
             report.add(event)
 
-    final = make_controller(facts, world, settings, on_event=show, goals=goals).run()
-    if report is not None:
-        save_report(report, args.report)
+    def finish(status: int) -> int:
+        if report is not None:
+            save_report(report, args.report)
+        return status
+
+    if args.world_cmd is None:
+        world = load_world(facts, args.world, domain=args.domain, problem=args.problem,
+                           state=args.state)
+        controller = make_controller(facts, world, settings, on_event=show, goals=goals)
+        return finish(run_online(controller, None, show))
+    try:
+        argv = shlex.split(args.world_cmd)
+    except ValueError as err:
+        raise UsageError(f"hapx: error: --world-cmd: {err}") from None
+    if not argv:
+        raise UsageError("hapx: error: --world-cmd: expected a command")
+    try:
+        world = ProcessWorld(argv, timeout=args.world_timeout,
+                             deadline=time.perf_counter() + budget, fluents=fluents_of(facts))
+    except WorldFault as fault:
+        show({"event": "failed", "reason": f"world fault: {fault}"})
+        return finish(EXIT_NO_PLAN)
+    try:
+        controller = make_controller(facts, world, settings, on_event=show, goals=goals)
+        return finish(run_online(controller, world, show))
+    finally:
+        world.close()  # on every way out: nothing the world started outlives the run
+
+
+def run_online(controller: Any, world: Any, show: Callable[[dict], None]) -> int:
+    """Run the controller to its last event (``goal`` or ``failed``); an interrupt
+    (Ctrl-C, SIGTERM) is a ``failed`` event too.  ``world``: a ProcessWorld to tell."""
+    def terminate(signum: int, frame: object) -> None:
+        raise KeyboardInterrupt
+
+    main = threading.current_thread() is threading.main_thread()  # signals: main only
+    previous = signal.signal(signal.SIGTERM, terminate) if main else None
+    try:
+        try:
+            final = controller.run()
+        except KeyboardInterrupt:
+            final = {"event": "failed", "reason": "interrupted"}
+            show(final)
+        if world is not None:
+            world.end(final["event"])
+    finally:
+        if main:
+            signal.signal(signal.SIGTERM, previous)
     return EXIT_OK if final["event"] == "goal" else EXIT_NO_PLAN
 
 
@@ -368,6 +443,9 @@ def main(argv: list[str] | None = None) -> int:
     except RuntimeError as err:  # clingo reports bad options and programs this way
         print(f"hapx: error: {err}", file=sys.stderr)
         return EXIT_INPUT
+    except KeyboardInterrupt:  # online turns it into its failed event; elsewhere:
+        print("hapx: interrupted", file=sys.stderr)
+        return EXIT_NO_PLAN
     return EXIT_INPUT
 
 

@@ -23,7 +23,7 @@ World file: ASP facts ``true(F).`` (F true at step 0, every other fluent false),
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Protocol
@@ -31,9 +31,18 @@ from typing import Protocol
 import clingo
 import clingo.ast as cast
 
-from translator import InputError
+from translator import HiddenLiteral, InputError, hidden_state
 
-__all__ = ["Outcome", "SimulatedWorld", "World", "WorldError"]
+__all__ = [
+    "Outcome",
+    "SimulatedWorld",
+    "World",
+    "WorldError",
+    "ascii_facts",
+    "is_pddl_world",
+    "load_world",
+    "parse_statements",
+]
 
 
 class WorldError(Exception):
@@ -167,6 +176,10 @@ class _Fact:
     line: int
     column: int
 
+    @property
+    def position(self) -> tuple[int, int]:
+        return self.line, self.column
+
 
 def _term(node: cast.AST) -> Symbol | None:
     """The symbol of a ground, operator-free term, else None."""
@@ -188,8 +201,37 @@ def _term(node: cast.AST) -> Symbol | None:
     return None
 
 
-def _parse_world(text: str, file: str) -> list[_Fact]:
-    """The facts of a world file with their positions; InputError for anything else."""
+_CONTROL = re.compile(r"[\x00-\x08\x0e-\x1f\x7f]")
+
+
+def ascii_facts(text: str, file: str) -> str:
+    """``text`` made safe for clingo's parser: InputError for binary data and for a
+    character beyond ASCII outside a ``%`` comment (facts of hapx terms are ASCII; clingo
+    5.8 aborts the process on a message that quotes a cut UTF-8 character), and each
+    such character inside a comment replaced by a blank (columns stay true)."""
+    lines = text.removeprefix("\ufeff").split("\n")
+    for number, line in enumerate(lines, start=1):
+        bad = _CONTROL.search(line)
+        if bad:
+            raise InputError(file, number, bad.start() + 1,
+                             f"binary data: control character U+{ord(bad.group()):04X}")
+        if line.isascii():
+            continue
+        comment = line.find("%")
+        for column, char in enumerate(line, start=1):
+            if not char.isascii() and (comment < 0 or column - 1 < comment):
+                raise InputError(file, number, column, f"character {char!r} is not ASCII "
+                                 "(ASP facts of hapx terms are ASCII; others only in % comments)")
+        lines[number - 1] = "".join(c if c.isascii() else " " for c in line)
+    return "\n".join(lines)
+
+
+def parse_statements(text: str, file: str, what: str = "world file") -> list[cast.AST]:
+    """The statements of an ASP file (a world, a narrative), read by clingo's parser;
+    a syntax error is an InputError at clingo's line and column.  Statements are
+    checked by the caller afterwards: an exception raised inside clingo's callback
+    would not come out as itself."""
+    text = ascii_facts(text, file)
     stmts: list[cast.AST] = []
     messages: list[str] = []
 
@@ -205,8 +247,13 @@ def _parse_world(text: str, file: str) -> list[_Fact]:
                 raise InputError(
                     file, int(m.group(1)), int(m.group(2)), m.group(3).strip()
                 ) from None
-        raise InputError(file, 1, 1, f"cannot parse world file: {exc}") from None
+        raise InputError(file, 1, 1, f"cannot parse {what}: {exc}") from None
+    return stmts
 
+
+def _parse_world(text: str, file: str) -> list[_Fact]:
+    """The facts of a world file with their positions; InputError for anything else."""
+    stmts = parse_statements(text, file)
     facts: list[_Fact] = []
     for st in stmts:
         loc = st.location.begin
@@ -255,6 +302,7 @@ class SimulatedWorld:
         world_file: str = "<world>",
         *,
         durations: Mapping[str, int] | None = None,
+        initial: Sequence[HiddenLiteral] | None = None,
     ) -> None:
         self.world_file = world_file
         self._p = _Problem(facts)
@@ -298,8 +346,14 @@ class SimulatedWorld:
                     f"unknown predicate {sym.name}/{len(args)}: "
                     "expected true/1, happens/2 or took/3"
                 )
+        mentioned = true  # where each fluent's value at step 0 comes from
+        if initial is not None:  # a CLG hidden state: the fluents known true in init, plus
+            if true:           # the hidden literals' (which the world file must not repeat)
+                raise InputError(world_file, *next(iter(true.values())).position,
+                                 "true/1 facts and a hidden state: give one of them")
+            true, mentioned = self._hidden(initial)
         state0 = frozenset(true)
-        self._check_initial(state0, true)
+        self._check_initial(state0, mentioned)
         self._states: list[frozenset[Symbol]] = [state0]
 
     @classmethod
@@ -315,14 +369,37 @@ class SimulatedWorld:
 
     # -- initial state ----------------------------------------------------
 
-    def _check_initial(self, state: frozenset[Symbol], true: dict[Symbol, _Fact]) -> None:
-        def fail(what: str, lits: list[Symbol]) -> None:
-            # point at the true(F) fact that makes a literal false, if there is one
+    def _hidden(
+        self, initial: Sequence[HiddenLiteral]
+    ) -> tuple[dict[Symbol, _Fact], dict[Symbol, _Fact]]:
+        """The state at step 0 of a CLG hidden state (SPEC §5): the fluents known true in
+        the problem's init plus the hidden positive literals, less the negative ones;
+        and where each hidden literal is.  Hidden fluents that no action, sensor or goal
+        mentions (not in fl/1) cannot matter and are left out."""
+        here = _Fact(clingo.Function("init"), 1, 1)
+        true = {lit: here for lit in self._p.init if not _is_neg(lit)}
+        mentioned: dict[Symbol, _Fact] = {}
+        for hidden in initial:
+            fluent = clingo.parse_term(hidden.fluent)
+            if fluent not in self._p.fluents:
+                continue
+            fact = _Fact(fluent, hidden.line, hidden.column)
+            mentioned[fluent] = fact
+            if hidden.positive:
+                true[fluent] = fact
+            else:
+                true.pop(fluent, None)
+        return true, mentioned
+
+    def _check_initial(self, state: frozenset[Symbol], mentioned: dict[Symbol, _Fact]) -> None:
+        def fail(what: str, lits: list[Symbol], culprit: bool = False) -> None:
+            # point at the fact (true(F), a hidden literal) that makes a literal false,
+            # or (culprit: too many true) the last that makes one true
             pos = (1, 1)
-            for lit in lits:
+            for lit in reversed(lits) if culprit else lits:
                 f = _fluent(lit)
-                if _is_neg(lit) and f in true:
-                    pos = (true[f].line, true[f].column)
+                if f in mentioned and _holds(lit, state) == culprit:
+                    pos = mentioned[f].position
                     break
             raise InputError(
                 self.world_file,
@@ -339,7 +416,8 @@ class SimulatedWorld:
             n = sum(_holds(lit, state) for lit in lits)
             if n != 1:
                 shown = ", ".join(str(x) for x in lits)
-                fail(f"oneof group {g} ({shown}) has {n} true literals, not exactly 1", lits)
+                fail(f"oneof group {g} ({shown}) has {n} true literals, not exactly 1", lits,
+                     culprit=n > 1)
         for g, lits in sorted(p.orclause.items()):
             if not any(_holds(lit, state) for lit in lits):
                 shown = ", ".join(str(x) for x in lits)
@@ -445,3 +523,43 @@ class SimulatedWorld:
                 neg[f] = act
         self._states.append(frozenset((state - set(neg)) | set(pos)))
         return out
+
+
+def is_pddl_world(path: str | Path) -> bool:
+    """A CLG world (a problem with ``:hidden``, a file of ``(:hidden ...)`` clauses): a
+    ``.pddl`` file, or one whose first character beyond blanks and ``;`` comments is
+    ``(`` (an ASP world file starts with a fact or a ``%`` comment)."""
+    if str(path).lower().endswith(".pddl"):
+        return True
+    try:
+        text = Path(path).read_bytes().decode("utf-8", "replace")
+    except OSError:
+        return False
+    for line in text.splitlines():
+        line = line.strip()
+        if line and not line.startswith(";"):
+            return line.startswith("(")
+    return False
+
+
+def load_world(
+    facts: str,
+    path: str | Path,
+    *,
+    domain: str | Path | None = None,
+    problem: str | Path | None = None,
+    state: int | None = None,
+    durations: Mapping[str, int] | None = None,
+) -> SimulatedWorld:
+    """The simulated world of a world file (SPEC §3) or of a CLG file's ``state``-th
+    hidden state (SPEC §5; 1-based, default 1), whose literals are read against
+    ``domain`` and ``problem`` (the files ``facts`` were translated from)."""
+    if is_pddl_world(path):
+        if domain is None or problem is None:
+            raise ValueError("a CLG world needs the domain and problem files")
+        literals = hidden_state(domain, problem, path, 1 if state is None else state)
+        return SimulatedWorld(facts, "", str(path), durations=durations, initial=literals)
+    if state is not None:
+        raise InputError(str(path), 1, 1, f"--state {state}: only a CLG world (a .pddl "
+                         "file of hidden states) has numbered states")
+    return SimulatedWorld.from_file(facts, path, durations=durations)
