@@ -911,8 +911,10 @@ def machine() -> str:
 KREPLANNER = {"doors5": 0.96, "unix1": 0.71, "medpks010": 0.22, "colorballs2-2": 0.96,
               "wumpus05": 0.93}
 PATH_STATES = 10  # sampled true states per instance for the path controller
-HEAVY = {"doors15", "wumpus10"}  # 1680 / 1000+ ground actions: fewer states
-WIDE = {"medpks010": 12}  # also run with this window
+HEAVY = {"doors15", "wumpus10"}  # 1680 / 660 ground actions: one state, a longer budget
+HEAVY_BUDGET = 600.0
+HEAVY_STATES = 1
+WIDE = {"medpks010": 2}  # also run with this window (the default is postdiction_window's)
 
 
 def section_paths(args: argparse.Namespace) -> str:
@@ -984,15 +986,16 @@ def section_paths(args: argparse.Namespace) -> str:
     for d in dirs:
         domain, problem = str(d / "domain.pddl"), str(d / "problem.pddl")
         facts = api.translate(domain, problem)
-        count = 1 if args.quick else (3 if d.name in HEAVY else PATH_STATES)
+        count = 1 if args.quick else (HEAVY_STATES if d.name in HEAVY else PATH_STATES)
+        budget = HEAVY_BUDGET if d.name in HEAVY else TIME_LIMIT
         for i, state in enumerate(sample_states(facts, count)):
             world = "".join(f"true({f}).\n" for f in state)
             job = {"job": "path_online", "domain": domain, "problem": problem, "world": world,
-                   "max_horizon": 60, "budget": TIME_LIMIT}
-            jobs.append((job, TIME_LIMIT + 60))
+                   "max_horizon": 60, "budget": budget}
+            jobs.append((job, budget + 60))
             keys.append((d.name, i + 1))
             if d.name in WIDE:  # the same states with the window the instance needs
-                jobs.append(({**job, "window": WIDE[d.name]}, TIME_LIMIT + 60))
+                jobs.append(({**job, "window": WIDE[d.name]}, budget + 60))
                 keys.append((f"{d.name}, W = {WIDE[d.name]}", i + 1))
     results: dict[str, list[dict]] = {}
     for (name, _), r in zip(keys, parallel(jobs, args.jobs), strict=True):
@@ -1014,10 +1017,11 @@ def section_paths(args: argparse.Namespace) -> str:
             "median re-plans", "peak RSS (MB)", "why not"]
     parts.append(
         "### 0b. Contingent benchmarks online, path controller\n\n"
-        f"{PATH_STATES} sampled true states per instance (3 for doors15 and wumpus10: a run "
-        "there costs up to the budget), the same sampling as section 1b; "
-        "`Settings(max_horizon=60, budget=60)`, the default window "
-        f"({runs['paths (default)'].get('window')}). *wall* is the child process from "
+        f"{PATH_STATES} sampled true states per instance ({HEAVY_STATES} for doors15 and "
+        f"wumpus10, with a budget of {HEAVY_BUDGET:.0f} s: a run there takes minutes), the "
+        "same sampling as section 1b; `Settings(max_horizon=60, budget=60)`, the default "
+        "window (`hapx.online.postdiction_window`: 2, and 12 for medpks010; the row "
+        "`medpks010, W = 2` has the window of the case study). *wall* is the child process from "
         "start to exit (Python start, imports and translation included), "
         f"{args.jobs} at a time.\n\n" + table(head, rows)
     )

@@ -64,12 +64,14 @@ PLAN_WINDOW = 2
 REDERIVE = 1
 
 
-#: Up to this many ground actions the controller keeps one ground program per goal
+#: Up to this many ground actions the controller keeps one ground program per run
 #: (rolling.lp: the state as externals, a decision is a solve); beyond, it grounds a
 #: program per decision with the state as facts, which the grounder simplifies to
-#: what is reachable from the state (doors15: 1680 actions; one rolling program took
-#: 146 s to ground 23 steps, a program from the state 47 s; bench/run.py, "paths").
-ROLLING_MAX_ACTIONS = 300
+#: what is reachable from the state.  A rolling program costs more once and less at
+#: every decision after: wumpus10 (660 actions), first plan 51 s, re-plans about 2 s,
+#: goal after 73 s (a program per decision: 44 s, 6-16 s, 118 s); doors15 (1680), goal
+#: after 393 s (a program per decision: 23 s per decision, the budget runs out).
+ROLLING_MAX_ACTIONS = 2000
 
 
 def _term(text: str) -> clingo.Symbol:
