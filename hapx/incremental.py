@@ -179,7 +179,7 @@ def _split(files: Sequence[str]) -> tuple[list[str], list[str], list[str], list[
 
         def keyed(value: ast.AST, *extra: ast.AST) -> str:
             cmp = compare(key, ast.ComparisonOperator.Equal, value)
-            new_body = body[: times[0]] + [cmp, *extra] + body[times[0] + 1 :]
+            new_body = [cmp, *extra] + body[: times[0]] + body[times[0] + 1 :]
             return str(stm.update(body=new_body))
 
         base.append(keyed(param(START)))

@@ -196,12 +196,18 @@ def _keeper(found: list[list[clingo.Symbol]]):
 
 
 def _ground_until(planner: Planner, horizon: int, began: float, timeout: float | None) -> bool:
-    """Ground the slices up to ``horizon`` one by one while there is time (grounding
-    cannot be interrupted; a slice is the unit).  False: out of time."""
+    """Ground the slices up to ``horizon`` while there is time: grounding cannot be
+    interrupted, so with a time-out the slices go in batches that the last batch's
+    time per slice says will fit (at least one).  False: out of time."""
     while planner.grounded < horizon:
-        if timeout is not None and time.perf_counter() - began >= timeout:
+        if timeout is None:
+            planner.extend(horizon)
+            break
+        left = timeout - (time.perf_counter() - began)
+        if left <= 0:
             return False
-        planner.extend(planner.grounded + 1)
+        fit = int(left * 1000 / planner.slice_ms) if planner.slice_ms > 0 else 1
+        planner.extend(min(horizon, planner.grounded + max(1, fit // 2)))
     return True
 
 
