@@ -8,9 +8,9 @@ Purpose: start from a knowledge state instead of the initial state.  With
          running these same encodings over the last executed step (hapx/state.py).
 Input predicates:  state/2, stateApp/2, stateInit/1, stateTouched/1
 Used predicates:   time/1 (hapx_base.lp), the constant start (hapx_base.lp)
-Output predicates: app/4, knowsInit/3, touched/3 at step start   (#show; knows is
-                   shown by hapx_base.lp)
-Defined predicates: knows/4 at step start (the rest is hapx_base.lp's)
+Output predicates: (none shown of its own: update.lp shows the state it reads)
+Defined predicates: knows/4, app/4, knowsInit/3, touched/3 at step start (the rest is
+                   hapx_base.lp's)
 Call:              clingo encodings/hapx_base.lp encodings/state.lp FACTS STATE
                    -c start=N -c horizon=M -c past_window=W
 *%
@@ -63,6 +63,3 @@ touched(F,T1,0) :- stateTouched(F), T1 = start, time(T1).
 :- stateApp(_,T), T >= start.
 
 % The next state is read from the shown atoms: knows/4 (hapx_base.lp) and these.
-#show app/4.
-#show knowsInit/3.
-#show touched/3.

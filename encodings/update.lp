@@ -7,10 +7,11 @@ Purpose: update the knowledge state of the lived path with the steps just execut
          or idle, and no goal is checked.
 Input predicates:  readAt/1 (#external: the step the controller reads); the narrative
                    of online.lp, the state of state.lp
-Used predicates:   exoHappened/3 (explain.lp), knows/4, time/1 (hapx_base.lp)
-Output predicates: (none of its own: the new state is what hapx_base.lp and state.lp
-                   show; run with -c show_past=-1, knowledge is shown here, at the
-                   step read only)
+Used predicates:   exoHappened/3 (explain.lp), knows/4, app/4, knowsInit/3, touched/3,
+                   time/1 (hapx_base.lp, state.lp)
+Output predicates: (none of its own: it shows the new state of branch 0, the
+                   knowledge and the EPs, at the step read only; run with
+                   -c show_past=-1, so that hapx_base.lp shows no knowledge)
 Call:              python only (hapx.state): hapx_base.lp online.lp explain.lp
                    state.lp path.lp update.lp [rolling.lp]
 *%
@@ -18,7 +19,7 @@ Call:              python only (hapx.state): hapx_base.lp online.lp explain.lp
 #minimize { 1@4,A,T,B : exoHappened(A,T,B), time(T) }.
 
 %*! readAt(T)
-The controller reads the state at step T (it sets this external): knows/4 is shown
+The controller reads the state at step T (it sets this external): the state is shown
 only there (with -c show_past=-1, hapx_base.lp shows none), which spares reading the
 knowledge of every other step of the program.
 Args:
@@ -26,3 +27,6 @@ Args:
 *%
 #external readAt(T) : time(T).
 #show knows(L,T,T1,0) : knows(L,T,T1,0), readAt(T1), time(T1).
+#show app(E,T,T1,0) : app(E,T,T1,0), readAt(T1), time(T1).
+#show knowsInit(L,T1,0) : knowsInit(L,T1,0), readAt(T1), time(T1).
+#show touched(F,T1,0) : touched(F,T1,0), readAt(T1), time(T1).
