@@ -5,8 +5,9 @@ knowledge state: every literal the state knows (about any step, or about the
 initial state); the effects of possible actions whose conditions are reachable
 or sensed in the same layer (causation: a sensing result about step T is known
 at T+1, as is an effect applied at T); both results of a sensing action (sensing); both signs of the
-conditions of an applied effect proposition (postdiction); every literal of a
-oneof/or group one of whose literals is reachable.  Nothing is ever deleted, so
+conditions of an applied effect proposition (postdiction); the members of oneof/or
+groups as hapx_base.lp's rules give them from reachable literals (the last member
+not known false holds; in a oneof, one member true makes the others false).  Nothing is ever deleted, so
 the layers only grow; an action is possible in a layer when its executability
 conditions are reachable there.  The first layer that reaches every goal literal
 bounds the horizon from below; when the layers stop growing before that, no path
@@ -79,24 +80,44 @@ class Reachability:
             for conds, _ in self.effects[a]:
                 for c in conds:
                     self.gives[a] |= set(_both(c))
-        groups: dict[str, set[str]] = defaultdict(set)
-        for g, lit in pairs("oneof") + [(f"or:{g}", lit) for g, lit in pairs("orClause")]:
-            groups[g] |= set(_both(lit))
-        self.group_of: dict[str, list[set[str]]] = defaultdict(list)
-        for members in groups.values():
-            for lit in members:
-                self.group_of[lit].append(members)
+        # the oneof and or groups, with hapx_base.lp's rules on them (T2): a member
+        # holds when every other member is known false; in a oneof, a member known
+        # true makes every other one false
+        groups: dict[tuple[bool, str], set[str]] = defaultdict(set)
+        for g, lit in pairs("oneof"):
+            groups[(True, g)].add(lit)
+        for g, lit in pairs("orClause"):
+            groups[(False, g)].add(lit)
+        self.member_of: dict[str, list[tuple[bool, list[str]]]] = defaultdict(list)
+        self.negated_in: dict[str, list[list[str]]] = defaultdict(list)
+        for (oneof, _), members in groups.items():
+            group = sorted(members)
+            for lit in group:
+                self.member_of[lit].append((oneof, group))
+                self.negated_in[_neg(lit)].append(group)
         self.goal = sorted(set(singles("goal")) | set(singles("sGoal")))
 
     def _close(self, reached: set[str], new: Iterable[str]) -> None:
+        """Add ``new`` to ``reached`` and what the oneof/or groups give with it."""
         todo = [lit for lit in new if lit not in reached]
         reached.update(todo)
+
+        def add(lit: str) -> None:
+            if lit not in reached:
+                reached.add(lit)
+                todo.append(lit)
+
         while todo:
             lit = todo.pop()
-            for members in self.group_of.get(lit, ()):
-                for other in members - reached:
-                    reached.add(other)
-                    todo.append(other)
+            for oneof, group in self.member_of.get(lit, ()):
+                if oneof:  # the others are false
+                    for other in group:
+                        if other != lit:
+                            add(_neg(other))
+            for group in self.negated_in.get(lit, ()):  # a member may be the last one left
+                for member in group:
+                    if all(_neg(o) in reached for o in group if o != member):
+                        add(member)
 
     def bound(self, known: Iterable[str], goal: Iterable[str] | None = None,
               most: int = 1000) -> int | None:
