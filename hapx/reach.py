@@ -7,8 +7,8 @@ or sensed in the same layer (causation: a sensing result about step T is known
 at T+1, as is an effect applied at T); both results of a sensing action (sensing); both signs of the
 conditions of an applied effect proposition (postdiction); the members of oneof/or
 groups as hapx_base.lp's rules give them from reachable literals (the last member
-not known false holds; in a oneof, one member true makes the others false).  Nothing is ever deleted, so
-the layers only grow; an action is possible in a layer when its executability
+not known false holds; in a oneof, one member true makes the others false).
+Nothing is ever deleted, so the layers only grow; an action is possible in a layer when its executability
 conditions are reachable there.  The first layer that reaches every goal literal
 bounds the horizon from below; when the layers stop growing before that, no path
 plan exists at any horizon (the planner is not even started).
