@@ -4,14 +4,15 @@ Layer K over-approximates the literals that can be *known* K steps after the
 knowledge state: every literal the state knows (about any step, or about the
 initial state); the effects of possible actions whose conditions are reachable
 or sensed in the same layer (causation: a sensing result about step T is known
-at T+1, as is an effect applied at T); both results of a sensing action (sensing); both signs of the
-conditions of an applied effect proposition (postdiction); the members of oneof/or
-groups as hapx_base.lp's rules give them from reachable literals (the last member
-not known false holds; in a oneof, one member true makes the others false).
-Nothing is ever deleted, so the layers only grow; an action is possible in a layer when its executability
-conditions are reachable there.  The first layer that reaches every goal literal
-bounds the horizon from below; when the layers stop growing before that, no path
-plan exists at any horizon (the planner is not even started).
+at T+1, as is an effect applied at T); both results of a sensing action
+(sensing); both signs of the conditions of an applied effect proposition
+(postdiction); the members of oneof/or groups as hapx_base.lp's rules give them
+from reachable literals (the last member not known false holds; in a oneof, one
+member true makes the others false).  Nothing is ever deleted, so the layers only
+grow; an action is possible in a layer when its executability conditions are
+reachable there.  The first layer that reaches every goal literal bounds the
+horizon from below; when the layers stop growing before that, no path plan exists
+at any horizon (the planner is not even started).
 
 This is a planning heuristic, not part of the h-approximation, and it is computed
 here in Python: as a logic program (one copy of the literals per layer) clingo's
