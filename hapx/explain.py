@@ -11,6 +11,8 @@ allowed number of exogenous actions.
 
 from __future__ import annotations
 
+import re
+
 import clingo
 from clingo import ast
 
@@ -82,8 +84,57 @@ def earliest_steps(known: set[tuple[str, int, int]]) -> dict[tuple[str, int], in
     return earliest
 
 
+_FACT_LINE = re.compile(r"\s*([a-z_][A-Za-z0-9_']*)\s*(\(.*\))?\s*\.\s*")
+
+
 def without_goals(facts: str) -> str:
-    """The facts without goal/1 and sGoal/1: nothing needs to be planned."""
+    """The facts without goal/1 and sGoal/1: nothing needs to be planned.  The
+    translator writes one fact per line, and those are filtered line by line (doors5:
+    1 ms instead of 60 ms to parse); anything else goes through clingo's parser."""
+    lines = []
+    for line in facts.splitlines():
+        if not line.strip() or line.lstrip().startswith("%"):
+            continue
+        m = _FACT_LINE.fullmatch(line)
+        if (
+            m is None
+            or any(c in line for c in ':;%"')
+            or ".." in line
+            or (m.group(2) and not _one_term(m.group(2)))
+        ):
+            break
+        name, args = m.group(1), m.group(2)
+        if name in ("goal", "sGoal") and args and _top_level_args(args[1:-1]) == 1:
+            continue
+        lines.append(line)
+    else:
+        return "\n".join(lines) + "\n"
+    return _without_goals_ast(facts)
+
+
+def _one_term(args: str) -> bool:
+    """``args`` is one parenthesised argument list: its first "(" closes at its end."""
+    depth = 0
+    for i, c in enumerate(args):
+        depth += (c == "(") - (c == ")")
+        if depth == 0:
+            return i == len(args) - 1
+    return False
+
+
+def _top_level_args(text: str) -> int:
+    depth, count = 0, 1
+    for c in text:
+        if c == "(":
+            depth += 1
+        elif c == ")":
+            depth -= 1
+        elif c == "," and depth == 0:
+            count += 1
+    return count
+
+
+def _without_goals_ast(facts: str) -> str:
     kept: list[str] = []
 
     def on_statement(stm: ast.AST) -> None:
