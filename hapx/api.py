@@ -47,8 +47,42 @@ def plan_facts(
     options: Sequence[str] = (),
     time_limit: float | None = None,
     progress: Callable[[str], None] | None = None,
+    one_shot: bool | None = None,
+    past_window: int = -1,
+    workers: int | None = None,
 ) -> dict:
-    """Plan for facts that are already translated."""
+    """Plan for facts that are already translated.
+
+    Strong goals (sGoal/1 facts, not ``weak``) are planned by expansion (hapx.expand:
+    path plans from the open nodes, the tree checked by the one-shot encodings);
+    ``one_shot=True`` grounds the whole tree at once instead (hapx.planner), as does
+    a weak goal.  ``optimize`` needs the one-shot planner: it is used when the
+    problem is small enough (``one_shot_fits``); otherwise the plan comes from
+    expansion, not optimised, and ``progress`` says so.  ``past_window``: -1 lets
+    the one-shot planner keep the whole past and expansion choose its window
+    (hapx.online.postdiction_window)."""
+    if one_shot is None:
+        one_shot = weak or not has_strong_goals(facts)
+        if optimize and not one_shot:
+            fits, why = one_shot_fits(facts)
+            one_shot = fits
+            if not fits and progress:
+                progress(f"--optimize: {why}; planning by expansion, not optimised")
+    if not one_shot:
+        from hapx import expand
+
+        return expand.plan_strong(
+            facts,
+            horizon=horizon,
+            max_horizon=max_horizon,
+            past_window=past_window if past_window > 0 else None,
+            consts={"max_actions": max_actions},
+            time_limit=time_limit,
+            workers=workers,
+            progress=progress,
+        )
+    if past_window > 0:
+        options = [*options, "-c", f"past_window={past_window}"]
     names = ["hapx_base"]
     if optimize:
         names.append("quality")
@@ -66,4 +100,30 @@ def plan_facts(
         options=options,
         time_limit=time_limit,
         progress=progress,
+    )
+
+
+#: The one-shot optimiser grounds every action at every step in every branch: up to
+#: this many ground actions it is used for ``--optimize`` (blocks2: 18, unix1: 48;
+#: doors5: 196 actions, whose strong plan of 25 leaves the one-shot planner does not
+#: find within 60 s, bench/run.py section "expand").
+ONE_SHOT_MAX_ACTIONS = 60
+
+
+def _count(facts: str, name: str) -> int:
+    return sum(1 for line in facts.splitlines() if line.startswith(name + "("))
+
+
+def has_strong_goals(facts: str) -> bool:
+    return _count(facts, "sGoal") > 0
+
+
+def one_shot_fits(facts: str) -> tuple[bool, str]:
+    """Whether the one-shot planner is worth trying (for ``--optimize``), and why not."""
+    actions = _count(facts, "a")
+    if actions <= ONE_SHOT_MAX_ACTIONS:
+        return True, ""
+    return False, (
+        f"{actions} ground actions are too many for the one-shot optimiser "
+        f"(at most {ONE_SHOT_MAX_ACTIONS})"
     )

@@ -69,6 +69,13 @@ def build_parser() -> Parser:
     pl.add_argument("--concurrency", type=int, default=0,
                     help="at most N actions per step (0: no limit)")
     pl.add_argument("--optimize", action="store_true", help="optimise plan quality (quality.lp)")
+    pl.add_argument(
+        "--one-shot",
+        action="store_true",
+        help="ground the whole branching tree at once (the default for strong goals is "
+        "expansion: path plans from every open node, the tree checked by the one-shot "
+        "encodings)",
+    )
     pl.add_argument("--past-window", type=int, default=-1, metavar="W",
                     help="knowledge about at most W steps back (-1: no bound, the seed's)")
     pl.add_argument(
@@ -255,9 +262,11 @@ def cmd_plan(args: argparse.Namespace, clingo_args: list[str], limit: float | No
         max_actions=args.concurrency,
         weak=args.weak,
         optimize=args.optimize,
-        options=[*clingo_args, *window_options(args)],
+        options=[*clingo_args, *window_options(args)] if args.timed else clingo_args,
         time_limit=limit,
         progress=None if args.quiet else stderr_progress,
+        **({} if args.timed else {"one_shot": True if args.one_shot else None,
+                                  "past_window": args.past_window}),
     )
     if args.json:
         print(json.dumps(result))

@@ -98,9 +98,11 @@ def plan_path(
     options: Sequence[str] = (),
     timeout: float | None = None,
     schedule: str = "linear",
+    extra: str = "",
 ) -> PathResult:
     """A path plan from ``state`` reaching the goal within ``max_horizon`` steps of it
-    (the longest path tried; horizons are absolute in the plan)."""
+    (the longest path tried; horizons are absolute in the plan).  ``extra``: more rules
+    for the program (hapx.expand forbids paths it has found wanting with them)."""
     began = time.perf_counter()
     bound = lower_bound(facts, state, max_horizon)
     if bound is None:
@@ -118,7 +120,7 @@ def plan_path(
         encoding_files(PATH_ENCODINGS),
         all_consts,
         options,
-        extra_program=state.facts(),
+        extra_program=state.facts() + extra,
     )
     return search(planner, state.step, 0, bound, max_horizon, schedule, began, timeout)
 

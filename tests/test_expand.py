@@ -1,0 +1,197 @@
+"""Strong plans by expansion (hapx.expand): the tree is an h-approximation plan.
+
+Every tree that ``plan_strong`` returns has passed the one-shot check (hapx_base.lp
+with exactly its occurrences); here the possible-worlds reference judges it too:
+knowledge sound at every node, every occurrence executable, every leaf's goal true
+in every world of that leaf.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+
+from hapx.api import plan_facts, translate
+from hapx.expand import ExpansionError, assemble, check_tree, expand, plan_strong
+from hapx.planner import solve_models
+from tests.door import DOOR
+from tests.reference import Problem, check_plan, failure_message
+from tests.strategies import GenProblem, problems
+
+ROOT = Path(__file__).resolve().parents[1]
+CONTINGENT = ROOT.parent / "shared" / "benchmarks" / "contingent"
+if not CONTINGENT.is_dir():
+    CONTINGENT = Path("/work/shared/benchmarks/contingent")
+
+
+def strong(facts: str) -> str:
+    """The facts with every weak goal made strong."""
+    return re.sub(r"^goal\(", "sGoal(", facts, flags=re.M)
+
+
+def judge(facts: str, plan: dict) -> None:
+    problem = Problem.from_facts(facts)
+    report = check_plan(problem, plan)
+    assert report.ok, failure_message(problem, plan, report, report.violations)
+    assert plan["leaves"] and all(leaf["goal"] for leaf in plan["leaves"])
+
+
+def blocks(name: str) -> str:
+    d = CONTINGENT / name
+    return translate(str(d / "domain.pddl"), str(d / "problem.pddl"))
+
+
+# -- small cases ------------------------------------------------------------------
+
+
+def test_door_without_a_strong_plan_is_reported_as_none() -> None:
+    """The seed's door: a broken door never opens, so no strong plan exists; the
+    failure branch learns the abnormality by postdiction and has no path."""
+    found = expand(strong(DOOR), max_horizon=4, workers=1)
+    assert found.status == "no-plan" and found.tree is None
+    assert found.stats.paths >= 1 and found.stats.failed >= 1
+
+
+SENSE_FIRST = """
+fl(open(d1)). fl(open(d2)). fl(at(r)).
+a(sense(d1)). a(go(d1)). a(go(d2)).
+hasKP(sense(d1),open(d1)).
+oneof(0,open(d1)). oneof(0,open(d2)).
+hasPre(go(d1),open(d1)). hasPre(go(d2),open(d2)).
+hasEP(go(d1),ep(go(d1),0)). hasEff(ep(go(d1),0),at(r)).
+hasEP(go(d2),ep(go(d2),0)). hasEff(ep(go(d2),0),at(r)).
+init(neg(at(r))).
+sGoal(at(r)).
+"""
+
+
+def test_a_sensing_splits_the_tree_and_both_leaves_reach_the_goal() -> None:
+    """Sense which of two doors is open, go through it: two leaves, each the goal; the
+    branch ids are hapx_base.lp's (the check compares them), the reference agrees."""
+    plan = plan_strong(SENSE_FIRST, max_horizon=4, workers=1)
+    assert plan["status"] == "plan" and plan["horizon"] == 2
+    assert [(b["step"], b["parent"], b["child"]) for b in plan["branches"]] == [(0, 0, 1)]
+    assert plan["branches"][0]["literal"] == "neg(open(d1))"
+    acts = {(o["action"], o["step"], o["branch"]) for o in plan["occurrences"]}
+    assert acts == {("sense(d1)", 0, 0), ("go(d1)", 1, 0), ("go(d2)", 1, 1)}
+    judge(SENSE_FIRST, plan)
+
+
+def test_a_tree_that_fails_the_check_is_an_error() -> None:
+    found = expand(SENSE_FIRST, max_horizon=4, workers=1)
+    assert found.tree is not None
+    occ, splits = assemble(found.tree)
+    check_tree(SENSE_FIRST, occ, splits, 2, found.window)  # the tree itself passes
+    with pytest.raises(ExpansionError, match="no model"):
+        check_tree(SENSE_FIRST, [o for o in occ if o[2] != 1], splits, 2, found.window)
+    with pytest.raises(ExpansionError, match="no model"):  # one step short of the goal
+        check_tree(SENSE_FIRST, occ, splits, 1, found.window)
+
+
+# -- benchmarks small enough for the reference --------------------------------------
+
+
+def test_blocks2_strong_plan_by_expansion_is_sound() -> None:
+    facts = blocks("blocks2")
+    plan = plan_strong(facts, max_horizon=8, workers=1)
+    assert plan["status"] == "plan" and len(plan["leaves"]) >= 2
+    judge(facts, plan)
+
+
+TWO_ROOMS = """
+fl(open(d1)). fl(open(d2)). fl(open(e1)). fl(open(e2)). fl(in(r)). fl(in(s)).
+a(sense(d1)). a(sense(e1)). a(go(d1)). a(go(d2)). a(go(e1)). a(go(e2)).
+hasKP(sense(d1),open(d1)). hasKP(sense(e1),open(e1)).
+oneof(0,open(d1)). oneof(0,open(d2)). oneof(1,open(e1)). oneof(1,open(e2)).
+hasPre(go(D),open(D)) :- a(go(D)).
+hasEP(go(D),ep(go(D),0)) :- a(go(D)).
+hasEff(ep(go(d1),0),in(r)). hasEff(ep(go(d2),0),in(r)).
+hasEff(ep(go(e1),0),in(s)). hasEff(ep(go(e2),0),in(s)).
+init(neg(in(r))). init(neg(in(s))).
+sGoal(in(r)). sGoal(in(s)).
+"""
+
+
+def test_parallel_expansion_builds_the_same_tree() -> None:
+    """Two independent doors to sense: the root's path has two open outcomes, so the
+    pool is used; a node's path depends on its state only, so the tree is the one the
+    sequential expansion builds, and the reference judges it sound."""
+    alone = expand(TWO_ROOMS, max_horizon=6, workers=1)
+    pooled = expand(TWO_ROOMS, max_horizon=6, workers=2)
+    assert alone.tree is not None and pooled.tree is not None
+    assert pooled.stats.parallel and not alone.stats.parallel
+    assert assemble(pooled.tree) == assemble(alone.tree)
+    assert alone.tree.leaves == 4
+    judge(TWO_ROOMS, plan_strong(TWO_ROOMS, max_horizon=6, workers=2))
+
+
+def test_cli_plan_json_and_dot_by_expansion(tmp_path: Path, capsys) -> None:
+    from hapx.cli import main
+
+    d = CONTINGENT / "blocks2"
+    dot = tmp_path / "tree.dot"
+    code = main(["plan", str(d / "domain.pddl"), str(d / "problem.pddl"), "--json", "-q",
+                 "--dot", str(dot)])
+    plan = json.loads(capsys.readouterr().out)
+    assert code == 0 and plan["status"] == "plan"
+    assert {"horizon", "occurrences", "branches", "leaves", "knowledge"} <= set(plan)
+    assert "digraph" in dot.read_text()
+    code = main(["plan", str(d / "domain.pddl"), str(d / "problem.pddl"), "-q", "--one-shot",
+                 "--json"])
+    one_shot = json.loads(capsys.readouterr().out)
+    assert code == 0 and one_shot["status"] == "plan"
+    assert plan["horizon"] >= one_shot["horizon"]  # iterative deepening: the shortest
+
+
+def test_optimize_uses_one_shot_only_when_small() -> None:
+    said: list[str] = []
+    facts = blocks("blocks2")
+    plan = plan_facts(facts, optimize=True, max_horizon=6, progress=said.append)
+    assert plan["status"] == "plan" and not any("--optimize" in s for s in said)
+    doors = blocks("doors5")
+    plan = plan_facts(doors, optimize=True, max_horizon=3, progress=said.append)
+    assert any("too many for the one-shot optimiser" in s for s in said)
+    assert plan["status"] == "no-plan"  # 25 leaves need far more than 3 steps
+
+
+# -- property: random problems, expanded and judged -----------------------------------
+
+
+def expand_and_judge(gp: GenProblem, stats: dict) -> None:
+    facts = strong(gp.facts)
+    stats["problems"] += 1
+    plan = plan_strong(facts, max_horizon=3, workers=1)
+    if plan["status"] != "plan":
+        assert plan["status"] == "no-plan"
+        return
+    stats["plans"] += 1
+    stats["split"] += bool(plan["branches"])
+    judge(facts, plan)
+    # the one-shot planner agrees that a strong plan exists at that horizon
+    assert solve_models(facts, plan["horizon"], limit=1, consts={"max_branch": 7})
+
+
+def test_expanded_trees_are_sound_and_not_vacuous() -> None:
+    """Random problems (tests/strategies.py, goals made strong), expanded and judged by
+    the reference; plans with splits must be among them."""
+    stats = {"problems": 0, "plans": 0, "split": 0}
+
+    @settings(
+        max_examples=60,
+        deadline=None,
+        database=None,
+        derandomize=True,
+        suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much],
+    )
+    @given(problems())
+    def run(gp: GenProblem) -> None:
+        expand_and_judge(gp, stats)
+
+    run()
+    assert stats["problems"] >= 60
+    assert stats["plans"] >= 15, stats
+    assert stats["split"] >= 3, stats
