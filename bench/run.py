@@ -11,7 +11,8 @@ Sections (``--only`` picks some, ``--quick`` runs a small subset as a smoke test
   and the horizon at a fixed size;
 * ``case``:     the baall case study, incremental controller against ``from_scratch``;
 * ``time``:     the timed case study (baall_timed), with and without encodings/time.lp;
-* ``configs``:  clingo's configurations and parallel mode on the case study's re-plan.
+* ``configs``:  clingo's configurations and parallel mode on the case study's re-plan;
+* ``expand``:   strong plans by expansion (hapx.expand) and their one-shot check.
 
 Every measurement runs in a child process (``run.py --one JSON``, one JSON object a line
 on stdout) with a hard time limit, so that peak memory is per instance and a crash or a
@@ -330,7 +331,34 @@ def job_path_online(
     )
 
 
+def job_expand(domain: str, problem: str, max_horizon: int) -> None:
+    """A strong plan by expansion (hapx.expand), then its one-shot check, timed apart."""
+    from hapx import api, expand
+
+    start = time.perf_counter()
+    facts = api.translate(domain, problem)
+    found = expand.expand(facts, max_horizon=max_horizon, time_limit=TIME_LIMIT)
+    expanded = time.perf_counter() - start
+    s = found.stats
+    fields = dict(status=found.status, time_s=expanded, paths=s.paths, failed=s.failed,
+                  memo=s.memo_hits, parallel=s.parallel, window=found.window)
+    if found.tree is None:
+        emit(**fields)
+        return
+    occ, splits = expand.assemble(found.tree)
+    emit(**fields, leaves=found.tree.leaves, depth=found.tree.depth, actions=len(occ))
+    began = time.perf_counter()
+    try:
+        plan = expand.check_tree(facts, occ, splits, found.tree.depth, found.window)
+        checked = "passed" if plan["status"] == "plan" else plan["status"]
+    except expand.ExpansionError as err:
+        checked = f"FAILED: {err}"
+    emit(checked=checked, check_s=time.perf_counter() - began,
+         total_s=time.perf_counter() - start)
+
+
 JOBS: dict[str, Callable[..., None]] = {
+    "expand": job_expand,
     "path_online": job_path_online,
     "plan": job_plan,
     "horizon": job_horizon,
@@ -1055,7 +1083,44 @@ def section_paths(args: argparse.Namespace) -> str:
     return "\n\n".join(parts)
 
 
-SECTIONS = ("paths", "offline", "online", "families", "case", "time", "configs")
+EXPAND_INSTANCES = ("blocks2", "blocks3", "doors5", "unix1", "medpks010", "colorballs2-2",
+                    "wumpus05", "doors15", "wumpus10")
+EXPAND_HORIZON = 40  # the tree's horizon bound: doors5's tree needs 26 steps
+
+
+def section_expand(args: argparse.Namespace) -> str:
+    names = EXPAND_INSTANCES[:2] if args.quick else EXPAND_INSTANCES
+    rows = []
+    for name in names:  # one at a time: an expansion uses both cores itself
+        d = CONTINGENT / name
+        job = {"job": "expand", "domain": str(d / "domain.pddl"),
+               "problem": str(d / "problem.pddl"), "max_horizon": EXPAND_HORIZON}
+        r = run_child(job, TIME_LIMIT + 120)
+        total = r.get("total_s")
+        solved = r.get("checked") == "passed" and total is not None and total <= TIME_LIMIT
+        rows.append([name, outcome(r), "yes" if solved else "no", r.get("leaves"),
+                     r.get("depth"), r.get("time_s"), r.get("check_s"), total,
+                     r.get("checked"), r.get("paths"), r.get("failed"), r.get("memo"),
+                     "yes" if r.get("parallel") else "no", r.get("window"), r.get("rss_mb")])
+    header = ["instance", "status", "strong plan ≤ 60 s", "leaves", "depth", "expand (s)",
+              "check (s)", "total (s)", "check", "paths", "failed", "reused", "pool", "W",
+              "peak RSS (MB)"]
+    return (
+        "## 6. Strong plans by expansion (hapx.expand)\n\n"
+        f"`expand.expand(max_horizon={EXPAND_HORIZON}, time_limit=60)`: path plans from "
+        "the root and from every open node (the other outcome of each sensing), failed "
+        "prefixes forbidden, solved states reused, a pool of 2 processes once a path has "
+        "several open outcomes; then `expand.check_tree`: hapx_base.lp one-shot (strong "
+        "goals, max_branch = splits) with exactly the tree's occurrences. *depth* = the "
+        "tree's horizon (the step its last leaf knows the goal); *paths* = path plans found, "
+        "*failed* = open nodes without a path, *reused* = memo hits; *W* = the past window "
+        "(hapx.online.postdiction_window). *expand* excludes the check; *total* is both, "
+        "translation included. One instance at a time, each in its own child process.\n\n"
+        + table(header, rows)
+    )
+
+
+SECTIONS = ("paths", "offline", "online", "families", "case", "time", "configs", "expand")
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -46,7 +46,7 @@ from dataclasses import dataclass, field
 import clingo
 
 from hapx.paths import PathPlan, plan_path
-from hapx.planner import encoding_files, no_plan, plan_from_atoms, solve_raw
+from hapx.planner import encoding_files, no_plan, plan_from_atoms
 from hapx.state import KnowledgeState, update
 
 #: Paths tried per node before it counts as failed (each one forbids a prefix).
@@ -413,6 +413,35 @@ def _restricted(facts: str, used: set[str]) -> str:
     return "\n".join(sorted(out)) + "\n"
 
 
+#: The check's own rules: every occurrence of the tree is one the planner could have
+#: chosen there (hapx_base.lp's choice rule: a valid node, the goal not reached, the
+#: action possible), and every node of the tree is a node of the plan.
+CHECK_RULES = """
+:- occ(A,T,B), not uBr(T,B).
+:- occ(A,T,B), not possible(A,T,B).
+:- occ(A,T,B), not notGoal(T,B).
+:- exec(tree,T,B), not uBr(T,B).
+#show split/3.
+"""
+
+
+def _solve_shown(program: str, horizon: int, consts: dict[str, object]) -> list[list]:
+    """Up to two models (their shown atoms: reading every atom of a large tree costs more
+    than grounding it) of hapx_base.lp one-shot with ``program``."""
+    args = ["2", "-c", f"horizon={horizon}"]
+    for key, value in sorted(consts.items()):
+        args += ["-c", f"{key}={value}"]
+    ctl = clingo.Control(args, logger=lambda code, msg: None)
+    ctl.load(encoding_files()[0])
+    ctl.add("base", [], program)
+    ctl.ground([("base", [])])
+    found: list[list] = []
+    with ctl.solve(yield_=True) as handle:
+        for model in handle:
+            found.append(model.symbols(shown=True))
+    return found
+
+
 def check_tree(
     facts: str,
     occ: Sequence[tuple[str, int, int]],
@@ -420,20 +449,31 @@ def check_tree(
     horizon: int,
     window: int,
     consts: dict[str, object] | None = None,
+    start: int = 0,
 ) -> dict:
-    """The one-shot encodings (hapx_base.lp, strong goals) with exactly the occurrences
-    ``occ``: the SPEC §3 plan of its model; ExpansionError when there is none, or when
-    its branches or leaves are not the tree's."""
+    """The one-shot encodings (hapx_base.lp, strong goals, max_branch = the splits)
+    with the tree's occurrences as facts: the SPEC §3 plan of its model;
+    ExpansionError when there is none, or when its branches are not the tree's.
+
+    Every node of the tree is marked executed (``exec(tree,T,B)``, the encodings'
+    own way of committing a node, as online.lp's narrative does), so the planner
+    chooses nothing and the program is deterministic: the grounder derives the
+    knowledge of the tree, and CHECK_RULES ask what the choice rule would have asked
+    of each occurrence."""
     program = _restricted(facts, {a for a, _, _ in occ})
-    program += "".join(f"fixedOcc({a},{t},{b}).\n" for a, t, b in occ)
-    program += ":- occ(A,T,B), not fixedOcc(A,T,B).\n:- fixedOcc(A,T,B), not occ(A,T,B).\n"
+    program += "".join(f"occ({a},{t},{b}).\n" for a, t, b in occ)
+    born = {0: start, **{c: t + 1 for t, _, c in splits}}
+    program += "".join(
+        f"exec(tree,{t},{b}).\n" for b, first in born.items() for t in range(first, horizon + 1)
+    )
+    program += CHECK_RULES
     all_consts = {
         **(consts or {}),
         "max_branch": len(splits),
         "strong_goals": 1,
         "past_window": window,
     }
-    found = solve_raw(program, horizon, encoding_files(), all_consts, (), limit=2)
+    found = _solve_shown(program, horizon, all_consts)
     if not found:
         raise ExpansionError(
             f"the expanded tree ({len(splits) + 1} leaves, horizon {horizon}) is not an "
@@ -441,11 +481,11 @@ def check_tree(
         )
     if len(found) > 1:
         raise ExpansionError("the one-shot check of the expanded tree has several models")
-    plan = plan_from_atoms(found[0][0], horizon)
+    plan = plan_from_atoms(found[0], horizon)
     got = sorted((b["step"], b["parent"], b["child"]) for b in plan["branches"])
     if got != sorted(splits):
         raise ExpansionError(f"the check split the tree as {got}, the expansion as {splits}")
-    if not all(leaf["goal"] for leaf in plan["leaves"]):
+    if len(plan["leaves"]) != len(splits) + 1 or not all(x["goal"] for x in plan["leaves"]):
         raise ExpansionError("a leaf of the expanded tree does not know the goal")
     return plan
 
