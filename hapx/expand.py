@@ -450,6 +450,7 @@ def check_tree(
     window: int,
     consts: dict[str, object] | None = None,
     start: int = 0,
+    literal: bool = False,
 ) -> dict:
     """The one-shot encodings (hapx_base.lp, strong goals, max_branch = the splits)
     with the tree's occurrences as facts: the SPEC §3 plan of its model;
@@ -459,14 +460,25 @@ def check_tree(
     own way of committing a node, as online.lp's narrative does), so the planner
     chooses nothing and the program is deterministic: the grounder derives the
     knowledge of the tree, and CHECK_RULES ask what the choice rule would have asked
-    of each occurrence."""
-    program = _restricted(facts, {a for a, _, _ in occ})
-    program += "".join(f"occ({a},{t},{b}).\n" for a, t, b in occ)
-    born = {0: start, **{c: t + 1 for t, _, c in splits}}
-    program += "".join(
-        f"exec(tree,{t},{b}).\n" for b, first in born.items() for t in range(first, horizon + 1)
-    )
-    program += CHECK_RULES
+    of each occurrence.
+
+    ``literal=True``: the check as the issue states it, for the tests to compare: all
+    the facts, the planner's choice rule free, and constraints that its occurrences be
+    exactly the tree's (the same model; grounding every action in every branch)."""
+    if literal:
+        program = facts + "".join(f"fixedOcc({a},{t},{b}).\n" for a, t, b in occ)
+        program += ":- occ(A,T,B), not fixedOcc(A,T,B).\n"
+        program += ":- fixedOcc(A,T,B), not occ(A,T,B).\n#show split/3.\n"
+    else:
+        program = _restricted(facts, {a for a, _, _ in occ})
+        program += "".join(f"occ({a},{t},{b}).\n" for a, t, b in occ)
+        born = {0: start, **{c: t + 1 for t, _, c in splits}}
+        program += "".join(
+            f"exec(tree,{t},{b}).\n"
+            for b, first in born.items()
+            for t in range(first, horizon + 1)
+        )
+        program += CHECK_RULES
     all_consts = {
         **(consts or {}),
         "max_branch": len(splits),

@@ -17,7 +17,6 @@ from hypothesis import HealthCheck, given, settings
 
 from hapx.api import plan_facts, translate
 from hapx.expand import ExpansionError, assemble, check_tree, expand, plan_strong
-from hapx.planner import solve_models
 from tests.door import DOOR
 from tests.reference import Problem, check_plan, failure_message
 from tests.strategies import GenProblem, problems
@@ -78,6 +77,13 @@ def test_a_sensing_splits_the_tree_and_both_leaves_reach_the_goal() -> None:
     assert plan["branches"][0]["literal"] == "neg(open(d1))"
     acts = {(o["action"], o["step"], o["branch"]) for o in plan["occurrences"]}
     assert acts == {("sense(d1)", 0, 0), ("go(d1)", 1, 0), ("go(d2)", 1, 1)}
+    judge(SENSE_FIRST, plan)
+
+
+def test_a_fixed_horizon_keeps_the_leaves_idle_after_the_goal() -> None:
+    plan = plan_strong(SENSE_FIRST, horizon=4, workers=1)
+    assert plan["status"] == "plan" and plan["horizon"] == 4
+    assert max(o["step"] for o in plan["occurrences"]) == 1
     judge(SENSE_FIRST, plan)
 
 
@@ -171,14 +177,20 @@ def expand_and_judge(gp: GenProblem, stats: dict) -> None:
     stats["plans"] += 1
     stats["split"] += bool(plan["branches"])
     judge(facts, plan)
-    # the one-shot planner agrees that a strong plan exists at that horizon
-    assert solve_models(facts, plan["horizon"], limit=1, consts={"max_branch": 7})
+    # the check as the issue states it (all facts, the choice rule free, the occurrences
+    # constrained to the tree's) has the same single model as the committed one
+    found = expand(facts, max_horizon=3, workers=1)
+    assert found.tree is not None
+    occ, splits = assemble(found.tree)
+    literal = check_tree(facts, occ, splits, plan["horizon"], found.window, literal=True)
+    assert literal == plan
+    stats["literal"] += 1
 
 
 def test_expanded_trees_are_sound_and_not_vacuous() -> None:
     """Random problems (tests/strategies.py, goals made strong), expanded and judged by
     the reference; plans with splits must be among them."""
-    stats = {"problems": 0, "plans": 0, "split": 0}
+    stats = {"problems": 0, "plans": 0, "split": 0, "literal": 0}
 
     @settings(
         max_examples=60,
@@ -192,6 +204,8 @@ def test_expanded_trees_are_sound_and_not_vacuous() -> None:
         expand_and_judge(gp, stats)
 
     run()
+    print(f"\nexpansion sample: {stats}")
     assert stats["problems"] >= 60
     assert stats["plans"] >= 15, stats
     assert stats["split"] >= 3, stats
+    assert stats["literal"] == stats["plans"]
