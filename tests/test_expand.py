@@ -14,11 +14,12 @@ from pathlib import Path
 
 import pytest
 from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from hapx.api import plan_facts, translate
 from hapx.expand import ExpansionError, assemble, check_tree, expand, plan_strong
 from tests.door import DOOR
-from tests.reference import Problem, check_plan, failure_message
+from tests.reference import Problem, check_plan, failure_message, postdictive
 from tests.strategies import GenProblem, problems
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -209,3 +210,47 @@ def test_expanded_trees_are_sound_and_not_vacuous() -> None:
     assert stats["plans"] >= 15, stats
     assert stats["split"] >= 3, stats
     assert stats["literal"] == stats["plans"]
+
+
+@st.composite
+def door_rows(draw) -> str:
+    """Doors of which exactly one is open (a oneof), some sensed directly, some only
+    by trying them (pushing a door opens it unless it is locked, a sensor tells
+    whether the robot got through: postdiction); the goal, strong: through."""
+    n = draw(st.integers(2, 3))
+    doors = [f"d{i}" for i in range(n)]
+    facts = {"fl(in(r)).", "init(neg(in(r))).", "sGoal(in(r)).", "a(look).",
+             "hasKP(look,in(r))."}
+    for d in doors:
+        facts |= {f"fl(open({d})).", f"oneof(0,open({d})).", f"a(go({d})).",
+                  f"hasEP(go({d}),ep(go({d}),0)).", f"hasEff(ep(go({d}),0),in(r))."}
+        known_first = draw(st.booleans())
+        if known_first:  # the robot may go only where it knows the door open
+            facts.add(f"hasPre(go({d}),open({d})).")
+        else:  # it may try; it gets through if the door is open
+            facts.add(f"hasCond(ep(go({d}),0),open({d})).")
+        if known_first or draw(st.booleans()):  # a door it must know has a sensor
+            facts |= {f"a(sense({d})).", f"hasKP(sense({d}),open({d}))."}
+    return "\n".join(sorted(facts)) + "\n"
+
+
+def test_door_rows_expand_to_sound_branching_trees() -> None:
+    """Every door row has a strong plan (try or sense each door in turn): expansion
+    finds one, with splits and knowledge about the past learnt later (postdiction and
+    backward inertia, tests.reference.postdictive), and the reference judges it sound."""
+    stats = {"plans": 0, "split": 0, "postdiction": 0}
+
+    @settings(max_examples=25, deadline=None, database=None, derandomize=True)
+    @given(door_rows())
+    def run(facts: str) -> None:
+        plan = plan_strong(facts, max_horizon=8, workers=1)
+        assert plan["status"] == "plan", facts
+        judge(facts, plan)
+        stats["plans"] += 1
+        stats["split"] += bool(plan["branches"])
+        stats["postdiction"] += bool(postdictive(plan))
+
+    run()
+    print(f"\ndoor rows: {stats}")
+    assert stats["plans"] == 25 and stats["split"] >= 20, stats
+    assert stats["postdiction"] >= 20, stats
