@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 
 import clingo
 
-from hapx.planner import Planner, encoding_files
+from hapx.planner import Planner, encoding_files, split_atom
 from hapx.reach import Reachability
 from hapx.state import KnowledgeState, rolling_consts, state_externals, switch_externals
 
@@ -165,27 +165,6 @@ def search(
 
 def _lit(text: str) -> clingo.Symbol:
     return clingo.parse_term(text)
-
-
-def split_atom(text: str) -> tuple[str, list[str]]:
-    """``"knows(open(d1),3,4,0)"`` -> ``("knows", ["open(d1)", "3", "4", "0"])``: the
-    name and the top-level arguments of a printed atom (one C call per atom instead
-    of one per argument: reading models is the controller's inner loop)."""
-    i = text.find("(")
-    if i < 0:
-        return text, []
-    args, depth, last = [], 0, i + 1
-    for j in range(i + 1, len(text) - 1):
-        c = text[j]
-        if c == "(":
-            depth += 1
-        elif c == ")":
-            depth -= 1
-        elif c == "," and depth == 0:
-            args.append(text[last:j])
-            last = j + 1
-    args.append(text[last:-1])
-    return text[:i], args
 
 
 def _keeper(found: list[list[clingo.Symbol]]):

@@ -49,8 +49,62 @@ def encoding_files(names: Iterable[str] = ("hapx_base",)) -> list[str]:
     return [str(ENCODINGS / f"{name}.lp") for name in names]
 
 
-def _sym(term: clingo.Symbol) -> str:
-    return str(term)
+def split_atom(text: str) -> tuple[str, list[str]]:
+    """``"knows(open(d1),3,4,0)"`` -> ``("knows", ["open(d1)", "3", "4", "0"])``: the
+    name and the top-level arguments of a printed atom.  The one reader of atoms in
+    hapx: one C call per atom (``str``) instead of one per argument, since reading
+    models is the inner loop of every controller and planner."""
+    i = text.find("(")
+    if i < 0:
+        return text, []
+    if '"' in text:
+        return _split_quoted(text, i)
+    args, depth, last = [], 0, i + 1
+    for j in range(i + 1, len(text) - 1):
+        c = text[j]
+        if c == "(":
+            depth += 1
+        elif c == ")":
+            depth -= 1
+        elif c == "," and depth == 0:
+            args.append(text[last:j])
+            last = j + 1
+    args.append(text[last:-1])
+    return text[:i], args
+
+
+def _split_quoted(text: str, i: int) -> tuple[str, list[str]]:
+    """split_atom for an atom with string arguments (commas and parentheses inside
+    quotes are not separators; ``\\"`` does not end a string)."""
+    args, depth, last, quoted, escaped = [], 0, i + 1, False, False
+    for j in range(i + 1, len(text) - 1):
+        c = text[j]
+        if quoted:
+            if escaped:
+                escaped = False
+            elif c == "\\":
+                escaped = True
+            elif c == '"':
+                quoted = False
+        elif c == '"':
+            quoted = True
+        elif c == "(":
+            depth += 1
+        elif c == ")":
+            depth -= 1
+        elif c == "," and depth == 0:
+            args.append(text[last:j])
+            last = j + 1
+    args.append(text[last:-1])
+    return text[:i], args
+
+
+#: The atoms a plan object is read from (name, arity).
+_PLAN_ATOMS = {
+    ("occ", 3), ("nextBr", 3), ("split", 3), ("uBr", 2), ("wGoal", 2), ("knows", 4),
+    ("ea", 1), ("strength", 2), ("mVal", 2),
+}
+_PLAN_NAMES = {name for name, _ in _PLAN_ATOMS}
 
 
 def plan_from_atoms(atoms: Iterable[clingo.Symbol], horizon: int, status: str = "plan") -> dict:
@@ -58,24 +112,29 @@ def plan_from_atoms(atoms: Iterable[clingo.Symbol], horizon: int, status: str = 
     occ, nextbr, splits, leaves, wgoal, knowledge = [], [], {}, [], set(), []
     exo_actions: set[str] = set()
     measured: dict[str, int] = {}
+    at = str(horizon)
     for atom in atoms:
-        name, args = atom.name, atom.arguments
-        if name == "occ" and len(args) == 3:
-            occ.append((args[1].number, args[2].number, _sym(args[0])))
-        elif name == "nextBr" and len(args) == 3:
-            nextbr.append((args[0].number, args[1].number, args[2].number))
-        elif name == "split" and len(args) == 3:
-            splits[(args[0].number, args[1].number)] = args[2]
-        elif name == "uBr" and len(args) == 2 and args[0].number == horizon:
-            leaves.append(args[1].number)
-        elif name == "wGoal" and len(args) == 2 and args[0].number == horizon:
-            wgoal.add(args[1].number)
-        elif name == "knows" and len(args) == 4:
-            knowledge.append((args[3].number, args[2].number, args[1].number, _sym(args[0])))
-        elif name == "ea" and len(args) == 1:
-            exo_actions.add(_sym(args[0]))
-        elif name in ("strength", "mVal") and len(args) == 2 and args[1].number == horizon:
-            measured[name] = args[0].number
+        if atom.name not in _PLAN_NAMES:
+            continue
+        name, args = split_atom(str(atom))
+        if (name, len(args)) not in _PLAN_ATOMS:
+            continue
+        if name == "knows":
+            knowledge.append((int(args[3]), int(args[2]), int(args[1]), args[0]))
+        elif name == "occ":
+            occ.append((int(args[1]), int(args[2]), args[0]))
+        elif name == "nextBr":
+            nextbr.append((int(args[0]), int(args[1]), int(args[2])))
+        elif name == "split":
+            splits[(int(args[0]), int(args[1]))] = args[2]
+        elif name == "uBr" and args[0] == at:
+            leaves.append(int(args[1]))
+        elif name == "wGoal" and args[0] == at:
+            wgoal.add(int(args[1]))
+        elif name == "ea":
+            exo_actions.add(args[0])
+        elif name in ("strength", "mVal") and args[1] == at:
+            measured[name] = int(args[0])
     occ.sort()
     nextbr.sort()
     knowledge.sort()

@@ -70,7 +70,7 @@ class Update:
 def state_from_atoms(atoms: Iterable[clingo.Symbol], step: int) -> KnowledgeState | None:
     """The state at ``step`` of branch 0 in a model (its shown atoms); None when the
     node is not valid."""
-    from hapx.paths import split_atom
+    from hapx.planner import split_atom
 
     knows, applied, initial, touched, valid = set(), set(), set(), set(), False
     at = str(step)
