@@ -1,6 +1,6 @@
 %*
 Purpose: explanation of unexpected change by exogenous actions (seed, "Exogenous
-         Actions" and "Explanation", rules 10-13).  When a literal known at step T is
+         Actions" and "Explanation", rules (7a)-(7c), (8)).  When a literal known at step T is
          sensed false at T+1, some exogenous action with the opposite effect may be
          abduced to have happened at T; nothing is abduced where sensing agrees.
 Input predicates:  ea/1, hasEP/2, hasEff/2, sensed/2
@@ -21,7 +21,7 @@ Args:
 *%
 
 %*! exo_mod
-The seed's bound: at horizon t at most  t mod exo_mod  exogenous actions (rules 10-12).
+The seed's bound: at horizon t at most  t mod exo_mod  exogenous actions (rules (7a)-(7c)).
 *%
 #const exo_mod = 10.
 %*! max_exo
@@ -32,7 +32,7 @@ A fixed bound on the number of exogenous actions instead; -1: use  horizon mod e
 #defined ea/1.
 #defined sensed/2.
 
-%# Abduction of exogenous actions (seed rule 13) ------------------------------------------
+%# Abduction of exogenous actions (seed rule (8)) ----------------------------------------
 %*! exoHappened(A,T,B)
 Exogenous action A is abduced to have happened at step T in branch B: it explains why
 a literal known to hold at T was sensed false at T+1.
@@ -47,8 +47,16 @@ explains(A,T,B) :- exoHappened(A,T,B), hasEP(A,E), hasEff(E,LC), sensed(LC,T1),
                    compl(L,LC), knows(L,T,T1,B), T = T1-1, time(T1).
 :- exoHappened(A,T,B), not explains(A,T,B), T = T1-1, time(T1).
 occ(A,T,B) :- exoHappened(A,T,B), time(T).
+% A consequence of the concurrency rule (hapx_base.lp: no two EPs with the same or
+% complementary effect literals at one node), written down: when somebody closes a
+% door at the very step T the agent opens it, exoclosed cannot be abduced at T beside
+% doOpen (complementary effects), and where the door was known closed at T rule (8)
+% does not even propose it; the closed door seen at T+1 is then read by negative
+% postdiction as an abnormality, knows(ab_doopen(D),T,T+1,B): the door is believed
+% broken.  Had the door been known open at T (opened again), there is no model: a
+% contradiction (SPEC §5).  (spec_tests/cases/explain.toml, "the very step".)
 
-%# The bound on exogenous actions (seed rules 10-12) ---------------------------------------
+%# The bound on exogenous actions (seed rules (7a)-(7c)) ----------------------------------
 %*! numExo(N,T)
 N exogenous actions occur in the plan of horizon T.
 *%

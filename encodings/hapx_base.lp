@@ -229,17 +229,17 @@ LC is the complement of literal L.
 compl(F,neg(F)) :- fl(F).
 compl(neg(F),F) :- fl(F).
 
-%# Branches: the nodes of the plan tree (seed rules 9a/9b) --------------------------
+%# Branches: the nodes of the plan tree (seed rules (6a)/(6b)) ---------------------
 %*! uBr(T,B)
 Node (T,B) is valid: branch B exists at step T.  A branch persists unless the
-narrative invalidates it (9a); a child exists from the step after its creation
-unless the narrative invalidates it (9b).
+narrative invalidates it (6a); a child exists from the step after its creation
+unless the narrative invalidates it (6b).
 *%
 uBr(start,0).
 uBr(T,B)  :- uBr(T-1,B), not brInvalid(T-1,B), time(T), T > start.
 uBr(T,B1) :- nextBr(T-1,B,B1), not brInvalid(T-1,B1), time(T), T > start.
 
-%# Plan generation (seed rule 6) -----------------------------------------------------
+%# Plan generation (seed rule (2)) ---------------------------------------------------
 %*! occ(A,T,B)
 Action A occurs at step T in branch B.  Only endogenous actions are planned, only
 where the goal is not reached yet, only where nothing was physically executed
@@ -283,7 +283,7 @@ effectAt(L,T,B) :- apply(E,T,B), hasEff(E,L), time(T).
 % At most max_actions actions of the agent per node (when max_actions > 0).
 :- uBr(T,B), max_actions > 0, #count{ A : occ(A,T,B), not ea(A) } > max_actions, time(T).
 
-%# Sensing and branching (seed rule 7, T7-T9 of HPX) --------------------------------
+%# Sensing and branching (seed rules (3)-(4), T7-T9 of HPX) ---------------------------
 %*! sensing(T,B,F)
 A sensing action for F occurs at node (T,B) and F is not known-whether there.  At
 most one such action per node.
@@ -325,7 +325,7 @@ nextBr(T,B,N+1) :- splitAt(T,B), idsUsed(T,B,N), N < max_branch, N >= B, time(T)
 
 %*! sRes(L,T,B)
 L is the (projected) result of sensing at step T in branch B; a real sensing result
-(sensed/2) disables the projection that contradicts it (seed rule 7).
+(sensed/2) disables the projection that contradicts it (seed rules (3)-(4)).
 *%
 sRes(F,T,B)       :- split(T,B,F), not sensed(neg(F),T), time(T).
 sRes(neg(F),T,B1) :- split(T,B,F), nextBr(T,B,B1), not sensed(F,T), time(T).

@@ -1,6 +1,6 @@
 %*
 Purpose: the execution narrative of online control (seed, "Narrativised Online Robot
-         Control", rules 5-9).  Actions already executed commit the planner; real
+         Control", rules (1)-(6)).  Actions already executed commit the planner; real
          sensing results override the projected ones and invalidate the branch that
          contradicts them; monitoring reports become knowledge at once.
 Input predicates:  exec/3, sensed/2, idle/2  (#external: the controller switches them)
@@ -11,7 +11,7 @@ Defined predicates: brInvalid/2, executed/2, knows/4 (monitoring reports: known 
 Call:              clingo encodings/hapx_base.lp encodings/online.lp FACTS NARRATIVE
                    -c horizon=N -c strong_goals=0    (narrative as plain facts)
 
-Rules 6, 7 and 9 of the seed live in hapx_base.lp (plan generation only where
+Rules (2), (3)-(4) and (6a)-(6b) of the seed live in hapx_base.lp (plan generation only where
 nothing was executed, sensing projections disabled by real results, branches that
 persist or are created only when valid): without a narrative they are the offline
 h-approximation.
@@ -59,13 +59,13 @@ The agent did nothing at step T in branch B (the step is over, with no action).
 
 executed(T,B) :- idle(T,B), time(T).
 
-%# Commitment (seed rule 5) ----------------------------------------------------------------
+%# Commitment (seed rule (1)) --------------------------------------------------------------
 % An executed action occurs; if the node it names is not valid, the narrative
 % contradicts the plan tree and there is no model (the controller re-plans).
 occ(A,T,B) :- exec(A,T,B), a(A), uBr(T,B), time(T).
 :- exec(A,T,B), not uBr(T,B), time(T).
 
-%# Invalid branches (seed rule 8) ----------------------------------------------------------
+%# Invalid branches (seed rule (5)) --------------------------------------------------------
 %*! brInvalid(T,B)
 Branch B contradicts the real sensing at step T: at a split, the parent when the
 result was negative and the child when it was positive; without a split (the sensed

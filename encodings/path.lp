@@ -23,7 +23,7 @@ assumeResults.
 
 %*! assumed(L,T,B)
 The plan assumes that sensing at node (T,B) gives literal L (F or neg(F)); a real
-result (sensed/2) fixes it (the seed's rule (7), for a path).
+result (sensed/2) fixes it (the seed's rules (3)-(4), for a path).
 Args:
   - L: the assumed result
   - T: the step of the sensing action

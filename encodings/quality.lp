@@ -1,6 +1,6 @@
 %*
-Purpose: plan quality (seed, "Assessing Plan Quality", rules 14-15) and the seed's
-         lexicographic optimisation: fewest exogenous actions @4, highest strength @3,
+Purpose: plan quality (seed, "Assessing Plan Quality", rules (9)-(10)) and the seed's
+         lexicographic optimisation (11): fewest exogenous actions @4, highest strength @3,
          highest m-value @2, fewest actions @1.  Plain integer arithmetic, drop-in.
 Input predicates:  mGoal/1, ea/1
 Used predicates:   uBr/2, wGoal/2, knows/4, occ/3, numExo/2 (explain.lp, optional)
@@ -22,7 +22,7 @@ Args:
   - T: the horizon
 *%
 %*! mVal(V,T)
-The m-value of the plan of horizon T (the seed's rule 15).
+The m-value of the plan of horizon T (the seed's rule (10)).
 Args:
   - V: the m-value
   - T: the horizon
@@ -38,7 +38,7 @@ Args:
 #defined ea/1.
 #defined numExo/2.
 
-%# Plan strength (rule 14) -----------------------------------------------------------------
+%# Plan strength (rule (9)) ---------------------------------------------------------------
 %*! strength(S,T)
 S percent of the leaves (valid nodes at horizon T) reach the goal (rounded down).
 *%
@@ -46,11 +46,17 @@ leafs(L,horizon) :- L = #count{ B : uBr(horizon,B) }.
 goals(G,horizon) :- G = #count{ B : wGoal(horizon,B), uBr(horizon,B) }.
 strength(G*100/L, horizon) :- goals(G,horizon), leafs(L,horizon), L > 0.
 
-%# m-value of the maintenance goals (rule 15) ---------------------------------------------
+%# m-value of the maintenance goals (rule (10)) -------------------------------------------
 %*! mVal(V,T)
 V = 100 * (number of pairs of a node and a maintenance goal known there) / (number of
-nodes), over all valid nodes up to horizon T (the seed's definition; with k maintenance
-goals it ranges over 0..100*k).
+nodes), over all valid nodes up to horizon T (with k maintenance goals it ranges over
+0..100*k).  Which definition: the seed's Definition ("m-value of a plan") sums over
+*all* nodes of the tree, while its program (10) sums knows(L,t,t,B) over the nodes
+uBr(t,B) of the horizon t only, and divides by all nodes.  We take the Definition's
+nodes (every (T,B), T <= horizon) and the program's test: a maintenance goal counts at
+node (T,B) when it is known there about T itself, knows(L,T,T,B).  What postdiction
+learns about T only later (knows(L,T,T1,B), T1 > T) does not count: the node did not
+know it when it acted (spec_tests/cases/quality.toml).
 *%
 nodes(N,horizon)   :- N = #count{ T,B : uBr(T,B), T <= horizon }.
 mSum(M,horizon)    :- M = #count{ L,T,B : mGoal(L), knows(L,T,T,B), uBr(T,B), T <= horizon }.
@@ -61,7 +67,7 @@ N endogenous action occurrences in the plan of horizon T.
 *%
 numAct(N,horizon) :- N = #count{ A,T,B : occ(A,T,B), not ea(A) }.
 
-%# Optimisation (lexicographic, as in the seed) -------------------------------------------
+%# Optimisation (lexicographic, the seed's (11)) ----------------------------------------
 #minimize { N@4 : numExo(N,horizon) }.
 #maximize { S@3 : strength(S,horizon) }.
 #maximize { V@2 : mVal(V,horizon) }.

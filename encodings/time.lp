@@ -147,7 +147,7 @@ the deadlines are ignored (to tell "the deadline cannot be met" from "no plan").
 
 #show nodeDur/3.
 
-%# Online: measured durations (seed rule 5, for time) --------------------------------------
+%# Online: measured durations (seed rule (1), for time) -----------------------------------
 % The controller grounds took(t,b,d) once the executed node (t,b) is over and took d
 % seconds: every successor of (t,b) starts exactly d seconds after it.  Not grounded in
 % one shot (clingo grounds only base); the spec tests ground it as a `parts` entry.

@@ -26,6 +26,7 @@ is set at the step reached, and planning goes on from what is known then.
 
 from __future__ import annotations
 
+import functools
 import time
 from collections.abc import Callable, Sequence
 
@@ -470,6 +471,7 @@ class OnlineController:
                 "event": "plan",
                 "horizon": plan.horizon,
                 "strength": None,
+                "m_value": plan.m_value(_literals(self.facts, "mGoal")),
                 "ms": round(ms, 1),
                 "exogenous": 0,
                 "actions": plan.length,
@@ -505,6 +507,16 @@ def _goal_literals(facts: str) -> list[str]:
     lits = {str(a.symbol.arguments[0]) for sig in (("goal", 1), ("sGoal", 1))
             for a in ctl.symbolic_atoms.by_signature(*sig)}
     return sorted(lits)
+
+
+@functools.lru_cache(maxsize=8)
+def _literals(facts: str, name: str) -> tuple[str, ...]:
+    """The literals of the facts' ``name/1`` atoms (mGoal: the maintenance goals)."""
+    ctl = clingo.Control(logger=lambda c, m: None)
+    ctl.add("base", [], facts)
+    ctl.ground([("base", [])])
+    atoms = ctl.symbolic_atoms.by_signature(name, 1)
+    return tuple(sorted(str(a.symbol.arguments[0]) for a in atoms))
 
 
 def _with_goal(facts: str, goal: str) -> str:

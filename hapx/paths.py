@@ -48,6 +48,16 @@ class PathPlan:
     def actions_at(self, step: int) -> list[str]:
         return self.actions.get(step, [])
 
+    def m_value(self, maintain: Sequence[str]) -> int:
+        """The seed's m-value (rule (10), as quality.lp counts it) of the path: 100 *
+        (pairs of a node (T,0), start <= T <= horizon, and a maintenance goal known
+        there about T) / (number of nodes)."""
+        nodes = range(self.start, self.horizon + 1)
+        held = sum(
+            1 for t in nodes for lit in set(maintain) if (lit, t) in self.projected.get(t, ())
+        )
+        return 100 * held // len(nodes)
+
 
 @dataclass
 class PathResult:

@@ -57,6 +57,8 @@ def plan_from_atoms(atoms: Iterable[clingo.Symbol], horizon: int, status: str = 
     """The SPEC §3 plan object of one answer set (all its atoms)."""
     occ, nextbr, splits, leaves, wgoal, knowledge = [], [], {}, [], set(), []
     exo_actions: set[str] = set()
+    nodes: set[tuple[int, int]] = set()
+    mgoals: set[str] = set()
     measured: dict[str, int] = {}
     for atom in atoms:
         name, args = atom.name, atom.arguments
@@ -66,8 +68,13 @@ def plan_from_atoms(atoms: Iterable[clingo.Symbol], horizon: int, status: str = 
             nextbr.append((args[0].number, args[1].number, args[2].number))
         elif name == "split" and len(args) == 3:
             splits[(args[0].number, args[1].number)] = args[2]
-        elif name == "uBr" and len(args) == 2 and args[0].number == horizon:
-            leaves.append(args[1].number)
+        elif name == "uBr" and len(args) == 2:
+            if args[0].number <= horizon:
+                nodes.add((args[0].number, args[1].number))
+            if args[0].number == horizon:
+                leaves.append(args[1].number)
+        elif name == "mGoal" and len(args) == 1:
+            mgoals.add(_sym(args[0]))
         elif name == "wGoal" and len(args) == 2 and args[0].number == horizon:
             wgoal.add(args[1].number)
         elif name == "knows" and len(args) == 4:
@@ -83,11 +90,16 @@ def plan_from_atoms(atoms: Iterable[clingo.Symbol], horizon: int, status: str = 
     strength = measured.get("strength")
     if strength is None:  # quality.lp not loaded: the same figure, counted here
         strength = 100 * len(wgoal & set(leaves)) // len(leaves) if leaves else 0
+    m_value = measured.get("mVal")
+    if m_value is None:  # the same figure as quality.lp's mVal/2 (rule (10))
+        held = {(lit, t, b) for b, t1, t, lit in knowledge if t == t1 and lit in mgoals}
+        m_sum = sum(1 for _, t, b in held if (t, b) in nodes)
+        m_value = 100 * m_sum // len(nodes) if nodes else 0
     return {
         "status": status,
         "horizon": horizon,
         "strength": strength,
-        "m_value": measured.get("mVal", 0),
+        "m_value": m_value,
         "exogenous": sum(1 for o in occ if o[2] in exo_actions),
         "actions": len(own),
         "occurrences": [{"action": a, "step": t, "branch": b} for t, b, a in occ],

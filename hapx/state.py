@@ -109,7 +109,7 @@ def update(
     and the narrative (``exec(A,T,0)``, ``idle(T,0)``, ``sensed(L,T)``) of the steps
     from the state's step on: every step before ``upto`` executed or idle, sensing
     results up to ``upto``.  ``exo_allowed``: at most that many exogenous actions
-    abduced in these steps (the seed's bound, rules (10)-(12), less those abduced
+    abduced in these steps (the seed's bound, rules (7a)-(7c), less those abduced
     before them): the update prefers the fewest (update.lp), so when even those are
     too many, no explanation within the bound exists."""
     began = time.perf_counter()
