@@ -17,8 +17,8 @@ $(VENV)/.installed: requirements.txt pyproject.toml
 
 # The seed's case study: Paul, the wheelchair, a broken door and Mary.
 demo: venv
-	$(PY) tools/run.py online domains/baall/domain.pddl domains/baall/problem.pddl \
-	    --world domains/baall/world.lp --concurrency 1
+	$(PY) tools/run.py online domains/baall_seed/domain.pddl domains/baall_seed/problem.pddl \
+	    --world domains/baall_seed/world.lp --concurrency 1
 
 # The case study's run report (hapx/report.py) and its screenshot, shown in README.md.
 report: venv

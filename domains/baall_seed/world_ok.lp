@@ -1,0 +1,2 @@
+% Nothing goes wrong: every door opens, nobody closes one; the first plan runs through.
+true(at(bedroom)).

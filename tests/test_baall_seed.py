@@ -1,0 +1,80 @@
+"""The seed's case study as the seed tells it (domains/baall_seed, `make demo`),
+on the event stream of the default (path) controller, one action a step."""
+
+from __future__ import annotations
+
+import pytest
+
+from hapx.api import translate
+from hapx.controller import Settings
+from hapx.online import make_controller
+from hapx.world import SimulatedWorld
+
+DOMAIN = "domains/baall_seed/domain.pddl"
+PROBLEM = "domains/baall_seed/problem.pddl"
+
+
+def run(world: str, max_actions: int = 1) -> list[dict]:
+    facts = translate(DOMAIN, PROBLEM)
+    events: list[dict] = []
+    settings = Settings(max_actions=max_actions, budget=3600)
+    make_controller(facts, SimulatedWorld.from_file(facts, world), settings, events.append).run()
+    return events
+
+
+@pytest.fixture(scope="module")
+def story() -> list[dict]:
+    return run("domains/baall_seed/world.lp")
+
+
+def index(events: list[dict], **match) -> int:
+    for i, e in enumerate(events):
+        if all(e.get(k) == v for k, v in match.items()):
+            return i
+    raise AssertionError(f"no event {match} in\n" + "\n".join(map(str, events)))
+
+
+def test_the_story_is_the_seeds(story: list[dict]) -> None:
+    order = [
+        index(story, event="plan", horizon=7),
+        index(story, event="exec", action="doopen(d1)", step=0),
+        # the door's sensor: knows(ab_doopen(d1),0,1,0), the seed's atom
+        index(story, event="sensed", literal="neg(open(d1))", step=1),
+        index(story, event="postdicted", literal="ab_doopen(d1)", step=0),
+        index(story, event="plan", horizon=12),
+        # the smart home opens d2 and d3; the chair is in the bedroom all the while
+        index(story, event="exec", action="doopen(d2)", step=2),
+        index(story, event="exec", action="doopen(d3)", step=3),
+        index(story, event="exec", action="drive(d2,bedroom,office)", step=5),
+        # sensed(neg(open(d3)),6), explained as occ(exoclosed(d3),5,_)
+        index(story, event="sensed", literal="neg(open(d3))", step=6),
+        index(story, event="explained", action="exoclosed(d3)", step=5),
+        index(story, event="plan", horizon=13),
+        index(story, event="exec", action="doopen(d3)", step=10),
+        index(story, event="exec", action="drive(d3,study,hallway)", step=11),
+        index(story, event="goal", step=13),
+    ]
+    assert order == sorted(order)
+    assert [e["horizon"] for e in story if e["event"] == "plan"] == [7, 12, 13]
+    assert [e for e in story if e["event"] == "explained"] == [
+        {"event": "explained", "action": "exoclosed(d3)", "step": 5}]
+    # the sensor's report about step 1 is known at step 1: postdicted before anything
+    # is done at step 1's successor
+    post = index(story, event="postdicted", literal="ab_doopen(d1)", step=0)
+    assert [e["step"] for e in story[:post] if e["event"] == "exec"] == [0]
+
+
+def test_without_the_concurrency_limit_the_plans_are_shorter() -> None:
+    events = run("domains/baall_seed/world.lp", max_actions=0)
+    assert [e["horizon"] for e in events if e["event"] == "plan"] == [7, 10, 10]
+    assert events[-1] == {"event": "goal", "step": 10}
+    assert [e for e in events if e["event"] == "explained"] == [
+        {"event": "explained", "action": "exoclosed(d3)", "step": 5}]
+
+
+def test_nothing_goes_wrong_the_first_plan_runs_through() -> None:
+    events = run("domains/baall_seed/world_ok.lp")
+    assert [e["horizon"] for e in events if e["event"] == "plan"] == [7]
+    assert [e["action"] for e in events if e["event"] == "exec"][:3] == [
+        "doopen(d1)", "senseopen(d1)", "drive(d1,bedroom,corridor)"]
+    assert events[-1] == {"event": "goal", "step": 7}
