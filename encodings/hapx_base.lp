@@ -37,7 +37,8 @@ Args:
   - A: a ground action term
 *%
 %*! ea(A)
-Action A is exogenous: it is never planned, only abduced (explain.lp).
+Action A is exogenous: the agent never does it; it is abduced (explain.lp), or
+requested by a plan when the domain marks it requestable (request.lp).
 Args:
   - A: an action (a/1)
 *%

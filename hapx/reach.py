@@ -52,7 +52,8 @@ class Reachability:
         def singles(name: str) -> list[str]:
             return [str(a.symbol.arguments[0]) for a in ctl.symbolic_atoms.by_signature(name, 1)]
 
-        exogenous = set(singles("ea"))
+        # the agent's actions, and the exogenous ones a plan may request (request.lp)
+        exogenous = set(singles("ea")) - set(singles("requestable"))
         self.actions = sorted(set(singles("a")) - exogenous)
         self.pre: dict[str, list[str]] = defaultdict(list)
         for a, lit in pairs("hasPre"):

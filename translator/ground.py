@@ -116,6 +116,8 @@ def ground(task: Task, closed_init: bool | None = None) -> list[str]:
                 facts.add(f"duration({term},{action.duration[0]},{action.duration[1]}).")
             if action.exogenous:
                 facts.add(f"ea({term}).")
+            if action.requestable:
+                facts.add(f"requestable({term}).")
             for pre in action.pre:
                 if g.is_fluent(pre):
                     facts.add(f"hasPre({term},{lit(_substitute(pre, binding))}).")

@@ -62,6 +62,7 @@ class ActionSchema:
     exogenous: bool
     pos: Pos
     duration: tuple[int, int] | None = None  # (min, max) seconds; None: no :duration
+    requestable: bool = False  # an exogenous action a plan may ask for (:requestable)
 
 
 @dataclass(frozen=True)
@@ -296,7 +297,15 @@ class Reader:
             raise self.error(sym, f"duplicate action {name}")
         self._action = name
         fields: list[tuple[Symbol, list[Node]]] = []
+        requestable = False
         for item in section.items[2:]:
+            if isinstance(item, Symbol) and item.name == ":requestable":
+                if not exogenous:
+                    raise self.error(item, ":requestable marks an exogenous action: "
+                                     "expected it in (:exogenous ...)")
+                requestable = True
+                fields.append((item, []))
+                continue
             if isinstance(item, Symbol) and item.name.startswith(":"):
                 if item.name not in _ACTION_FIELDS:
                     raise self.error(item, f"unknown action field {item.name} "
@@ -327,6 +336,10 @@ class Reader:
         for key, values in fields:
             if key.name == ":parameters":
                 continue
+            if key.name == ":requestable":
+                if values:
+                    raise self.error(values[0], "unexpected token: :requestable takes no value")
+                continue
             if not values:
                 raise self.error(key, f"expected a value after {key.name}")
             if key.name == ":effect":
@@ -351,7 +364,7 @@ class Reader:
             effects.append(EffectProp((), Lit(Atom(mon.name, atom.args))))
         self.task.actions.append(ActionSchema(
             name, tuple(scope.items()), pre, effects, observes, exogenous, self.pos(section),
-            duration))
+            duration, requestable))
 
     # -- durations and deadlines (seconds) ------------------------------------------
 
