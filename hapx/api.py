@@ -50,6 +50,8 @@ def plan_facts(
 ) -> dict:
     """Plan for facts that are already translated."""
     names = ["hapx_base"]
+    if "requestable(" in facts:  # exogenous actions a plan may request, with their bound
+        names += ["explain", "request"]
     if optimize:
         names.append("quality")
     consts = {

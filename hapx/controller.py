@@ -154,7 +154,9 @@ class Controller:
         self.on_event = on_event or (lambda e: None)
         self.exogenous, self.deadlines, has_durations = self._read_problem(facts)
         self.timed = bool(self.deadlines or has_durations) if self.s.timed is None else self.s.timed
-        names = ["hapx_base", "online", "explain"] + (["quality"] if self.s.optimize else [])
+        names = ["hapx_base", "online", "explain", "request"] + (
+            ["quality"] if self.s.optimize else []
+        )
         names += ["time"] if self.timed else []
         self.encodings = encoding_files(names)
         self.consts = {

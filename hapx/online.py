@@ -225,13 +225,18 @@ class OnlineController:
                 if plan is None:
                     return self.events[-1]
             actions = plan.actions_at(step)
+            requests = set(_literals(self.base_facts, "requestable"))
             for action in actions:
                 self.narrative.append(clingo.Function("exec", [_term(action), _num(step), _num(0)]))
-                self.emit({"event": "exec", "action": action, "step": step, "branch": 0})
+                kind = "request" if action in requests else "exec"
+                self.emit({"event": kind, "action": action, "step": step, "branch": 0})
             if not actions:
                 self.narrative.append(clingo.Function("idle", [_num(step), _num(0)]))
             outcome = self.world.execute(step, actions)
             answered = time.perf_counter()
+            refused = [a for a in outcome.failed if a in requests]
+            if refused:  # not done: no narrative, and not requested again in this run
+                self._refused(step, refused)
             for lit in outcome.sensed:
                 self.narrative.append(clingo.Function("sensed", [_term(lit), _num(step)]))
                 self.emit({"event": "sensed", "literal": lit, "step": step})
@@ -254,6 +259,21 @@ class OnlineController:
                 return self._fail("time budget exhausted")
             if self.s.max_steps and step >= self.s.max_steps:
                 return self._fail(f"step limit {self.s.max_steps} reached without the goal")
+
+    def _refused(self, step: int, refused: list[str]) -> None:
+        """Requests the world did not carry out: they leave the narrative (the step is
+        idle if nothing else was done), and the plans of the rest of the run do not
+        count on them (their requestable/1 facts go; the rolling program is rebuilt)."""
+        gone = {clingo.Function("exec", [_term(a), _num(step), _num(0)]) for a in refused}
+        self.narrative = [a for a in self.narrative if a not in gone]
+        if not any(a.match("exec", 3) and _step_of(a) == step for a in self.narrative):
+            self.narrative.append(clingo.Function("idle", [_num(step), _num(0)]))
+        for action in refused:
+            self.emit({"event": "refused", "action": action, "step": step})
+            for attr in ("facts", "goalless"):
+                setattr(self, attr, getattr(self, attr).replace(f"requestable({action}).", ""))
+        self.rolling = None
+        self.updater = None
 
     def _monitor(self, step: int) -> None:
         reports = self.world.monitor(step)
@@ -473,7 +493,10 @@ class OnlineController:
                 "strength": None,
                 "m_value": plan.m_value(_literals(self.facts, "mGoal")),
                 "ms": round(ms, 1),
-                "exogenous": 0,
+                "exogenous": sum(  # requested (request.lp)
+                    a in _literals(self.base_facts, "requestable")
+                    for acts in plan.actions.values() for a in acts
+                ),
                 "actions": plan.length,
                 "from": state.step,
                 "assumed": [

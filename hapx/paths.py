@@ -25,7 +25,7 @@ from hapx.planner import Planner, encoding_files
 from hapx.reach import Reachability
 from hapx.state import KnowledgeState, rolling_consts, state_externals, switch_externals
 
-PATH_ENCODINGS = ("hapx_base", "path", "state")
+PATH_ENCODINGS = ("hapx_base", "path", "state", "request")
 ROLLING_ENCODINGS = (*PATH_ENCODINGS, "rolling")
 
 

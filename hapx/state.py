@@ -29,7 +29,7 @@ import clingo
 from hapx.planner import Planner, encoding_files
 
 #: The encodings of a state update.
-UPDATE_ENCODINGS = ("hapx_base", "online", "explain", "state", "path", "update")
+UPDATE_ENCODINGS = ("hapx_base", "online", "explain", "state", "path", "update", "request")
 ROLLING_UPDATE = (*UPDATE_ENCODINGS, "rolling")
 
 

@@ -122,6 +122,7 @@ class _Problem:
         self.fluents: set[Symbol] = set()
         self.actions: set[Symbol] = set()
         self.exogenous: set[Symbol] = set()
+        self.requestable: set[Symbol] = set()  # exogenous actions a plan may request
         self.eps: dict[Symbol, list[Symbol]] = {}
         self.cond: dict[Symbol, list[Symbol]] = {}
         self.eff: dict[Symbol, list[Symbol]] = {}
@@ -151,6 +152,8 @@ class _Problem:
                 self.actions.add(args[0])
             elif sym.name == "ea" and len(args) == 1:
                 self.exogenous.add(args[0])
+            elif sym.name == "requestable" and len(args) == 1:
+                self.requestable.add(args[0])
             elif sym.name == "init" and len(args) == 1:
                 self.init.append(args[0])
             elif (
@@ -262,7 +265,7 @@ def _parse_world(text: str, file: str) -> list[_Fact]:
             continue
         if st.ast_type == cast.ASTType.Program and st.name == "base" and not st.parameters:
             continue
-        expected = "expected a fact true(F), happens(A,T) or took(A,T,S)"
+        expected = "expected a fact true(F), happens(A,T), took(A,T,S) or refuses(A)"
         if st.ast_type != cast.ASTType.Rule or len(st.body) != 0:
             raise InputError(file, line, col, f"{expected}, got '{st}'")
         head = st.head
@@ -309,6 +312,7 @@ class SimulatedWorld:
         self._durations = dict(durations or {})
         self._happens: dict[int, list[Symbol]] = {}
         self._took: dict[tuple[Symbol, int], int] = {}
+        self._refuses: set[Symbol] = set()  # requests the world never carries out
         true: dict[Symbol, _Fact] = {}
         p = self._p
         for fact in _parse_world(world, world_file):
@@ -332,6 +336,10 @@ class SimulatedWorld:
                 lst = self._happens.setdefault(t.number, [])
                 if act not in lst:
                     lst.append(act)
+            elif sym.name == "refuses" and len(args) == 1:
+                if args[0] not in p.requestable:
+                    raise err(f"'{args[0]}' is not a requestable action (in '{sym}')")
+                self._refuses.add(args[0])
             elif sym.name == "took" and len(args) == 3:
                 act, t, s = args
                 if act not in p.actions:
@@ -344,7 +352,7 @@ class SimulatedWorld:
             else:
                 raise err(
                     f"unknown predicate {sym.name}/{len(args)}: "
-                    "expected true/1, happens/2 or took/3"
+                    "expected true/1, happens/2, took/3 or refuses/1"
                 )
         mentioned = true  # where each fluent's value at step 0 comes from
         if initial is not None:  # a CLG hidden state: the fluents known true in init, plus
@@ -470,7 +478,7 @@ class SimulatedWorld:
                 raise WorldError(f"cannot parse action '{text}': {exc}") from None
             if act not in p.actions:
                 raise WorldError(f"unknown action '{text}' at step {step}")
-            if act in p.exogenous:
+            if act in p.exogenous and act not in p.requestable:
                 raise WorldError(f"'{text}' is exogenous: the agent cannot execute it")
             acts.append(act)
         acts = _uniq(acts)
@@ -484,7 +492,9 @@ class SimulatedWorld:
             else:
                 default = p.duration.get(act, 0 if p.duration else 1)
                 out.took[name] = int(self._durations.get(name, default))
-            if all(_holds(lit, state) for lit in p.pre.get(act, [])):
+            if act in self._refuses:  # a request nobody carries out
+                out.failed.append(name)
+            elif all(_holds(lit, state) for lit in p.pre.get(act, [])):
                 effective.append(act)
             else:
                 out.failed.append(name)
@@ -496,7 +506,7 @@ class SimulatedWorld:
         # The agent's effects first, then the exogenous ones: where someone else undoes
         # what the agent just did at the same step (Mary closes the door as it opens),
         # the exogenous action wins, as it would in the world.
-        exo = set(self._happens.get(step, []))
+        exo = set(self._happens.get(step, [])) | {a for a in effective if a in p.requestable}
         pos: dict[Symbol, Symbol] = {}  # fluent -> action making it true
         neg: dict[Symbol, Symbol] = {}  # fluent -> action making it false
         for group in ([a for a in effective if a not in exo], [a for a in effective if a in exo]):

@@ -64,12 +64,17 @@ def test_the_story_is_the_seeds(story: list[dict]) -> None:
     assert [e["step"] for e in story[:post] if e["event"] == "exec"] == [0]
 
 
-def test_without_the_concurrency_limit_the_plans_are_shorter() -> None:
+def test_without_the_concurrency_limit_mary_closes_d3_as_it_opens() -> None:
+    # Without one action a step the plan from step 2 is shorter (horizon 10) and opens
+    # d3 at step 5, the very step Mary closes it: the concurrency rule forbids abducing
+    # exoclosed(d3) beside doopen(d3), so the closed door is read as a broken one
+    # (README, "Closed at the very step it is opened"); with d1 broken too, no plan.
     events = run("domains/baall_seed/world.lp", max_actions=0)
-    assert [e["horizon"] for e in events if e["event"] == "plan"] == [7, 10, 10]
-    assert events[-1] == {"event": "goal", "step": 10}
-    assert [e for e in events if e["event"] == "explained"] == [
-        {"event": "explained", "action": "exoclosed(d3)", "step": 5}]
+    assert [e["horizon"] for e in events if e["event"] == "plan"] == [7, 10]
+    assert {"event": "exec", "action": "doopen(d3)", "step": 5, "branch": 0} in events
+    assert {"event": "postdicted", "literal": "ab_doopen(d3)", "step": 4} in events
+    assert not [e for e in events if e["event"] == "explained"]
+    assert events[-1]["event"] == "failed"
 
 
 def test_nothing_goes_wrong_the_first_plan_runs_through() -> None:
