@@ -193,7 +193,10 @@ class Controller:
         ctl.add("base", [], facts)
         ctl.ground([("base", [])])
         atoms = ctl.symbolic_atoms
-        exo = {str(a.symbol.arguments[0]) for a in atoms.by_signature("ea", 1)}
+        # the exogenous actions the agent does not send: all but the requestable ones
+        exo = {str(a.symbol.arguments[0]) for a in atoms.by_signature("ea", 1)} - {
+            str(a.symbol.arguments[0]) for a in atoms.by_signature("requestable", 1)
+        }
         deadlines = sorted(
             (a.symbol.arguments[0], a.symbol.arguments[1].number)
             for a in atoms.by_signature("deadline", 2)
@@ -326,7 +329,8 @@ class Controller:
                         [clingo.parse_term(action), clingo.Number(step), clingo.Number(branch)],
                     )
                 )
-                event = {"event": "exec", "action": action, "step": step, "branch": branch}
+                kind = "request" if f"requestable({action})." in self.facts else "exec"
+                event = {"event": kind, "action": action, "step": step, "branch": branch}
                 if self.timed:
                     event["start"] = self.clock
                 self.emit(event)

@@ -72,3 +72,12 @@ def test_online_refused_request_re_plans_without_it() -> None:
     # the only door is broken and nobody repairs it: no plan without the request
     assert events[-1]["event"] == "failed" and "no plan from step 1" in events[-1]["reason"]
     assert kinds.count("request") == 1
+
+
+def test_tree_controller_sends_the_request_too() -> None:
+    facts = translate(DOMAIN, PROBLEM)
+    events: list[dict] = []
+    world = SimulatedWorld.from_file(facts, str(REPO / "domains/maintenance/world.lp"))
+    make_controller(facts, world, Settings(budget=600, paths=False), events.append).run()
+    assert {"event": "request", "action": "fixdoor(d1)", "step": 0, "branch": 0} in events
+    assert events[-1] == {"event": "goal", "step": 3}
