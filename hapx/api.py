@@ -84,6 +84,8 @@ def plan_facts(
     if past_window > 0:
         options = [*options, "-c", f"past_window={past_window}"]
     names = ["hapx_base"]
+    if "requestable(" in facts:  # exogenous actions a plan may request, with their bound
+        names += ["explain", "request"]
     if optimize:
         names.append("quality")
     consts = {

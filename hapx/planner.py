@@ -102,7 +102,7 @@ def _split_quoted(text: str, i: int) -> tuple[str, list[str]]:
 #: The atoms a plan object is read from (name, arity).
 _PLAN_ATOMS = {
     ("occ", 3), ("nextBr", 3), ("split", 3), ("uBr", 2), ("wGoal", 2), ("knows", 4),
-    ("ea", 1), ("strength", 2), ("mVal", 2),
+    ("ea", 1), ("strength", 2), ("mVal", 2), ("mGoal", 1),
 }
 _PLAN_NAMES = {name for name, _ in _PLAN_ATOMS}
 
@@ -111,6 +111,8 @@ def plan_from_atoms(atoms: Iterable[clingo.Symbol], horizon: int, status: str = 
     """The SPEC §3 plan object of one answer set (all its atoms)."""
     occ, nextbr, splits, leaves, wgoal, knowledge = [], [], {}, [], set(), []
     exo_actions: set[str] = set()
+    nodes: set[tuple[int, int]] = set()
+    mgoals: set[str] = set()
     measured: dict[str, int] = {}
     at = str(horizon)
     for atom in atoms:
@@ -127,8 +129,14 @@ def plan_from_atoms(atoms: Iterable[clingo.Symbol], horizon: int, status: str = 
             nextbr.append((int(args[0]), int(args[1]), int(args[2])))
         elif name == "split":
             splits[(int(args[0]), int(args[1]))] = args[2]
-        elif name == "uBr" and args[0] == at:
-            leaves.append(int(args[1]))
+        elif name == "uBr":
+            step = int(args[0])
+            if step <= horizon:
+                nodes.add((step, int(args[1])))
+            if step == horizon:
+                leaves.append(int(args[1]))
+        elif name == "mGoal":
+            mgoals.add(args[0])
         elif name == "wGoal" and args[0] == at:
             wgoal.add(int(args[1]))
         elif name == "ea":
@@ -142,11 +150,16 @@ def plan_from_atoms(atoms: Iterable[clingo.Symbol], horizon: int, status: str = 
     strength = measured.get("strength")
     if strength is None:  # quality.lp not loaded: the same figure, counted here
         strength = 100 * len(wgoal & set(leaves)) // len(leaves) if leaves else 0
+    m_value = measured.get("mVal")
+    if m_value is None:  # the same figure as quality.lp's mVal/2 (rule (10))
+        held = {(lit, t, b) for b, t1, t, lit in knowledge if t == t1 and lit in mgoals}
+        m_sum = sum(1 for _, t, b in held if (t, b) in nodes)
+        m_value = 100 * m_sum // len(nodes) if nodes else 0
     return {
         "status": status,
         "horizon": horizon,
         "strength": strength,
-        "m_value": measured.get("mVal", 0),
+        "m_value": m_value,
         "exogenous": sum(1 for o in occ if o[2] in exo_actions),
         "actions": len(own),
         "occurrences": [{"action": a, "step": t, "branch": b} for t, b, a in occ],

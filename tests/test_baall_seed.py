@@ -1,0 +1,85 @@
+"""The seed's case study as the seed tells it (domains/baall_seed, `make demo`),
+on the event stream of the default (path) controller, one action a step."""
+
+from __future__ import annotations
+
+import pytest
+
+from hapx.api import translate
+from hapx.controller import Settings
+from hapx.online import make_controller
+from hapx.world import SimulatedWorld
+
+DOMAIN = "domains/baall_seed/domain.pddl"
+PROBLEM = "domains/baall_seed/problem.pddl"
+
+
+def run(world: str, max_actions: int = 1) -> list[dict]:
+    facts = translate(DOMAIN, PROBLEM)
+    events: list[dict] = []
+    settings = Settings(max_actions=max_actions, budget=3600)
+    make_controller(facts, SimulatedWorld.from_file(facts, world), settings, events.append).run()
+    return events
+
+
+@pytest.fixture(scope="module")
+def story() -> list[dict]:
+    return run("domains/baall_seed/world.lp")
+
+
+def index(events: list[dict], **match) -> int:
+    for i, e in enumerate(events):
+        if all(e.get(k) == v for k, v in match.items()):
+            return i
+    raise AssertionError(f"no event {match} in\n" + "\n".join(map(str, events)))
+
+
+def test_the_story_is_the_seeds(story: list[dict]) -> None:
+    order = [
+        index(story, event="plan", horizon=7),
+        index(story, event="exec", action="doopen(d1)", step=0),
+        # the door's sensor: knows(ab_doopen(d1),0,1,0), the seed's atom
+        index(story, event="sensed", literal="neg(open(d1))", step=1),
+        index(story, event="postdicted", literal="ab_doopen(d1)", step=0),
+        index(story, event="plan", horizon=12),
+        # the smart home opens d2 and d3; the chair is in the bedroom all the while
+        index(story, event="exec", action="doopen(d2)", step=2),
+        index(story, event="exec", action="doopen(d3)", step=3),
+        index(story, event="exec", action="drive(d2,bedroom,office)", step=5),
+        # sensed(neg(open(d3)),6), explained as occ(exoclosed(d3),5,_)
+        index(story, event="sensed", literal="neg(open(d3))", step=6),
+        index(story, event="explained", action="exoclosed(d3)", step=5),
+        index(story, event="plan", horizon=13),
+        index(story, event="exec", action="doopen(d3)", step=10),
+        index(story, event="exec", action="drive(d3,study,hallway)", step=11),
+        index(story, event="goal", step=13),
+    ]
+    assert order == sorted(order)
+    assert [e["horizon"] for e in story if e["event"] == "plan"] == [7, 12, 13]
+    assert [e for e in story if e["event"] == "explained"] == [
+        {"event": "explained", "action": "exoclosed(d3)", "step": 5}]
+    # the sensor's report about step 1 is known at step 1: postdicted before anything
+    # is done at step 1's successor
+    post = index(story, event="postdicted", literal="ab_doopen(d1)", step=0)
+    assert [e["step"] for e in story[:post] if e["event"] == "exec"] == [0]
+
+
+def test_without_the_concurrency_limit_mary_closes_d3_as_it_opens() -> None:
+    # Without one action a step the plan from step 2 is shorter (horizon 10) and opens
+    # d3 at step 5, the very step Mary closes it: the concurrency rule forbids abducing
+    # exoclosed(d3) beside doopen(d3), so the closed door is read as a broken one
+    # (README, "Closed at the very step it is opened"); with d1 broken too, no plan.
+    events = run("domains/baall_seed/world.lp", max_actions=0)
+    assert [e["horizon"] for e in events if e["event"] == "plan"] == [7, 10]
+    assert {"event": "exec", "action": "doopen(d3)", "step": 5, "branch": 0} in events
+    assert {"event": "postdicted", "literal": "ab_doopen(d3)", "step": 4} in events
+    assert not [e for e in events if e["event"] == "explained"]
+    assert events[-1]["event"] == "failed"
+
+
+def test_nothing_goes_wrong_the_first_plan_runs_through() -> None:
+    events = run("domains/baall_seed/world_ok.lp")
+    assert [e["horizon"] for e in events if e["event"] == "plan"] == [7]
+    assert [e["action"] for e in events if e["event"] == "exec"][:3] == [
+        "doopen(d1)", "senseopen(d1)", "drive(d1,bedroom,corridor)"]
+    assert events[-1] == {"event": "goal", "step": 7}
