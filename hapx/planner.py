@@ -116,9 +116,11 @@ def plan_from_atoms(atoms: Iterable[clingo.Symbol], horizon: int, status: str = 
     measured: dict[str, int] = {}
     at = str(horizon)
     for atom in atoms:
-        if atom.name not in _PLAN_NAMES:
+        text = str(atom)  # one C call: cheaper than asking for the name first
+        cut = text.find("(")
+        if (text if cut < 0 else text[:cut]) not in _PLAN_NAMES:
             continue
-        name, args = split_atom(str(atom))
+        name, args = split_atom(text)
         if (name, len(args)) not in _PLAN_ATOMS:
             continue
         if name == "knows":
