@@ -26,7 +26,6 @@ is set at the step reached, and planning goes on from what is known then.
 
 from __future__ import annotations
 
-import functools
 import time
 from collections.abc import Callable, Sequence
 
@@ -40,8 +39,8 @@ from hapx.paths import (
     RollingPlanner,
     plan_path,
     reachability,
-    split_atom,
 )
+from hapx.planner import split_atom
 from hapx.state import KnowledgeState, RollingUpdate, Update, update
 from hapx.world import World, WorldError
 
@@ -157,6 +156,9 @@ class OnlineController:
         self.goal_index = 0
         self.facts = facts
         self.goal_lits = _goal_literals(facts)
+        lits = _literals(facts, "mGoal", "requestable")
+        self.maintain = lits["mGoal"]  # maintenance goals: the m-value of a plan
+        self.requestable = frozenset(lits["requestable"])  # request.lp
         # the programs of a long run have no goal of their own: rolling.lp's goal/1
         # externals say which goal holds now, so one ground program serves every goal
         self.goalless = without_goals(facts)
@@ -227,16 +229,15 @@ class OnlineController:
                 if plan is None:
                     return self.events[-1]
             actions = plan.actions_at(step)
-            requests = set(_literals(self.base_facts, "requestable"))
             for action in actions:
                 self.narrative.append(clingo.Function("exec", [_term(action), _num(step), _num(0)]))
-                kind = "request" if action in requests else "exec"
+                kind = "request" if action in self.requestable else "exec"
                 self.emit({"event": kind, "action": action, "step": step, "branch": 0})
             if not actions:
                 self.narrative.append(clingo.Function("idle", [_num(step), _num(0)]))
             outcome = self.world.execute(step, actions)
             answered = time.perf_counter()
-            refused = [a for a in outcome.failed if a in requests]
+            refused = [a for a in outcome.failed if a in self.requestable]
             if refused:  # not done: no narrative, and not requested again in this run
                 self._refused(step, refused)
             for lit in outcome.sensed:
@@ -493,11 +494,10 @@ class OnlineController:
                 "event": "plan",
                 "horizon": plan.horizon,
                 "strength": None,
-                "m_value": plan.m_value(_literals(self.facts, "mGoal")),
+                "m_value": plan.m_value(self.maintain),
                 "ms": round(ms, 1),
                 "exogenous": sum(  # requested (request.lp)
-                    a in _literals(self.base_facts, "requestable")
-                    for acts in plan.actions.values() for a in acts
+                    a in self.requestable for acts in plan.actions.values() for a in acts
                 ),
                 "actions": plan.length,
                 "from": state.step,
@@ -526,22 +526,20 @@ def _step_of(atom: clingo.Symbol) -> int:
 
 
 def _goal_literals(facts: str) -> list[str]:
+    lits = _literals(facts, "goal", "sGoal")
+    return sorted({*lits["goal"], *lits["sGoal"]})
+
+
+def _literals(facts: str, *names: str) -> dict[str, list[str]]:
+    """The arguments of the facts' ``name/1`` atoms, for each name (goal/1, sGoal/1,
+    mGoal/1, requestable/1), from one grounding of the facts."""
     ctl = clingo.Control(logger=lambda c, m: None)
     ctl.add("base", [], facts)
     ctl.ground([("base", [])])
-    lits = {str(a.symbol.arguments[0]) for sig in (("goal", 1), ("sGoal", 1))
-            for a in ctl.symbolic_atoms.by_signature(*sig)}
-    return sorted(lits)
-
-
-@functools.lru_cache(maxsize=8)
-def _literals(facts: str, name: str) -> tuple[str, ...]:
-    """The literals of the facts' ``name/1`` atoms (mGoal: the maintenance goals)."""
-    ctl = clingo.Control(logger=lambda c, m: None)
-    ctl.add("base", [], facts)
-    ctl.ground([("base", [])])
-    atoms = ctl.symbolic_atoms.by_signature(name, 1)
-    return tuple(sorted(str(a.symbol.arguments[0]) for a in atoms))
+    return {
+        name: sorted(str(a.symbol.arguments[0]) for a in ctl.symbolic_atoms.by_signature(name, 1))
+        for name in names
+    }
 
 
 def _with_goal(facts: str, goal: str) -> str:

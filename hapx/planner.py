@@ -57,25 +57,7 @@ def split_atom(text: str) -> tuple[str, list[str]]:
     i = text.find("(")
     if i < 0:
         return text, []
-    if '"' in text:
-        return _split_quoted(text, i)
-    args, depth, last = [], 0, i + 1
-    for j in range(i + 1, len(text) - 1):
-        c = text[j]
-        if c == "(":
-            depth += 1
-        elif c == ")":
-            depth -= 1
-        elif c == "," and depth == 0:
-            args.append(text[last:j])
-            last = j + 1
-    args.append(text[last:-1])
-    return text[:i], args
-
-
-def _split_quoted(text: str, i: int) -> tuple[str, list[str]]:
-    """split_atom for an atom with string arguments (commas and parentheses inside
-    quotes are not separators; ``\\"`` does not end a string)."""
+    # commas and parentheses inside a string are not separators; \" does not end one
     args, depth, last, quoted, escaped = [], 0, i + 1, False, False
     for j in range(i + 1, len(text) - 1):
         c = text[j]
