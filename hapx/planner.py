@@ -23,6 +23,8 @@ from pathlib import Path
 
 import clingo
 
+from hapx.solve import DEFAULT_OPTIONS, PLAN, Solver  # noqa: F401 (DEFAULT_OPTIONS: re-exported)
+
 
 def encodings_dir() -> Path:
     """The directory of the drop-in encodings (``hapx encodings`` prints it).
@@ -167,23 +169,6 @@ def no_plan(status: str, horizon: int | None) -> dict:
     return {"status": status, "horizon": horizon}
 
 
-DEFAULT_OPTIONS = ("--heuristic=Domain",)
-
-
-def _options(options: Sequence[str]) -> list[str]:
-    """clingo options: ours first, so that the caller's override them (an option
-    clingo refuses to see twice, like --heuristic, is left to the caller's)."""
-    given = {o.split("=", 1)[0] for o in options}
-    return [*(o for o in DEFAULT_OPTIONS if o.split("=", 1)[0] not in given), *options]
-
-
-def _consts(consts: dict[str, object]) -> list[str]:
-    out = []
-    for key, value in sorted(consts.items()):
-        out += ["-c", f"{key}={value}"]
-    return out
-
-
 def solve_raw(
     program: str,
     horizon: int,
@@ -193,18 +178,15 @@ def solve_raw(
     limit: int = 0,
 ) -> list[tuple[list[clingo.Symbol], bool]]:
     """Every answer set of the one-shot program: (all atoms, optimality proven)."""
-    ctl = clingo.Control(
-        [str(limit), *_consts({"horizon": horizon, **(consts or {})}), *_options(options)],
-        logger=lambda code, msg: None,
-    )
-    for path in encodings:
-        ctl.load(path)
-    ctl.add("base", [], program)
-    ctl.ground([("base", [])])
+    solver = Solver({"horizon": horizon, **(consts or {})}, options, models=limit)
+    solver.load(encodings)
+    solver.add(program)
+    solver.ground()
     found: list[tuple[list[clingo.Symbol], bool]] = []
-    with ctl.solve(yield_=True) as handle:
-        for model in handle:
-            found.append((model.symbols(atoms=True), model.optimality_proven))
+    solver.solve(
+        on_model=lambda m: found.append((m.symbols(atoms=True), m.optimality_proven)),
+        read=None,
+    )
     return found
 
 
@@ -280,25 +262,13 @@ class Planner:
     ) -> None:
         consts = dict(consts or {})
         self.start = int(consts.get("start", 0))  # the first step (state.lp: a later one)
-        self.ctl = clingo.Control(
-            [*_consts(consts), *_options(options)], logger=lambda c, m: None
-        )
-        program = _incremental(tuple(encodings or encoding_files()))
-        self.theory = None
-        if theory:
-            from clingo import ast
-            from clingodl import ClingoDLTheory
-
-            self.theory = ClingoDLTheory()
-            self.theory.register(self.ctl)
-            with ast.ProgramBuilder(self.ctl) as builder:
-                for text in (program, facts, extra_program):
-                    ast.parse_string(text, lambda stm: self.theory.rewrite_ast(stm, builder.add))
-        else:
-            self.ctl.add("base", [], program)
-            self.ctl.add("base", [], facts)
-            if extra_program:
-                self.ctl.add("base", [], extra_program)
+        self.solver = Solver(consts, options, theory=theory)
+        self.ctl = self.solver.ctl
+        self.theory = self.solver.theory
+        self.solver.add(_incremental(tuple(encodings or encoding_files())))
+        self.solver.add(facts)
+        if extra_program:
+            self.solver.add(extra_program)
         self.grounded = self.start - 1  # last step whose slice is ground
         self.slice_ms = 0.0  # grounding time per slice, of the last extend
         self.query: int | None = None
@@ -306,15 +276,17 @@ class Planner:
 
     def ground_part(self, name: str, args: Sequence[int]) -> None:
         """Ground a part of the encodings' own (e.g. time.lp's ``took(t,b,d)``)."""
-        self.ctl.ground([(name, [clingo.Number(a) for a in args])])
+        self.solver.ground([(name, args)])
 
     def prepare(self) -> None:
-        """Call before solving (clingo-dl reads the theory atoms ground so far)."""
+        """Call before solving with ``ctl`` directly (clingo-dl reads the theory atoms
+        ground so far); ``solve`` does it itself."""
         if self.theory is not None:
             self.theory.prepare(self.ctl)
 
     def read_model(self, model: clingo.Model) -> None:
-        """In ``on_model``: keep the difference-logic assignment of ``model``."""
+        """In an ``on_model`` of a solve with ``ctl`` directly: keep the
+        difference-logic assignment of ``model``."""
         if self.theory is not None:
             self.theory.on_model(model)
             self.values = {str(k): v for k, v in self.theory.assignment(model.thread_id)}
@@ -326,13 +298,12 @@ class Planner:
         slices of rolling.lp: 0.41 s against 0.85 s)."""
         if self.grounded >= horizon:
             return
-        parts: list[tuple[str, list[clingo.Symbol]]] = []
+        parts: list[tuple[str, list[int]]] = []
         for t in range(self.grounded + 1, horizon + 1):
-            parts.append(("base", []) if t == self.start else ("step", [clingo.Number(t)]))
-            parts.append(("check", [clingo.Number(t)]))
-        began = time.perf_counter()
-        self.ctl.ground(parts)
-        self.slice_ms = (time.perf_counter() - began) * 1000 / (horizon - self.grounded)
+            parts.append(("base", []) if t == self.start else ("step", [t]))
+            parts.append(("check", [t]))
+        self.solver.ground(parts)
+        self.slice_ms = self.solver.ground_ms / (horizon - self.grounded)
         self.grounded = horizon
 
     def set_horizon(self, horizon: int) -> None:
@@ -350,30 +321,13 @@ class Planner:
         assumptions: Sequence[tuple[clingo.Symbol, bool]] = (),
     ) -> SolveResult:
         """Solve at ``horizon``; the last (for optimisation: best) model is the plan."""
-        start = time.perf_counter()
         self.set_horizon(horizon)
-        found: list[list[clingo.Symbol]] = []
-        self.prepare()
-
-        def keep(model: clingo.Model) -> None:
-            # a caller with its own on_model reads the model itself: no plan object
-            found[:] = [[] if on_model else model.symbols(atoms=True)]
-            self.read_model(model)
-            if on_model:
-                on_model(model)
-
-        with self.ctl.solve(on_model=keep, async_=True, assumptions=list(assumptions)) as handle:
-            finished = handle.wait(timeout) if timeout is not None else handle.wait()
-            if not finished:
-                handle.cancel()
-            result = handle.get()
-        ms = (time.perf_counter() - start) * 1000
-        if found:
-            plan = {} if on_model else plan_from_atoms(found[0], horizon)
-            return SolveResult("plan", horizon, plan, ms)
-        if not finished or result.interrupted:
-            return SolveResult("timeout", horizon, {}, ms)
-        return SolveResult("no-plan", horizon, {}, ms)
+        res = self.solver.solve(timeout, on_model, assumptions, read=None if on_model else "atoms")
+        self.values = res.values
+        if res.found:
+            plan = {} if on_model else plan_from_atoms(res.atoms, horizon)
+            return SolveResult(PLAN, horizon, plan, res.ms)
+        return SolveResult(res.status, horizon, {}, res.ms)
 
 
 def plan(

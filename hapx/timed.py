@@ -38,14 +38,12 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import clingo
-from clingo import ast
-from clingodl import ClingoDLTheory
 
-from hapx.planner import DEFAULT_OPTIONS, encoding_files, no_plan, plan_from_atoms
+from hapx.planner import encoding_files, no_plan, plan_from_atoms
+from hapx.solve import DL_OPTIONS, PLAN, Solver, split_dl_options  # noqa: F401 (re-exported)
 
 TIME_BOUNDS = ("max", "min")
 #: clingo-dl's own options (without the leading ``--``); flags take ``no-`` as well.
-DL_OPTIONS = ("propagate", "dl-heuristic", "rdl", "shift-constraints", "compute-components")
 BOUND_PROGRAM = "#program bound(b). &diff{ makespan - 0 } <= b."
 
 
@@ -71,21 +69,6 @@ class TimedResult:
         self.deadlines.sort()
 
 
-def split_dl_options(options: Sequence[str]) -> tuple[list[tuple[str, str]], list[str]]:
-    """Separate clingo-dl's options (as (key, value) for configure) from clingo's."""
-    theory: list[tuple[str, str]] = []
-    rest: list[str] = []
-    for opt in options:
-        name, _, value = opt.removeprefix("--").partition("=")
-        if opt.startswith("--") and name in DL_OPTIONS:
-            theory.append((name, value or "yes"))
-        elif opt.startswith("--no-") and name[3:] in DL_OPTIONS:
-            theory.append((name[3:], "no"))
-        else:
-            rest.append(opt)
-    return theory, rest
-
-
 class TimedSolver:
     """One clingo-dl solver for one horizon (one shot, plus makespan bounds)."""
 
@@ -97,52 +80,20 @@ class TimedSolver:
         consts: dict[str, object] | None = None,
         options: Sequence[str] = (),
     ) -> None:
-        theory_options, clingo_options = split_dl_options(options)
-        self.theory = ClingoDLTheory()
-        for key, value in theory_options:
-            self.theory.configure(key, value)
-        args = []
-        for key, value in sorted({"horizon": horizon, **(consts or {})}.items()):
-            args += ["-c", f"{key}={value}"]
-        self.ctl = clingo.Control(
-            [*args, *DEFAULT_OPTIONS, *clingo_options], logger=lambda code, msg: None
-        )
-        self.theory.register(self.ctl)
-        with ast.ProgramBuilder(self.ctl) as builder:
-
-            def add(stm: ast.AST) -> None:
-                self.theory.rewrite_ast(stm, builder.add)
-
-            ast.parse_files(list(encodings), add)
-            ast.parse_string(facts, add)
-            ast.parse_string(BOUND_PROGRAM, add)
-        self.ctl.ground([("base", [])])
-        self.theory.prepare(self.ctl)
+        self.solver = Solver({"horizon": horizon, **(consts or {})}, options, theory=True)
+        self.ctl = self.solver.ctl
+        self.solver.load(encodings)
+        self.solver.add(facts)
+        self.solver.add(BOUND_PROGRAM)
+        self.solver.ground()
         self.horizon = horizon
 
     def _solve(self, deadline: float | None) -> tuple[str, TimedResult | None, list[int]]:
-        found: list[tuple[list[clingo.Symbol], dict[str, int], list[int]]] = []
-
-        def on_model(model: clingo.Model) -> None:
-            self.theory.on_model(model)
-            values = {str(k): v for k, v in self.theory.assignment(model.thread_id)}
-            found[:] = [(model.symbols(atoms=True), values, list(model.cost))]
-
-        with self.ctl.solve(on_model=on_model, async_=True) as handle:
-            if deadline is None:
-                handle.wait()
-                finished = True
-            else:
-                finished = handle.wait(max(0.0, deadline - time.perf_counter()))
-            if not finished:
-                handle.cancel()
-            result = handle.get()
-        if found:
-            atoms, values, cost = found[0]
-            return "plan", TimedResult("plan", atoms, values), cost
-        if not finished or result.interrupted:
-            return "timeout", None, []
-        return "no-plan", None, []
+        timeout = None if deadline is None else max(0.0, deadline - time.perf_counter())
+        res = self.solver.solve(timeout)
+        if res.found:
+            return PLAN, TimedResult(PLAN, res.atoms, res.values), res.cost
+        return res.status, None, []
 
     def solve(self, minimize_makespan: bool, deadline: float | None = None) -> TimedResult:
         """The (best) plan at this horizon; with ``minimize_makespan`` the fastest one."""
@@ -159,8 +110,7 @@ class TimedSolver:
             span = makespan_of(best)
             if span <= 0:
                 return best
-            self.ctl.ground([("bound", [clingo.Number(span - 1)])])
-            self.theory.prepare(self.ctl)
+            self.solver.ground([("bound", [span - 1])])
             status, better, _ = self._solve(deadline)
             best.solves += 1
             if better is None:

@@ -42,6 +42,8 @@ from clintest.quantifier import Any as Some
 from clintest.test import And as Both
 from clintest.test import Assert, Test
 
+from hapx.solve import Solver
+
 #: The repository root: encoding, domain and problem paths are relative to it.
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -459,42 +461,26 @@ def solve(case: Case, root: Path = ROOT) -> Solution:
             raise CaseRunError(f"{case.id}: no such encoding: {file}")
     text = program_text(case, root)
     try:
-        ctl = clingo.Control(case.clingo_arguments(), logger=logger, message_limit=50)
+        solver = Solver(given_options=case.clingo_arguments(), theory=case.theory == "dl",
+                        logger=logger, message_limit=50, defaults=False)
     except RuntimeError as exc:
         raise failed(f"clingo options {case.clingo_arguments()}", exc) from None
-    theory = None
     try:
-        if case.theory == "dl":
-            from clingo import ast
-            from clingodl import ClingoDLTheory
-
-            theory = ClingoDLTheory()
-            theory.register(ctl)
-            with ast.ProgramBuilder(ctl) as builder:
-                ast.parse_files(
-                    [str(f) for f in files], lambda stm: theory.rewrite_ast(stm, builder.add)
-                )
-                ast.parse_string(text, lambda stm: theory.rewrite_ast(stm, builder.add))
-        else:
-            for file in files:
-                ctl.load(str(file))
-            ctl.add("base", [], text)
+        solver.load(files)
+        solver.add(text)
     except RuntimeError as exc:
         raise failed("parsing", exc) from None
     try:
-        parts = [(name, [clingo.Number(a) for a in args]) for name, args in case.parts]
-        ctl.ground([("base", []), *parts])
-        if theory is not None:
-            theory.prepare(ctl)
+        solver.ground([("base", []), *case.parts])
     except RuntimeError as exc:
         raise failed("grounding", exc) from None
+    theory = solver.theory
 
     answer_sets: list[AnswerSet] = []
 
     def on_model(model: clingo.Model) -> None:
         values: list[Symbol] = []
         if theory is not None:  # the difference-logic assignment, as atoms dl(X,V)
-            theory.on_model(model)
             values = [
                 clingo.Function("dl", [key, clingo.Number(value)])
                 for key, value in theory.assignment(model.thread_id)
@@ -509,10 +495,10 @@ def solve(case: Case, root: Path = ROOT) -> Solution:
             )
         )
 
-    signatures = {(name, arity) for name, arity, _ in ctl.symbolic_atoms.signatures}
+    signatures = {(name, arity) for name, arity, _ in solver.ctl.symbolic_atoms.signatures}
     if theory is not None:
         signatures.add(("dl", 2))  # the assignment, added to each answer set
-    result = ctl.solve(on_model=on_model)
+    result = solver.solve(on_model=on_model, read=None).result
     assert isinstance(result, clingo.SolveResult)
     return Solution(answer_sets, messages, signatures, result)
 

@@ -1,0 +1,290 @@
+"""The solver layer: every clingo solver of hapx is made, fed and run here.
+
+* ``Solver(consts, options, theory=...)``: one ``clingo.Control`` with its constants
+  (``-c key=value``), hapx's default options (``--heuristic=Domain``, overridden by the
+  caller's), optionally clingo-dl (``theory=True``: every program added goes through
+  ``ClingoDLTheory.rewrite_ast``, the theory is prepared before each solve, and each
+  model's difference-logic assignment is read with it);
+* ``Solver.solve(...)``: an asynchronous solve that ends in a ``Result`` of status
+  ``"plan"`` (a model was found), ``"no-plan"`` (the search space is exhausted
+  without one) or ``"timeout"`` (time was up, or ``interrupt()`` was called from
+  another thread, before either);
+* ``facts_of(text)``: the one reader of a problem's facts (SPEC §2), ground once per
+  text and process, indexed by signature.
+
+The planner (``hapx.planner``), the timed planner (``hapx.timed``), the expansion's
+tree check (``hapx.expand``), the controllers (through ``Planner``) and the spec
+runner (``spec_tests/runner.py``) all solve through this module.
+"""
+
+from __future__ import annotations
+
+import functools
+import threading
+import time
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass, field
+
+import clingo
+
+#: hapx's clingo options; the caller's options of the same name replace them.
+DEFAULT_OPTIONS = ("--heuristic=Domain",)
+
+PLAN, NO_PLAN, TIMEOUT = "plan", "no-plan", "timeout"
+
+#: A program part to ground: its name and arguments (ints or symbols).
+Part = tuple[str, Sequence["int | clingo.Symbol"]]
+
+
+def quiet(_code: clingo.MessageCode, _message: str) -> None:
+    """A logger that drops clingo's messages (hapx reports its own errors)."""
+
+
+def options(given: Sequence[str] = ()) -> list[str]:
+    """clingo options: ours first, so that the caller's override them (an option
+    clingo refuses to see twice, like --heuristic, is left to the caller's)."""
+    names = {o.split("=", 1)[0] for o in given}
+    return [*(o for o in DEFAULT_OPTIONS if o.split("=", 1)[0] not in names), *given]
+
+
+def const_arguments(consts: dict[str, object] | None) -> list[str]:
+    """``{"horizon": 3}`` -> ``["-c", "horizon=3"]`` (sorted by name)."""
+    out: list[str] = []
+    for key, value in sorted((consts or {}).items()):
+        out += ["-c", f"{key}={value}"]
+    return out
+
+
+#: clingo-dl's own options: the theory is configured with these, the Control made
+#: with the rest.
+DL_OPTIONS = ("propagate", "dl-heuristic", "rdl", "shift-constraints", "compute-components")
+
+
+def split_dl_options(given: Sequence[str]) -> tuple[list[tuple[str, str]], list[str]]:
+    """Separate clingo-dl's options (as (key, value) for configure) from clingo's."""
+    theory: list[tuple[str, str]] = []
+    rest: list[str] = []
+    for opt in given:
+        name, _, value = opt.removeprefix("--").partition("=")
+        if opt.startswith("--") and name in DL_OPTIONS:
+            theory.append((name, value or "yes"))
+        elif opt.startswith("--no-") and name[3:] in DL_OPTIONS:
+            theory.append((name[3:], "no"))
+        else:
+            rest.append(opt)
+    return theory, rest
+
+
+@dataclass
+class Result:
+    """How a solve ended, and the model(s) it kept."""
+
+    status: str  # PLAN | NO_PLAN | TIMEOUT
+    atoms: list[clingo.Symbol] = field(default_factory=list)  # of the last model kept
+    models: list[list[clingo.Symbol]] = field(default_factory=list)  # keep="all"
+    cost: list[int] = field(default_factory=list)
+    optimal: bool = False  # the last model's optimality was proven
+    values: dict[str, int] = field(default_factory=dict)  # clingo-dl: variable -> value
+    ms: float = 0.0
+    result: clingo.SolveResult | None = None  # clingo's own summary of the search
+
+    @property
+    def found(self) -> bool:
+        return self.status == PLAN
+
+
+class Solver:
+    """One clingo Control, optionally with clingo-dl (see the module text)."""
+
+    def __init__(
+        self,
+        consts: dict[str, object] | None = None,
+        given_options: Sequence[str] = (),
+        theory: bool = False,
+        models: int | None = None,
+        logger: Callable[[clingo.MessageCode, str], None] | None = None,
+        message_limit: int = 20,
+        defaults: bool = True,
+    ) -> None:
+        theory_options: list[tuple[str, str]] = []
+        rest = list(given_options)
+        if theory:
+            theory_options, rest = split_dl_options(given_options)
+        args = [*const_arguments(consts), *(options(rest) if defaults else rest)]
+        if models is not None:
+            args.insert(0, str(models))
+        self.ctl = clingo.Control(args, logger=logger or quiet, message_limit=message_limit)
+        self.theory = None
+        if theory:
+            from clingodl import ClingoDLTheory
+
+            self.theory = ClingoDLTheory()
+            for key, value in theory_options:
+                self.theory.configure(key, value)
+            self.theory.register(self.ctl)
+        self.ground_ms = 0.0  # of the last ground call
+        self._lock = threading.Lock()
+        self._handle: clingo.SolveHandle | None = None
+
+    # -- programs -------------------------------------------------------------------
+    def add(self, text: str, part: str = "base", params: Sequence[str] = ()) -> None:
+        """Add program text (with clingo-dl: rewritten for the theory)."""
+        if self.theory is None:
+            self.ctl.add(part, list(params), text)
+            return
+        from clingo import ast
+
+        if part != "base" or params:
+            text = f"#program {part}({','.join(params)}).\n{text}" if params else (
+                f"#program {part}.\n{text}")
+        with ast.ProgramBuilder(self.ctl) as builder:
+            ast.parse_string(text, lambda stm: self.theory.rewrite_ast(stm, builder.add))
+
+    def load(self, paths: Iterable[str]) -> None:
+        """Load encoding files (with clingo-dl: rewritten for the theory)."""
+        paths = [str(p) for p in paths]
+        if self.theory is None:
+            for path in paths:
+                self.ctl.load(path)
+            return
+        from clingo import ast
+
+        with ast.ProgramBuilder(self.ctl) as builder:
+            ast.parse_files(paths, lambda stm: self.theory.rewrite_ast(stm, builder.add))
+
+    def ground(self, parts: Sequence[Part] = (("base", ()),)) -> None:
+        """Ground the parts (arguments given as ints or symbols), in one grounder call."""
+        began = time.perf_counter()
+        self.ctl.ground([
+            (name, [clingo.Number(a) if isinstance(a, int) else a for a in args])
+            for name, args in parts
+        ])
+        self.ground_ms = (time.perf_counter() - began) * 1000
+
+    def assign(self, atom: clingo.Symbol, value: bool | None) -> None:
+        self.ctl.assign_external(atom, value)
+
+    # -- solving --------------------------------------------------------------------
+    def solve(
+        self,
+        timeout: float | None = None,
+        on_model: Callable[[clingo.Model], bool | None] | None = None,
+        assumptions: Sequence[tuple[clingo.Symbol, bool]] = (),
+        read: str | None = "atoms",
+        keep: str = "last",
+        settle: float | None = None,
+    ) -> Result:
+        """Solve asynchronously for at most ``timeout`` seconds (None: no limit).
+
+        ``read``: which symbols of a model to keep (``"atoms"``, ``"shown"``, or None
+        when ``on_model`` reads the model itself); ``keep``: the ``"last"`` model (for
+        optimisation: the best so far) or ``"all"``.  ``on_model`` may return False to
+        stop the search (the result is then a plan, not a time-out).  ``settle``: once
+        a model is found, search at most this many seconds more for a better one
+        (optimisation with a budget: the best model so far is the plan)."""
+        began = time.perf_counter()
+        if self.theory is not None:
+            self.theory.prepare(self.ctl)
+        res = Result(NO_PLAN)
+        stopped = [False]
+        first_at: list[float] = []
+
+        def model_seen(model: clingo.Model) -> bool:
+            if read is not None:
+                symbols = model.symbols(atoms=True) if read == "atoms" else model.symbols(
+                    shown=True)
+                res.atoms = symbols
+                if keep == "all":
+                    res.models.append(symbols)
+            res.cost = list(model.cost)
+            res.optimal = model.optimality_proven
+            if self.theory is not None:
+                self.theory.on_model(model)
+                res.values = {str(k): v for k, v in self.theory.assignment(model.thread_id)}
+            if res.status != PLAN:
+                first_at.append(time.perf_counter())
+            res.status = PLAN
+            go_on = on_model(model) if on_model else None
+            if go_on is False:
+                stopped[0] = True
+                return False
+            return True
+
+        with self.ctl.solve(on_model=model_seen, async_=True,
+                            assumptions=list(assumptions)) as handle:
+            with self._lock:
+                self._handle = handle
+            try:
+                if settle is None:
+                    finished = handle.wait(timeout) if timeout is not None else handle.wait()
+                else:
+                    finished = self._wait_settled(handle, began, timeout, settle, first_at)
+                if not finished:
+                    handle.cancel()
+                outcome = handle.get()
+            finally:
+                with self._lock:
+                    self._handle = None
+        res.ms = (time.perf_counter() - began) * 1000
+        res.result = outcome
+        if res.status == PLAN:
+            return res
+        if not finished or (outcome.interrupted and not stopped[0]):
+            res.status = TIMEOUT
+        return res
+
+    @staticmethod
+    def _wait_settled(handle: clingo.SolveHandle, began: float, timeout: float | None,
+                      settle: float, first_at: list[float]) -> bool:
+        """Wait until the search ends, time is up, or ``settle`` seconds have passed
+        since the first model; True when the search ended by itself."""
+        end = None if timeout is None else began + timeout
+        while True:
+            now = time.perf_counter()
+            ends = [e for e in (end, first_at[0] + settle if first_at else None) if e is not None]
+            step = 0.05 if not ends else max(0.0, min(min(ends) - now, 0.05))
+            if handle.wait(step):
+                return True
+            now = time.perf_counter()
+            if (end is not None and now >= end) or (first_at and now >= first_at[0] + settle):
+                return False
+
+    def interrupt(self) -> None:
+        """Stop the running solve (from another thread); it ends as a time-out unless
+        it has found a model."""
+        with self._lock:
+            if self._handle is not None:
+                self._handle.cancel()
+            else:
+                self.ctl.interrupt()
+
+
+class Facts:
+    """A problem's facts (SPEC §2), ground once: ``args("goal", 1)`` -> the symbols'
+    argument tuples; ``strings("goal")`` -> the printed first arguments."""
+
+    def __init__(self, text: str) -> None:
+        ctl = clingo.Control(["--warn=none"], logger=quiet)
+        ctl.add("base", [], text)
+        ctl.ground([("base", [])])
+        self.by_signature: dict[tuple[str, int], list[clingo.Symbol]] = {}
+        for atom in ctl.symbolic_atoms:
+            sym = atom.symbol
+            self.by_signature.setdefault((sym.name, len(sym.arguments)), []).append(sym)
+
+    def atoms(self, name: str, arity: int) -> list[clingo.Symbol]:
+        return self.by_signature.get((name, arity), [])
+
+    def args(self, name: str, arity: int) -> list[tuple[clingo.Symbol, ...]]:
+        return [tuple(s.arguments) for s in self.atoms(name, arity)]
+
+    def strings(self, name: str, arity: int = 1) -> list[str]:
+        """The printed first arguments of ``name/arity``, sorted."""
+        return sorted(str(s.arguments[0]) for s in self.atoms(name, arity))
+
+
+@functools.lru_cache(maxsize=16)
+def facts_of(text: str) -> Facts:
+    """The facts of ``text``, ground once per process (the translator's output is read
+    by the controller, the world, the reachability bound and the window)."""
+    return Facts(text)
