@@ -25,7 +25,7 @@ from __future__ import annotations
 from collections import defaultdict
 from collections.abc import Iterable
 
-import clingo
+from hapx.solve import facts_of
 
 
 def _neg(lit: str) -> str:
@@ -41,18 +41,13 @@ class Reachability:
     """The domain of a problem's facts, indexed once for many bounds."""
 
     def __init__(self, facts: str) -> None:
-        ctl = clingo.Control(logger=lambda c, m: None)
-        ctl.add("base", [], facts)
-        ctl.ground([("base", [])])
+        read = facts_of(facts)
 
         def pairs(name: str) -> list[tuple[str, str]]:
-            return [
-                (str(a.symbol.arguments[0]), str(a.symbol.arguments[1]))
-                for a in ctl.symbolic_atoms.by_signature(name, 2)
-            ]
+            return [(str(a), str(b)) for a, b in read.args(name, 2)]
 
         def singles(name: str) -> list[str]:
-            return [str(a.symbol.arguments[0]) for a in ctl.symbolic_atoms.by_signature(name, 1)]
+            return read.strings(name)
 
         # the agent's actions, and the exogenous ones a plan may request (request.lp)
         exogenous = set(singles("ea")) - set(singles("requestable"))

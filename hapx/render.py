@@ -25,118 +25,16 @@ The door plan, as text::
 
 from __future__ import annotations
 
-import itertools
 import shutil
-from collections import defaultdict
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, NamedTuple
 
 import graphviz
 
+from hapx.plan import POSTDICTED_PREFIX, Node, _chain, complement, plan_tree, postdictions  # noqa: F401
+
 #: Suffixes that ``write_dot`` renders with Graphviz's ``dot`` when it is installed.
 RENDERED_FORMATS = ("png", "svg", "pdf")
-
-#: Fluent names whose postdiction the text tree mentions (abnormality fluents).
-POSTDICTED_PREFIX = "ab_"
-
-
-@dataclass
-class Node:
-    """One node (step, branch) of the plan tree.
-
-    ``outcomes`` lists the sensing outcomes at a split, each leading to the
-    sub-tree of one branch; ``goal`` is None for an inner node and True or
-    False for a leaf.
-    """
-
-    step: int
-    branch: int
-    actions: list[str] = field(default_factory=list)
-    next: Node | None = None
-    outcomes: list[tuple[str, Node]] = field(default_factory=list)
-    goal: bool | None = None
-
-    @property
-    def is_leaf(self) -> bool:
-        return self.goal is not None
-
-
-def complement(literal: str) -> str:
-    """``neg(F)`` for ``F`` and ``F`` for ``neg(F)``."""
-    if literal.startswith("neg(") and literal.endswith(")"):
-        return literal[4:-1]
-    return f"neg({literal})"
-
-
-def plan_tree(plan: dict[str, Any]) -> Node | None:
-    """The plan as a tree of ``Node``s rooted at (0, 0); None when there is no plan."""
-    if plan.get("status") != "plan":
-        return None
-    actions: dict[tuple[int, int], list[str]] = defaultdict(list)
-    for occ in plan.get("occurrences", []):
-        actions[(occ["step"], occ["branch"])].append(occ["action"])
-    splits: dict[tuple[int, int], list[tuple[int, str]]] = defaultdict(list)
-    for split in plan.get("branches", []):
-        splits[(split["step"], split["parent"])].append((split["child"], split["literal"]))
-    goals = {leaf["branch"]: bool(leaf["goal"]) for leaf in plan.get("leaves", [])}
-    horizon = plan.get("horizon")
-    if horizon is None:
-        horizon = 1 + max((step for step, _ in [*actions, *splits]), default=-1)
-
-    def branch_from(branch: int, start: int, on_path: frozenset[int]) -> Node:
-        """The path of ``branch`` from step ``start`` on, down to its leaves."""
-        own = [s for (s, b) in [*actions, *splits] if b == branch and s >= start]
-        path = [
-            Node(step, branch, sorted(actions.get((step, branch), [])))
-            for step in range(start, max(own, default=start - 1) + 1)
-        ]
-        for i, node in enumerate(path):
-            children = [
-                (c, lit)
-                for c, lit in sorted(splits.get((node.step, branch), []))
-                if c not in on_path
-            ]
-            if children:
-                below = on_path | {c for c, _ in children}
-                stay = " & ".join(complement(lit) for _, lit in children)
-                node.outcomes.append((stay, branch_from(branch, node.step + 1, below)))
-                for child, literal in children:
-                    node.outcomes.append((literal, branch_from(child, node.step + 1, below)))
-                del path[i + 1 :]
-                break
-        else:
-            path.append(Node(max(horizon, start), branch, goal=goals.get(branch, False)))
-        for node, successor in itertools.pairwise(path):
-            node.next = successor
-        return path[0]
-
-    return branch_from(0, plan.get("start", 0), frozenset({0}))
-
-
-def _chain(node: Node | None):
-    while node is not None:
-        yield node
-        node = node.next
-
-
-def postdictions(plan: dict[str, Any], branch: int) -> list[tuple[str, int, int]]:
-    """(literal, step, known at) of ``ab_`` literals learnt later in ``branch``.
-
-    A literal about step T counts when it is first known at some step T1 > T:
-    it was postdicted, not observed.  Only fluents named ``ab_...`` are listed.
-    """
-    first_known: dict[tuple[str, int], int] = {}
-    for k in plan.get("knowledge", []):
-        if k["branch"] != branch:
-            continue
-        fluent = complement(k["literal"]) if k["literal"].startswith("neg(") else k["literal"]
-        if not fluent.startswith(POSTDICTED_PREFIX):
-            continue
-        key = (k["literal"], k["step"])
-        first_known[key] = min(first_known.get(key, k["at"]), k["at"])
-    return sorted((literal, step, at) for (literal, step), at in first_known.items() if at > step)
-
 
 def _summary(plan: dict[str, Any]) -> str:
     parts = [f"horizon {plan.get('horizon', '?')}"]

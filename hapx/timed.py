@@ -39,6 +39,7 @@ from dataclasses import dataclass, field
 
 import clingo
 
+from hapx.plan import Plan
 from hapx.planner import encoding_files, no_plan, plan_from_atoms
 from hapx.solve import DL_OPTIONS, PLAN, Solver, split_dl_options  # noqa: F401 (re-exported)
 
@@ -130,12 +131,7 @@ def makespan_of(res: TimedResult) -> int:
 
 def path_nodes(plan: dict, step: int, branch: int) -> list[tuple[int, int]]:
     """The nodes (T,B) from the root to node (step, branch) of a plan object."""
-    parent = {(b["step"] + 1, b["child"]): (b["step"], b["parent"]) for b in plan["branches"]}
-    path = [(step, branch)]
-    while path[-1][0] > 0:
-        t, b = path[-1]
-        path.append(parent.get((t, b), (t - 1, b)))
-    return path[::-1]
+    return Plan(plan).path_to(step, branch)
 
 
 def _deadline_report(plan: dict, deadlines: Sequence[tuple[str, int]]) -> list[dict]:

@@ -1,0 +1,203 @@
+"""The plan of SPEC §3 as a type: its tree operations in one place.
+
+A plan is the dictionary of ``plan --json`` (SPEC §3): ``occurrences`` (action,
+step, branch), ``branches`` (a sensing split at ``step`` from ``parent`` into
+``child``, the child taking ``literal``), ``leaves`` (branch, goal) and
+``knowledge``.  ``Plan(d)`` wraps such a dictionary (it stays the JSON object, shared,
+not copied) and indexes it once for the questions the controllers, the timed
+planner and the pictures ask of a tree:
+
+* ``actions_at(step, branch)``, ``children(step, branch)``, ``splits``;
+* ``path_to(step, branch)``: the nodes from the root down to a node;
+* ``below(step, branch)``: the branches of a node's subtree, and
+  ``reaches_goal_below``;
+* ``leaves`` (branch -> goal reached), ``goal_leaves``;
+* ``postdictions(branch)``: the ``ab_`` literals about a step learnt later;
+* ``tree()``: the plan as linked ``Node`` objects for drawing (``hapx.render``).
+
+A plan node is a pair (step, branch).  Branch 0 starts at step 0 (a path plan of
+``hapx.online``: at ``start``); a child branch created by a split at step T starts at
+step T+1 and shares its parent's path up to T.  At a split the sensing outcome
+``neg(F)`` goes to the child branch and ``F`` stays in the parent.
+"""
+
+from __future__ import annotations
+
+import functools
+import itertools
+from collections import defaultdict
+from dataclasses import dataclass, field
+from typing import Any
+
+#: Fluent names whose postdiction the pictures mention (abnormality fluents).
+POSTDICTED_PREFIX = "ab_"
+
+
+@dataclass
+class Node:
+    """One node (step, branch) of the plan tree.
+
+    ``outcomes`` lists the sensing outcomes at a split, each leading to the
+    sub-tree of one branch; ``goal`` is None for an inner node and True or
+    False for a leaf.
+    """
+
+    step: int
+    branch: int
+    actions: list[str] = field(default_factory=list)
+    next: Node | None = None
+    outcomes: list[tuple[str, Node]] = field(default_factory=list)
+    goal: bool | None = None
+
+    @property
+    def is_leaf(self) -> bool:
+        return self.goal is not None
+
+
+def complement(literal: str) -> str:
+    """``neg(F)`` for ``F`` and ``F`` for ``neg(F)``."""
+    if literal.startswith("neg(") and literal.endswith(")"):
+        return literal[4:-1]
+    return f"neg({literal})"
+
+
+def plan_tree(plan: dict[str, Any]) -> Node | None:
+    """The plan as a tree of ``Node``s rooted at (start, 0); None when there is no plan."""
+    if plan.get("status") != "plan":
+        return None
+    actions: dict[tuple[int, int], list[str]] = defaultdict(list)
+    for occ in plan.get("occurrences", []):
+        actions[(occ["step"], occ["branch"])].append(occ["action"])
+    splits: dict[tuple[int, int], list[tuple[int, str]]] = defaultdict(list)
+    for split in plan.get("branches", []):
+        splits[(split["step"], split["parent"])].append((split["child"], split["literal"]))
+    goals = {leaf["branch"]: bool(leaf["goal"]) for leaf in plan.get("leaves", [])}
+    horizon = plan.get("horizon")
+    if horizon is None:
+        horizon = 1 + max((step for step, _ in [*actions, *splits]), default=-1)
+
+    def branch_from(branch: int, start: int, on_path: frozenset[int]) -> Node:
+        """The path of ``branch`` from step ``start`` on, down to its leaves."""
+        own = [s for (s, b) in [*actions, *splits] if b == branch and s >= start]
+        path = [
+            Node(step, branch, sorted(actions.get((step, branch), [])))
+            for step in range(start, max(own, default=start - 1) + 1)
+        ]
+        for i, node in enumerate(path):
+            children = [
+                (c, lit)
+                for c, lit in sorted(splits.get((node.step, branch), []))
+                if c not in on_path
+            ]
+            if children:
+                below = on_path | {c for c, _ in children}
+                stay = " & ".join(complement(lit) for _, lit in children)
+                node.outcomes.append((stay, branch_from(branch, node.step + 1, below)))
+                for child, literal in children:
+                    node.outcomes.append((literal, branch_from(child, node.step + 1, below)))
+                del path[i + 1 :]
+                break
+        else:
+            path.append(Node(max(horizon, start), branch, goal=goals.get(branch, False)))
+        for node, successor in itertools.pairwise(path):
+            node.next = successor
+        return path[0]
+
+    return branch_from(0, plan.get("start", 0), frozenset({0}))
+
+
+def _chain(node: Node | None):
+    while node is not None:
+        yield node
+        node = node.next
+
+
+def postdictions(plan: dict[str, Any], branch: int) -> list[tuple[str, int, int]]:
+    """(literal, step, known at) of ``ab_`` literals learnt later in ``branch``.
+
+    A literal about step T counts when it is first known at some step T1 > T:
+    it was postdicted, not observed.  Only fluents named ``ab_...`` are listed.
+    """
+    first_known: dict[tuple[str, int], int] = {}
+    for k in plan.get("knowledge", []):
+        if k["branch"] != branch:
+            continue
+        fluent = complement(k["literal"]) if k["literal"].startswith("neg(") else k["literal"]
+        if not fluent.startswith(POSTDICTED_PREFIX):
+            continue
+        key = (k["literal"], k["step"])
+        first_known[key] = min(first_known.get(key, k["at"]), k["at"])
+    return sorted((literal, step, at) for (literal, step), at in first_known.items() if at > step)
+
+
+class Plan:
+    """A SPEC §3 plan dictionary with its tree operations (see the module text)."""
+
+    def __init__(self, plan: dict[str, Any]) -> None:
+        self.json = plan
+        self.status: str = plan.get("status", "no-plan")
+        self.horizon: int | None = plan.get("horizon")
+        self.start: int = plan.get("start", 0)
+        self._actions: dict[tuple[int, int], list[str]] = defaultdict(list)
+        for occ in plan.get("occurrences", []):
+            self._actions[(occ["step"], occ["branch"])].append(occ["action"])
+        self._children: dict[tuple[int, int], list[tuple[int, str | None]]] = defaultdict(list)
+        self._parent: dict[tuple[int, int], tuple[int, int]] = {}
+        for b in plan.get("branches", []):
+            self._children[(b["step"], b["parent"])].append((b["child"], b["literal"]))
+            self._parent[(b["step"] + 1, b["child"])] = (b["step"], b["parent"])
+        self.leaves: dict[int, bool] = {
+            leaf["branch"]: bool(leaf["goal"]) for leaf in plan.get("leaves", [])
+        }
+
+    @property
+    def found(self) -> bool:
+        return self.status == "plan"
+
+    @property
+    def splits(self) -> list[tuple[int, int, int]]:
+        """(step, parent, child) of every split."""
+        return sorted((t, p, c) for (t, p), cs in self._children.items() for c, _ in cs)
+
+    @property
+    def goal_leaves(self) -> list[int]:
+        return sorted(b for b, goal in self.leaves.items() if goal)
+
+    def actions_at(self, step: int, branch: int) -> list[str]:
+        """The actions of node (step, branch), sorted."""
+        return sorted(self._actions.get((step, branch), []))
+
+    def children(self, step: int, branch: int) -> list[tuple[int, str | None]]:
+        """(child, literal the child takes) of the split at node (step, branch)."""
+        return sorted(self._children.get((step, branch), []), key=lambda c: c[0])
+
+    def path_to(self, step: int, branch: int) -> list[tuple[int, int]]:
+        """The nodes (T,B) from the root down to node (step, branch)."""
+        path = [(step, branch)]
+        while path[-1][0] > self.start:
+            t, b = path[-1]
+            path.append(self._parent.get((t, b), (t - 1, b)))
+        return path[::-1]
+
+    def below(self, step: int, branch: int) -> set[int]:
+        """The branches of the subtree of node (step, branch) (``branch`` among them)."""
+        out = {branch}
+        for t, b, c in self.splits:
+            if t >= step and b in out:
+                out.add(c)
+        return out
+
+    def reaches_goal_below(self, step: int, branch: int) -> bool:
+        """Some goal leaf lies in the subtree of node (step, branch)."""
+        return any(self.leaves.get(b, False) for b in self.below(step, branch))
+
+    def postdictions(self, branch: int) -> list[tuple[str, int, int]]:
+        return postdictions(self.json, branch)
+
+    @functools.cached_property
+    def root(self) -> Node | None:
+        return plan_tree(self.json)
+
+    def tree(self) -> Node | None:
+        """The plan as linked ``Node``s (None when there is no plan)."""
+        return self.root
