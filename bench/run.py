@@ -288,7 +288,7 @@ def job_path_online(
     window: int = -1,
     goals: list[str] | None = None,
     max_steps: int = 0,
-    schedule: str = "linear",
+    schedule: str = "hinted",
     options: list[str] | None = None,
     rolling: bool | None = None,
 ) -> None:
@@ -957,6 +957,9 @@ def section_paths(args: argparse.Namespace) -> str:
     runs = {
         "paths (default)": run_child(
             {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0}, 420),
+        "paths, linear horizons (no hint)": run_child(
+            {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
+             "schedule": "linear"}, 420),
         "paths, geometric horizons": run_child(
             {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
              "schedule": "geometric"}, 420),
@@ -997,9 +1000,9 @@ def section_paths(args: argparse.Namespace) -> str:
     parts.append(
         "### 0a. The case study: domains/baall, world.lp, `Settings(max_actions=1)`\n\n"
         "The runs one after the other, nothing else running; the first row is the default "
-        "(window 2, linear horizons from the "
-        "relaxed-reachability bound, `--heuristic=Domain` with hapx_base.lp's "
-        "`#heuristic`, one rolling program). *first plan* = the first "
+        "(window 2, linear horizons from the relaxed-reachability bound, a re-plan first "
+        "trying the length the last path had left (`hinted`), `--heuristic=Domain` with "
+        "hapx_base.lp's `#heuristic`, one rolling program). *first plan* = the first "
         "`plan` event's `ms` (from the start of `run()`, the initial state update included); "
         "*re-plan* = `replan_ms`: from the world's answer to the next decision, for every "
         "step at which the controller made a new plan (state update, bound and solve); "

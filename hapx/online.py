@@ -127,7 +127,7 @@ class OnlineController:
         settings: Settings | None = None,
         on_event: Callable[[Event], None] | None = None,
         goals: Sequence[str] = (),
-        schedule: str = "linear",
+        schedule: str = "hinted",
         keep_history: bool = False,
         rolling: bool | None = None,
     ) -> None:
@@ -444,6 +444,13 @@ class OnlineController:
         assumed = {(lit, t) for t, lit in plan.assumed.items() if t == state.step - 1}
         return projected <= state.knows and assumed <= state.knows
 
+    def _hint(self, state: KnowledgeState) -> int | None:
+        """The steps the last path had left from ``state`` (``hint`` of the schedule):
+        with the ``hinted`` schedule, a re-plan tries that length first."""
+        if self.plan is None or self.schedule != "hinted":
+            return None
+        return self.plan.horizon - state.step
+
     def _new_plan(self, state: KnowledgeState, since: float) -> PathPlan | None:
         remaining = max(self._remaining(), 0.0)
         res: PathResult
@@ -458,6 +465,7 @@ class OnlineController:
                 timeout=remaining,
                 schedule=self.schedule,
                 goal=self.goal_lits,
+                hint=self._hint(state),
             )
         else:
             res = plan_path(

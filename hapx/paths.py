@@ -85,12 +85,21 @@ def lower_bound(
     return reachability(facts).bound(known, goal=goal, most=max_layer)
 
 
-def horizons(bound: int, most: int, schedule: str = "linear") -> Iterator[int]:
+def horizons(
+    bound: int, most: int, schedule: str = "linear", hint: int | None = None
+) -> Iterator[int]:
     """Path lengths to try, from ``bound`` up to ``most``: every one (``linear``), or
     each about 1.5 times the last (``geometric``, as Rintanen's algorithm B/C skip
     ahead): a longer horizon still finds a short plan, since the goal may be
-    reached before the horizon and the path then stays idle."""
+    reached before the horizon and the path then stays idle.
+
+    ``hint`` (a re-plan: the length the last path had left): tried first when it is
+    above ``bound``.  A plan within ``hint`` steps is then found in one solve (it may
+    be longer than the shortest); when there is none, no shorter length has one
+    either, and the schedule goes on from ``hint + 1``."""
     h = max(bound, 0)
+    if hint is not None and h < hint <= most:
+        h = hint
     while h <= most:
         yield h
         if schedule == "geometric":
@@ -144,13 +153,14 @@ def search(
     schedule: str,
     began: float,
     timeout: float | None,
+    hint: int | None = None,
 ) -> PathResult:
     """Try the path lengths of ``horizons`` in ``planner`` (whose program starts at step
     ``start``; ``offset`` is added to the steps it reports): the first plan found, or
     no plan, or a time-out (grounding is checked slice by slice, solving by clingo)."""
     tried: list[int] = []
     status = "no-plan"
-    for length in horizons(bound, max_horizon, schedule):
+    for length in horizons(bound, max_horizon, schedule, hint):
         horizon = start + length
         if not _ground_until(planner, horizon, began, timeout):
             status = "timeout"
@@ -274,6 +284,7 @@ class RollingPlanner:
         timeout: float | None = None,
         schedule: str = "linear",
         goal: Sequence[str] = (),
+        hint: int | None = None,
     ) -> PathResult:
         """A path from ``state`` to ``goal`` (literals, weak: the goal/1 externals of
         rolling.lp; the facts' own goals when empty)."""
@@ -284,5 +295,6 @@ class RollingPlanner:
             return PathResult("no-plan", None, None, None, (time.perf_counter() - began) * 1000)
         offset = self._switch(state, goal)
         return search(
-            self.planner, self.window, offset, bound, max_horizon, schedule, began, timeout
+            self.planner, self.window, offset, bound, max_horizon, schedule, began, timeout,
+            hint,
         )

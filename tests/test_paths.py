@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from hypothesis import HealthCheck, given, settings
 
-from hapx.paths import read_path, split_atom
+from hapx.paths import horizons, read_path, split_atom
 from hapx.planner import encoding_files, solve_raw
 from hapx.reach import Reachability
 from tests.reference import Problem, check_plan, failure_message
@@ -130,3 +130,15 @@ def test_door_bound_and_an_unreachable_goal() -> None:
         "hasEff(ep(walk,0),near)."
     )
     assert near.bound(["neg(open(d1))", "neg(near)"]) == 2
+
+
+def test_horizon_schedules() -> None:
+    """linear: every length from the bound; geometric: about 1.5 times the last; hinted:
+    the hint first when it lies above the bound and within the most, then on from it
+    (no shorter length can have a plan when the hint has none)."""
+    assert list(horizons(3, 7)) == [3, 4, 5, 6, 7]
+    assert list(horizons(2, 12, "geometric")) == [2, 3, 5, 8, 12]
+    assert list(horizons(3, 9, "hinted", hint=6)) == [6, 7, 8, 9]
+    assert list(horizons(3, 6, "hinted", hint=2)) == [3, 4, 5, 6]  # below the bound
+    assert list(horizons(3, 5, "hinted", hint=8)) == [3, 4, 5]  # beyond the most
+    assert list(horizons(3, 5, "hinted")) == [3, 4, 5]
