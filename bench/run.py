@@ -12,7 +12,9 @@ Sections (``--only`` picks some, ``--quick`` runs a small subset as a smoke test
 * ``case``:     the baall case study, incremental controller against ``from_scratch``;
 * ``time``:     the timed case study (baall_timed), with and without encodings/time.lp;
 * ``configs``:  clingo's configurations and parallel mode on the case study's re-plan;
-* ``expand``:   strong plans by expansion (hapx.expand) and their one-shot check.
+* ``expand``:   strong plans by expansion (hapx.expand) and their one-shot check;
+* ``ground``:   where a first path plan's time goes: the multi-shot slices of
+  rolling.lp against one-shot grounding of the same encodings (CPU time).
 
 Every measurement runs in a child process (``run.py --one JSON``, one JSON object a line
 on stdout) with a hard time limit, so that peak memory is per instance and a crash or a
@@ -357,7 +359,50 @@ def job_expand(domain: str, problem: str, max_horizon: int) -> None:
          total_s=time.perf_counter() - start)
 
 
+def job_ground(domain: str, problem: str, max_actions: int) -> None:
+    """The first path plan's program (rolling.lp, window 2) at the plan's horizon: its
+    slices ground one call each, all in one call, and the same encodings ground
+    one-shot (``-c horizon``); CPU milliseconds of the grounder, and the slice times."""
+    from hapx import api
+    from hapx.explain import without_goals
+    from hapx.paths import ROLLING_ENCODINGS, RollingPlanner, reachability
+    from hapx.planner import Planner, encoding_files
+    from hapx.solve import Solver
+    from hapx.state import rolling_consts, update
+
+    facts = api.translate(domain, problem)
+    goalless = without_goals(facts)
+    consts = {"past_window": 2, "max_actions": max_actions, "exo_mod": 10, "max_exo": -1}
+    state = update(goalless, None, [], 0, consts).state
+    found = RollingPlanner(goalless, 2, consts, ()).plan(
+        state, max_horizon=60, goal=reachability(facts).goal)
+    horizon = found.plan.horizon + 2  # the rolling program's steps: the present is 2
+    all_consts = {**rolling_consts(consts, 2), "show_past": 0}
+
+    def cpu() -> float:
+        return time.process_time() * 1000
+
+    one_by_one = Planner(goalless, encoding_files(ROLLING_ENCODINGS), all_consts, ())
+    slices = []
+    for t in range(0, horizon + 1):
+        began = cpu()
+        one_by_one.extend(t)
+        slices.append(cpu() - began)
+    together = Planner(goalless, encoding_files(ROLLING_ENCODINGS), all_consts, ())
+    began = cpu()
+    together.extend(horizon)
+    one_call = cpu() - began
+    oneshot = Solver({**all_consts, "horizon": horizon})
+    oneshot.load(encoding_files(ROLLING_ENCODINGS))
+    oneshot.add(goalless)
+    began = cpu()
+    oneshot.ground()
+    emit(horizon=horizon, slices=[round(x, 1) for x in slices], one_call=one_call,
+         oneshot=cpu() - began)
+
+
 JOBS: dict[str, Callable[..., None]] = {
+    "ground": job_ground,
     "expand": job_expand,
     "path_online": job_path_online,
     "plan": job_plan,
@@ -1127,7 +1172,41 @@ def section_expand(args: argparse.Namespace) -> str:
     )
 
 
-SECTIONS = ("paths", "offline", "online", "families", "case", "time", "configs", "expand")
+GROUND_INSTANCES = ("doors5", "medpks010", "wumpus05")
+
+
+def section_ground(args: argparse.Namespace) -> str:
+    cases = [("baall (case study)", BAALL / "domain.pddl", BAALL / "problem.pddl", 1)]
+    names = GROUND_INSTANCES[:1] if args.quick else GROUND_INSTANCES
+    cases += [(n, CONTINGENT / n / "domain.pddl", CONTINGENT / n / "problem.pddl", 0)
+              for n in names]
+    rows = []
+    for name, domain, problem, max_actions in cases:
+        r = run_child({"job": "ground", "domain": str(domain), "problem": str(problem),
+                       "max_actions": max_actions}, 600)
+        sl = r.get("slices") or []
+        steps = sl[2:]  # the window's slices (0..2) are the base of rolling.lp
+        rows.append([name, r.get("error") or r.get("horizon"),
+                     sum(sl) if sl else None, r.get("one_call"), r.get("oneshot"),
+                     f"{r['one_call'] / r['oneshot']:.1f}x" if r.get("oneshot") else None,
+                     f"{steps[0]:.0f} / {steps[-1]:.0f}" if steps else None])
+    head = ["problem", "horizon (rolling steps)", "slices one call each (ms)",
+            "slices in one call (ms)", "one-shot (ms)", "one call / one-shot",
+            "first / last slice (ms)"]
+    return (
+        "## 7. Where a first path plan goes: grounding rolling.lp in slices and one-shot\n\n"
+        "CPU time of the grounder (`time.process_time`) for the program of the first path "
+        "plan (encodings/rolling.lp, window 2) up to that plan's horizon: slice by slice "
+        "(one `ground` call each, as the search does), all slices in one call, and the "
+        "same encodings one-shot with `-c horizon=H`. A slice costs more the later it "
+        "is: each new instance of a step rule indexes the whole domain of the predicates "
+        "it looks up (every step so far), which the one-shot grounder does once.\n\n"
+        + table(head, rows)
+    )
+
+
+SECTIONS = ("paths", "offline", "online", "families", "case", "time", "configs", "expand",
+            "ground")
 
 
 def main(argv: list[str] | None = None) -> int:
