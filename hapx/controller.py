@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 
 import clingo
 
+from hapx.deadlines import Deadlines
 from hapx.planner import Planner, encoding_files, plan_from_atoms
 from hapx.world import World, WorldError
 
@@ -171,10 +172,8 @@ class Controller:
         self.narrative: list[clingo.Symbol] = []
         # time: (step, branch, seconds) of every executed node, the robot's clock (the
         # sum of the real durations so far) and the start time of every lived node
-        self.took: list[tuple[int, int, int]] = []
+        self.timeline = Deadlines(self.deadlines)
         self.took_grounded = 0  # how many of self.took the current solver has
-        self.clock = 0
-        self.started: dict[tuple[int, int], int] = {}
         self.replan_ms: list[float] = []  # solve time of every re-plan after an event
         self.decision_ms: list[float] = []  # time from every event to the next decision
         self.pending: list[clingo.Symbol] = []  # narrative since the last solve
@@ -321,7 +320,7 @@ class Controller:
             if step >= model.horizon:
                 return self._fail(f"horizon {model.horizon} reached without the goal")
             actions = model.actions_at(step, branch, self.exogenous)
-            self.started[(step, branch)] = self.clock
+            self.timeline.begin(step, branch)
             for action in actions:
                 self._feed(
                     clingo.Function(
@@ -338,8 +337,7 @@ class Controller:
                 self._feed(clingo.Function("idle", [clingo.Number(step), clingo.Number(branch)]))
             outcome = self.world.execute(step, actions)
             seconds = max(outcome.took.values(), default=0)
-            self.took.append((step, branch, seconds))  # time.lp's part took(t,b,d)
-            self.clock += seconds
+            self.timeline.took_seconds(step, branch, seconds)  # time.lp's took(t,b,d)
             if self.timed:
                 planned = model.node_duration(step, branch)
                 if planned != seconds:
@@ -445,67 +443,28 @@ class Controller:
                     return False
         return model.reaches_goal_below(step, branch)
 
-    # -- time -----------------------------------------------------------------------
-    def arrivals(self, model: Model, step: int, branch: int) -> list[dict]:
-        """Per deadline(L,S): the latest time, over the goal leaves below the current
-        node (step, branch), at which L becomes known (``latest``; None without such a
-        leaf): the robot's clock now, plus the nominal durations (time.lp's nodeDur)
-        of the nodes still to run on the leaf's path; a time of the past where L was
-        already known on the lived path."""
-        from hapx.timed import path_nodes
+    # -- time (hapx.deadlines) ------------------------------------------------------
+    @property
+    def clock(self) -> int:
+        return self.timeline.clock
 
-        paths = []
-        for leaf in model.plan["leaves"]:
-            if leaf["goal"]:
-                path = path_nodes(model.plan, model.horizon, leaf["branch"])
-                if (step, branch) in path:
-                    paths.append([node for node in path if node[0] >= step])
-        out = []
-        for lit, seconds in self.deadlines:
-            past = [
-                self.started[(t, b)]
-                for (t, b) in self.path
-                if t < step and model.has("knows", lit, t, t, b)
-            ]
-            latest = None
-            for path in paths:
-                at, clock = None, self.clock
-                for t, b in path:
-                    if model.has("knows", lit, t, t, b):
-                        at = clock
-                        break
-                    clock += model.node_duration(t, b)
-                if past:
-                    at = min(past)
-                if at is None:  # a goal leaf where L never becomes known
-                    latest = None
-                    break
-                latest = at if latest is None else max(latest, at)
-            out.append({"literal": str(lit), "seconds": seconds, "latest": latest})
-        return out
+    @property
+    def started(self) -> dict[tuple[int, int], int]:
+        return self.timeline.started
+
+    @property
+    def took(self) -> list[tuple[int, int, int]]:
+        return self.timeline.took
+
+    def arrivals(self, model: Model, step: int, branch: int) -> list[dict]:
+        """Per deadline: when its literal becomes known at the latest (hapx.deadlines)."""
+        return self.timeline.arrivals(model, step, branch, self.path)
 
     def _missed(self, model: Model, step: int) -> str | None:
-        """A deadline already past: its literal was not known on the lived path in time
-        and the clock is beyond it (no plan can help).  The reason, or None."""
-        late = []
-        for lit, seconds in self.deadlines:
-            if self.clock <= seconds:
-                continue
-            if any(
-                t < step and self.started[(t, b)] <= seconds and model.has("knows", lit, t, t, b)
-                for t, b in self.path
-            ):
-                continue
-            late.append(f"{lit} within {seconds} s")
-        if not late:
-            return None
-        return f"deadline missed: {'; '.join(late)}; clock {self.clock} s at step {step}"
+        return self.timeline.missed(model, step, self.path)
 
     def _meets_deadlines(self, model: Model, step: int, branch: int) -> bool:
-        return all(
-            d["latest"] is not None and d["latest"] <= d["seconds"]
-            for d in self.arrivals(model, step, branch)
-        )
+        return self.timeline.met(model, step, branch, self.path)
 
     def _deadline_reason(self, step: int, branch: int, low: int) -> str | None:
         """When no plan meets the deadlines: is it the deadlines?  (A plan that ignores
@@ -515,18 +474,7 @@ class Controller:
         status, relaxed, horizon = self._plan_from(low, relax=True)
         if relaxed is None:
             return None
-        late = [
-            f"{d['literal']} within {d['seconds']} s (a plan that ignores it: "
-            + ("never known" if d["latest"] is None else f"known at {d['latest']} s")
-            + ")"
-            for d in self.arrivals(relaxed, step, branch)
-            if d["latest"] is None or d["latest"] > d["seconds"]
-        ] or [f"{lit} within {s} s" for lit, s in self.deadlines]
-        return (
-            f"deadline unreachable on every plan up to horizon {self.s.max_horizon}: "
-            + "; ".join(late)
-            + f"; clock {self.clock} s at step {step}"
-        )
+        return self.timeline.unreachable(relaxed, step, branch, self.path, self.s.max_horizon)
 
     def _plan_event(self, model: Model, ms: float, step: int = 0, branch: int = 0) -> None:
         p = model.plan
