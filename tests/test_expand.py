@@ -8,6 +8,7 @@ in every world of that leaf.
 
 from __future__ import annotations
 
+import copy
 import json
 import re
 from pathlib import Path
@@ -17,7 +18,17 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from hapx.api import plan_facts, translate
-from hapx.expand import ExpansionError, assemble, check_tree, expand, plan_strong
+from hapx.expand import (
+    ExpansionError,
+    Subtree,
+    _number,
+    _pieces,
+    assemble,
+    check_split,
+    check_tree,
+    expand,
+    plan_strong,
+)
 from tests.door import DOOR
 from tests.reference import Problem, check_plan, failure_message, postdictive
 from tests.strategies import GenProblem, problems
@@ -97,6 +108,85 @@ def test_a_tree_that_fails_the_check_is_an_error() -> None:
         check_tree(SENSE_FIRST, [o for o in occ if o[2] != 1], splits, 2, found.window)
     with pytest.raises(ExpansionError, match="no model"):  # one step short of the goal
         check_tree(SENSE_FIRST, occ, splits, 1, found.window)
+
+
+# -- the check in pieces --------------------------------------------------------------
+
+
+def leaf_paths(tree: Subtree) -> list[Subtree]:
+    """The subtrees of the tree, each once (a memo may share one between nodes)."""
+    out, todo = [], [tree]
+    while todo:
+        node = todo.pop()
+        if all(node is not o for o in out):
+            out.append(node)
+            todo += node.children.values()
+    return out
+
+
+def test_the_pieces_cover_every_leaf_once() -> None:
+    found = expand(TWO_ROOMS, max_horizon=6, workers=1)
+    assert found.tree is not None and found.tree.leaves == 4
+    h = found.tree.depth
+    whole = _number(found.tree, h)
+    assert (whole.occ, whole.splits) == assemble(found.tree)
+    leaves = sorted(s for (t, _), s in whole.sigs.items() if t == h)
+    for most, count in ((1, 4), (2, 2), (3, 2), (4, 1)):
+        cuts = _pieces(found.tree, h, most)
+        assert len(cuts) == count
+        got = sorted(s for cut in cuts for s in leaves if s[: len(cut)] == cut)
+        assert got == leaves  # every leaf in exactly one piece
+        for cut in cuts:
+            piece = _number(found.tree, h, cut)
+            # a cut node: its kept result sensed, the other branch invalid after it
+            assert len(piece.narrative) == 2 * len(cut)
+            assert sum(1 for (t, _) in piece.sigs if t == h) <= most
+
+
+def test_the_check_in_pieces_fails_where_the_whole_check_fails() -> None:
+    """An occurrence taken out of the tree, a sensing of the root's path (in every
+    piece) or an action of one leaf's path (in one piece of four): the whole check
+    and the pieces both fail."""
+    found = expand(TWO_ROOMS, max_horizon=6, workers=1)
+    assert found.tree is not None
+    h, w = found.tree.depth, found.window
+    plan = check_split(TWO_ROOMS, found.tree, h, w, leaves_per_piece=1, workers=2)
+    occ, splits = assemble(found.tree)
+    assert plan == check_tree(TWO_ROOMS, occ, splits, h, w)
+    nodes = leaf_paths(found.tree)
+    broken = sensings = 0
+    for index, node in enumerate(nodes):
+        for t, acts in node.path.actions.items():
+            if not acts:
+                continue
+            # a sensing taken out: the check does not split there (a sensing of the
+            # prefix that every piece shares); any other action: no model
+            tree = copy.deepcopy(found.tree)
+            target = leaf_paths(tree)[index]
+            target.path.actions[t] = acts[1:]
+            occ2, splits2 = assemble(tree)
+            with pytest.raises(ExpansionError):
+                check_tree(TWO_ROOMS, occ2, splits2, h, w)
+            why = None if t in node.path.assumed else "no model"
+            with pytest.raises(ExpansionError, match=why):
+                check_split(TWO_ROOMS, tree, h, w, leaves_per_piece=1, workers=1)
+            broken += 1
+            sensings += t in node.path.assumed
+    assert broken >= 5 and sensings >= 2
+
+
+def test_the_check_in_pieces_of_a_benchmark_is_the_whole_check() -> None:
+    """medpks010 (11 leaves): pieces of 1, 2 and 8 leaves, in the pool and here, all
+    give the whole check's plan."""
+    facts = blocks("medpks010")
+    found = expand(facts, max_horizon=14, workers=1)
+    assert found.tree is not None and found.tree.leaves >= 8
+    h, w = found.tree.depth, found.window
+    occ, splits = assemble(found.tree)
+    whole = check_tree(facts, occ, splits, h, w)
+    for most, workers in ((1, 2), (2, 1), (8, 2)):
+        assert check_split(facts, found.tree, h, w, leaves_per_piece=most,
+                           workers=workers) == whole
 
 
 # -- benchmarks small enough for the reference --------------------------------------
@@ -186,6 +276,10 @@ def expand_and_judge(gp: GenProblem, stats: dict) -> None:
     literal = check_tree(facts, occ, splits, plan["horizon"], found.window, literal=True)
     assert literal == plan
     stats["literal"] += 1
+    # and the check in pieces of one leaf each has the same model, mapped to the tree
+    pieces = check_split(facts, found.tree, plan["horizon"], found.window,
+                         leaves_per_piece=1, workers=1)
+    assert pieces == plan
 
 
 def test_expanded_trees_are_sound_and_not_vacuous() -> None:
@@ -246,6 +340,12 @@ def test_door_rows_expand_to_sound_branching_trees() -> None:
         plan = plan_strong(facts, max_horizon=8, workers=1)
         assert plan["status"] == "plan", facts
         judge(facts, plan)
+        found = expand(facts, max_horizon=8, workers=1)
+        assert found.tree is not None
+        occ, splits = assemble(found.tree)
+        whole = check_tree(facts, occ, splits, plan["horizon"], found.window)
+        assert whole == plan == check_split(facts, found.tree, plan["horizon"],
+                                            found.window, leaves_per_piece=1, workers=1)
         stats["plans"] += 1
         stats["split"] += bool(plan["branches"])
         stats["postdiction"] += bool(postdictive(plan))
