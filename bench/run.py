@@ -346,10 +346,12 @@ def job_expand(domain: str, problem: str, max_horizon: int) -> None:
         emit(**fields)
         return
     occ, splits = expand.assemble(found.tree)
-    emit(**fields, leaves=found.tree.leaves, depth=found.tree.depth, actions=len(occ))
+    depth = found.tree.depth
+    emit(**fields, leaves=found.tree.leaves, depth=depth, actions=len(occ),
+         pieces=len(expand._pieces(found.tree, depth, expand.PIECE_LEAVES)))
     began = time.perf_counter()
-    try:
-        plan = expand.check_tree(facts, occ, splits, found.tree.depth, found.window)
+    try:  # as plan_strong checks it: in pieces, in the pool
+        plan = expand.check_split(facts, found.tree, depth, found.window)
         checked = "passed" if plan["status"] == "plan" else plan["status"]
     except expand.ExpansionError as err:
         checked = f"FAILED: {err}"
@@ -1093,6 +1095,8 @@ EXPAND_HORIZON = 40  # the tree's horizon bound: doors5's tree needs 26 steps
 
 
 def section_expand(args: argparse.Namespace) -> str:
+    from hapx.expand import PIECE_LEAVES
+
     names = EXPAND_INSTANCES[:2] if args.quick else EXPAND_INSTANCES
     rows = []
     for name in names:  # one at a time: an expansion uses both cores itself
@@ -1104,18 +1108,22 @@ def section_expand(args: argparse.Namespace) -> str:
         solved = r.get("checked") == "passed" and total is not None and total <= TIME_LIMIT
         rows.append([name, outcome(r), "yes" if solved else "no", r.get("leaves"),
                      r.get("depth"), r.get("time_s"), r.get("check_s"), total,
-                     r.get("checked"), r.get("paths"), r.get("failed"), r.get("memo"),
+                     r.get("checked"), r.get("pieces"), r.get("paths"), r.get("failed"),
+                     r.get("memo"),
                      "yes" if r.get("parallel") else "no", r.get("window"), r.get("rss_mb")])
     header = ["instance", "status", "strong plan ≤ 60 s", "leaves", "depth", "expand (s)",
-              "check (s)", "total (s)", "check", "paths", "failed", "reused", "pool", "W",
+              "check (s)", "total (s)", "check", "pieces", "paths", "failed", "reused", "pool",
+              "W",
               "peak RSS (MB)"]
     return (
         "## 6. Strong plans by expansion (hapx.expand)\n\n"
         f"`expand.expand(max_horizon={EXPAND_HORIZON}, time_limit=60)`: path plans from "
         "the root and from every open node (the other outcome of each sensing), failed "
         "prefixes forbidden, solved states reused, a pool of 2 processes once a path has "
-        "several open outcomes; then `expand.check_tree`: hapx_base.lp one-shot (strong "
-        "goals, max_branch = splits) with exactly the tree's occurrences. *depth* = the "
+        "several open outcomes; then `expand.check_split`: hapx_base.lp one-shot (strong "
+        "goals) with exactly the tree's occurrences, the tree cut at its first sensing "
+        f"nodes into *pieces* of at most {PIECE_LEAVES} leaves (each with the "
+        "shared prefix; the same model as the whole check), 2 at a time. *depth* = the "
         "tree's horizon (the step its last leaf knows the goal); *paths* = path plans found, "
         "*failed* = open nodes without a path, *reused* = memo hits; *W* = the past window "
         "(hapx.online.postdiction_window). *expand* excludes the check; *total* is both, "

@@ -26,7 +26,15 @@ then by parent id; the positive result stays in the parent), and ``check_tree`` 
 the one-shot encodings (hapx_base.lp, strong goals) with exactly the tree's
 occurrences: the tree is returned only if that program has a model in which every
 leaf knows the goal, and the plan printed is that model's (SPEC §3).  A tree that
-fails the check is a bug: ``ExpansionError``.
+fails the check is a bug: ``ExpansionError``.  ``plan_strong`` runs that check as
+``check_split``: the tree cut at its first sensing nodes into pieces of at most
+``PIECE_LEAVES`` leaves, each piece the one-shot program with the shared prefix (the
+cut results as the narrative's sensed/brInvalid), two at a time; the pieces have
+their models iff the whole program has its model, and the plan is the union of the
+pieces' models in the tree's branch ids (see the comment above ``check_split``; the
+tests compare it with the whole check).  The whole program grounds, for every
+splitting node, every branch id as a candidate child: on colorballs2-2's 256 leaves
+that is 5.8 million rules and 42 s, in pieces of 8 leaves 19 s of CPU on two cores.
 
 Knowledge of a path is knowledge under a bounded past window (``past_window``,
 hapx.online.postdiction_window by default); the states and the check use the same
