@@ -639,6 +639,8 @@ def _check_piece(
     found = _solve_shown(program, horizon, {**consts, "max_branch": len(piece.splits)})
     if len(found) != 1:
         return ("no model" if not found else "several models"), {}, []
+    if sorted(piece.splits) != sorted(_splits_of(found[0])):
+        return "the piece splits elsewhere than the tree", {}, []
     by_node: dict[tuple[int, int], set[str]] = {}
     own: list[str] = []
     for atom in found[0]:
@@ -665,8 +667,6 @@ def _check_piece(
             by_node.setdefault((node[0], ids[(node[0], s)]), set()).add(mapped)
         else:
             own.append(mapped)
-    if sorted(piece.splits) != sorted(_splits_of(found[0])):
-        return "the piece splits elsewhere than the tree", {}, []
     return None, {n: frozenset(a) for n, a in by_node.items()}, own
 
 

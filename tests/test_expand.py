@@ -173,6 +173,18 @@ def test_the_check_in_pieces_fails_where_the_whole_check_fails() -> None:
             broken += 1
             sensings += t in node.path.assumed
     assert broken >= 5 and sensings >= 2
+    # a sensing kept but its split taken out of the tree: the check splits there, with
+    # one branch id fewer than it needs (no model), or elsewhere than the tree
+    for index, node in enumerate(nodes):
+        for t in list(node.path.assumed):
+            tree = copy.deepcopy(found.tree)
+            target = leaf_paths(tree)[index]
+            del target.path.assumed[t], target.children[t]
+            occ2, splits2 = assemble(tree)
+            with pytest.raises(ExpansionError):
+                check_tree(TWO_ROOMS, occ2, splits2, h, w)
+            with pytest.raises(ExpansionError):
+                check_split(TWO_ROOMS, tree, h, w, leaves_per_piece=1, workers=1)
 
 
 def test_the_check_in_pieces_of_a_benchmark_is_the_whole_check() -> None:
