@@ -151,6 +151,23 @@ def build_parser() -> Parser:
         help="plan branching trees over the whole narrative instead of paths from the "
         "knowledge state (implied by --optimize, --from-scratch and time)",
     )
+    on.add_argument(
+        "--act-seconds",
+        type=float,
+        default=0.0,
+        metavar="S",
+        help="the simulated --world takes S real seconds for each step at which the robot "
+        "acts (default 0: instantly); the controller plans meanwhile (--think)",
+    )
+    on.add_argument(
+        "--think",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="plan while the robot acts: the tree controller extends the horizon and "
+        "keeps a stronger plan, the path controller prepares the plan for the sensing "
+        "outcome its path does not assume (default: when the world takes time: "
+        "--act-seconds > 0, or a --world-cmd that reports took > 0)",
+    )
     on.add_argument("--exo-mod", type=int, default=10,
                     help="at most (step mod N) exogenous actions (the seed's bound)")
     on.add_argument("--max-exo", type=int, default=-1,
@@ -192,6 +209,12 @@ def check_numbers(args: argparse.Namespace) -> None:
     timeout = getattr(args, "world_timeout", None)
     if timeout is not None and not 0 < timeout < float("inf"):
         raise UsageError(f"hapx: error: --world-timeout {timeout}: expected seconds > 0")
+    act = getattr(args, "act_seconds", None)
+    if act is not None and not 0 <= act < float("inf"):
+        raise UsageError(f"hapx: error: --act-seconds {act}: expected seconds >= 0")
+    if act and getattr(args, "world", None) is None:
+        raise UsageError("hapx: error: --act-seconds needs a simulated --world FILE "
+                         "(a --world-cmd world takes the time it takes)")
     state = getattr(args, "state", None)
     if state is not None and state < 1:
         raise UsageError(f"hapx: error: --state {state}: expected a number >= 1")
@@ -343,6 +366,7 @@ def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | 
         exo_mod=args.exo_mod,
         max_exo=args.max_exo,
         paths=False if args.tree else None,
+        think=args.think,
     )
 
     report = None
@@ -363,7 +387,7 @@ def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | 
 
     if args.world_cmd is None:
         world = load_world(facts, args.world, domain=args.domain, problem=args.problem,
-                           state=args.state)
+                           state=args.state, act_seconds=args.act_seconds)
         controller = make_controller(facts, world, settings, on_event=show, goals=goals)
         return finish(run_online(controller, None, show))
     try:

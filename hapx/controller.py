@@ -16,12 +16,14 @@ simulator.  Events (SPEC §3) go to a callback as dictionaries.
 from __future__ import annotations
 
 import functools
+import threading
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import clingo
 
+from hapx.acting import Acting, thinks
 from hapx.planner import Planner, encoding_files, plan_from_atoms
 from hapx.world import World, WorldError
 
@@ -35,6 +37,7 @@ class Model:
     horizon: int
     atoms: list[clingo.Symbol]
     plan: dict = field(default_factory=dict)
+    cost: tuple[int, ...] = ()  # clingo's cost vector (quality.lp's levels), if optimised
 
     def has(self, name: str, *args: object) -> bool:
         target = clingo.Function(name, [_term(a) for a in args])
@@ -98,6 +101,15 @@ class Model:
         )
 
 
+def _follow(model: Model, step: int, branch: int, sensed: list[str]) -> int:
+    """The branch the real sensing results at node (step, branch) lead to in ``model``:
+    the child of a split whose fluent was sensed false, else ``branch``."""
+    for child, fluent in model.children(step, branch):
+        if f"neg({fluent})" in sensed:
+            return child
+    return branch
+
+
 def _term(value: object) -> clingo.Symbol:
     if isinstance(value, clingo.Symbol):
         return value
@@ -118,10 +130,12 @@ class Settings:
     optimize: bool = False
     opt_budget: float = 1.0  # seconds of optimisation per re-plan after the first model
     budget: float = 120.0  # wall clock for the whole run
-    # Seconds of solver time per second an action really takes (Outcome.took): while the
-    # robot acts, the controller extends the horizon by one and keeps a stronger plan
-    # if it finds one (with optimize).  0: no extension (the simulator acts instantly).
-    think: float = 0.0
+    # Planning while acting (hapx.acting): while the world executes a step, the tree
+    # controller extends the horizon (the seed's extension) and keeps a stronger plan,
+    # the path controller prepares the plan for the sensing outcome its path does not
+    # assume.  None: when the world takes time (act_seconds, a world process that
+    # reports took > 0); True / False: always / never.
+    think: bool | None = None
     from_scratch: bool = False
     exo_mod: int = 10
     max_exo: int = -1
@@ -184,6 +198,12 @@ class Controller:
         self.model: Model | None = None  # the plan the controller acts on
         self.path: list[tuple[int, int]] = []  # the nodes (step, branch) really lived
         self.last_report: set[str] = set()
+        # planning while acting: one record per step that was thought over ("step",
+        # "horizons" searched, "interrupted" by the world's answer, "found": the
+        # horizon of a stronger plan, "adopted": whether it was kept, "replan": the
+        # answer needed a re-plan); think_next: the horizon the extension goes on from
+        self.thinking: list[dict] = []
+        self.think_next = 0
 
     # -- solver ---------------------------------------------------------------------
     @staticmethod
@@ -210,8 +230,9 @@ class Controller:
     def _remaining(self) -> float:
         return self.s.budget - (time.perf_counter() - self.start)
 
-    def _solve(self, horizon: int, relax: bool = False) -> tuple[str, Model | None]:
-        """Solve at ``horizon`` with the narrative so far (``relax``: ignore deadlines)."""
+    def _prepare(self, horizon: int, relax: bool = False) -> Planner:
+        """The solver at ``horizon`` with the narrative so far (``relax``: ignore
+        deadlines), ready to solve."""
         if self.s.from_scratch or self.planner is None:
             self.planner = self._new_planner()
         planner = self.planner
@@ -225,11 +246,16 @@ class Controller:
             planner.ctl.assign_external(clingo.Function("relaxDeadlines"), relax)
         planner.set_horizon(horizon)
         planner.prepare()
-        best: list[list[clingo.Symbol]] = []
+        return planner
+
+    def _solve(self, horizon: int, relax: bool = False) -> tuple[str, Model | None]:
+        """Solve at ``horizon`` with the narrative so far (``relax``: ignore deadlines)."""
+        planner = self._prepare(horizon, relax)
+        best: list[tuple[list[clingo.Symbol], tuple[int, ...]]] = []
         first_at: list[float] = []
 
         def on_model(model: clingo.Model) -> None:
-            best[:] = [model.symbols(atoms=True)]
+            best[:] = [(model.symbols(atoms=True), tuple(model.cost))]
             planner.read_model(model)
             if not first_at:
                 first_at.append(time.perf_counter())
@@ -244,7 +270,7 @@ class Controller:
                     break
             result = handle.get()
         if best:
-            return "plan", Model(horizon, best[0])
+            return "plan", Model(horizon, best[0][0], cost=best[0][1])
         if result.interrupted or self._remaining() <= 0:
             return "timeout", None
         return "no-plan", None
@@ -311,6 +337,7 @@ class Controller:
         self.model = model
         step, branch = 0, 0
         reported: set[str] = set()
+        thinking = thinks(self.s.think, self.world)
         while True:
             self.path.append((step, branch))
             if model.has("wGoal", step, branch):
@@ -336,7 +363,13 @@ class Controller:
                 self.emit(event)
             if not actions:
                 self._feed(clingo.Function("idle", [clingo.Number(step), clingo.Number(branch)]))
-            outcome = self.world.execute(step, actions)
+            stronger = None
+            if thinking:  # the world acts in a worker thread, the solver looks further
+                acting = Acting(self.world, step, actions)
+                stronger = self._think(model, step, branch, acting)
+                outcome, _ = acting.result()
+            else:
+                outcome = self.world.execute(step, actions)
             seconds = max(outcome.took.values(), default=0)
             self.took.append((step, branch, seconds))  # time.lp's part took(t,b,d)
             self.clock += seconds
@@ -346,15 +379,17 @@ class Controller:
                     self.emit(
                         {"event": "took", "step": step, "seconds": seconds, "planned": planned}
                     )
+            sensed = []
             for lit in outcome.sensed:
-                self._feed(clingo.Function("sensed", [clingo.parse_term(lit), clingo.Number(step)]))
+                atom = clingo.Function("sensed", [clingo.parse_term(lit), clingo.Number(step)])
+                sensed.append(atom)
+                self._feed(atom)
                 self.emit({"event": "sensed", "literal": lit, "step": step})
+            if stronger is not None:
+                model = self._adopt(model, stronger, step, branch, outcome.sensed, sensed)
             # follow the real sensing result into the child branch, if it was negative
-            for child, fluent in model.children(step, branch):
-                if f"neg({fluent})" in outcome.sensed:
-                    branch = child
+            branch = _follow(model, step, branch, outcome.sensed)
             step += 1
-            model = self._extend(model, step, branch, seconds)
             self._monitor(step)
             model = self._replan(model, step, branch)
             if model is None:
@@ -384,6 +419,9 @@ class Controller:
         if self._agrees(old, step, branch, pending):
             self.decision_ms.append((time.perf_counter() - start) * 1000)
             return old
+        if self.thinking and self.thinking[-1]["step"] == step - 1:
+            self.thinking[-1]["replan"] = True  # the answer needed a re-plan
+        self.think_next = 0  # the extension starts anew from the new plan
         self._spare_ids(branch)
         status, model = self._solve(old.horizon)
         horizon = old.horizon
@@ -407,24 +445,131 @@ class Controller:
             self._plan_event(model, ms, step, branch)
         return model
 
-    def _extend(self, model: Model, step: int, branch: int, seconds: float) -> Model:
-        """While the robot acts: look one horizon further for a stronger plan."""
-        budget = seconds * self.s.think
-        if budget <= 0 or not self.s.optimize or model.horizon >= self.s.max_horizon:
-            return model
-        saved, self.s.budget = self.s.budget, min(self.s.budget, self._elapsed() + budget)
+    # -- planning while acting ---------------------------------------------------------
+    def _think(self, model: Model, step: int, branch: int, acting: Acting) -> Model | None:
+        """While the world executes the actions of node (step, branch) (``acting``): the
+        seed's horizon extension.  Horizons model.horizon+1, +2, ... up to max_horizon
+        (from where the last extension stopped), each searched until its optimum (or
+        every model without --optimize), opt_budget seconds after its first model, or
+        the world's answer, which interrupts it (the search is cancelled).  The best
+        plan found that is stronger than the current one, the current one judged with
+        the same narrative (``_judge``): higher strength, then with --optimize the
+        quality order of quality.lp (fewer exogenous actions, strength, m-value, fewer
+        actions).  None if there is none.  Whether it agrees with what the world then
+        reports is for ``_adopt`` to tell."""
+        record: dict = {"step": step, "horizons": [], "interrupted": False, "found": None,
+                        "adopted": False, "replan": False, "done": False}
+        self.thinking.append(record)
+        best: Model | None = None
+        bar: tuple | None = None  # the key to beat
+        for horizon in range(max(model.horizon + 1, self.think_next), self.s.max_horizon + 1):
+            if acting.done.is_set() or self._remaining() <= 0:
+                record["interrupted"] = acting.done.is_set()
+                break
+            self.think_next = horizon
+            record["horizons"].append(horizon)
+            began = time.perf_counter()
+            found, finished = self._search_while(horizon, acting.done)
+            found_ms = (time.perf_counter() - began) * 1000
+            if found is not None and found.reaches_goal_below(step, branch):
+                if bar is None:
+                    bar = self._key(self._judge(model, step, branch) or model)
+                if self._key(found) > bar:
+                    best, bar = found, self._key(found)
+                    record["found"] = horizon
+                    record["ms"] = found_ms
+            if not finished:
+                record["interrupted"] = True
+                break
+            self.think_next = horizon + 1
+        record["done"] = True
+        return best
+
+    def _key(self, model: Model) -> tuple:
+        """What "stronger" means: strength first, then (--optimize) quality.lp's levels
+        in their order (clingo's cost vector: lower is better)."""
+        quality = tuple(-c for c in model.cost) if self.s.optimize else ()
+        return (model.plan["strength"], quality)
+
+    def _search_while(self, horizon: int, stop: threading.Event) -> tuple[Model | None, bool]:
+        """Search at ``horizon`` until ``stop`` (the world answered), the search is done,
+        or opt_budget seconds after the first model.  With --optimize the last model is
+        the best; without, models are enumerated and the strongest is kept.  The model,
+        and whether the search ended on its own (not interrupted by ``stop``)."""
+        planner = self._prepare(horizon)
+        conf = planner.ctl.configuration.solve
+        saved = conf.models
+        if not self.s.optimize:
+            conf.models = 0  # every model: the strongest is kept
+        best: list[Model] = []
+        first_at: list[float] = []
+
+        def on_model(m: clingo.Model) -> None:
+            found = Model(horizon, m.symbols(atoms=True), cost=tuple(m.cost))
+            planner.read_model(m)
+            if self.s.optimize or not best or self._key(found) > self._key(best[0]):
+                best[:] = [found]
+            if not first_at:
+                first_at.append(time.perf_counter())
+
         try:
-            status, longer = self._solve(model.horizon + 1)
+            with planner.ctl.solve(on_model=on_model, async_=True) as handle:
+                finished = True
+                while not handle.wait(0.01):
+                    now = time.perf_counter()
+                    if stop.is_set() or self._remaining() <= 0:
+                        finished = False
+                    elif not (first_at and now - first_at[0] > self.s.opt_budget):
+                        continue
+                    handle.cancel()
+                    break
+                handle.get()
         finally:
-            self.s.budget = saved
-        if (
-            longer is not None
-            and longer.plan["strength"] > model.plan["strength"]
-            and longer.reaches_goal_below(step, branch)
-        ):
-            self._plan_event(longer, budget * 1000, step, branch)
-            return longer
-        return model
+            conf.models = saved
+        return (best[0] if best else None), finished
+
+    def _judge(self, model: Model, step: int, branch: int) -> Model | None:
+        """The current plan judged with the narrative now: its occurrences from node
+        (step, branch) on fixed by assumptions (in its subtree as the plan has them,
+        none elsewhere; before ``step`` the narrative fixes them), so that its strength
+        and cost are those a plan found now would have.  None if the narrative no
+        longer admits it."""
+        planner = self._prepare(model.horizon)
+        occurs = {a for a in model.atoms if a.match("occ", 3)}
+        below = {branch}
+        for t, b, c in sorted(model.plan_children()):
+            if t >= step and b in below:
+                below.add(c)
+        fixed = [
+            (a.symbol, a.symbol in occurs and a.symbol.arguments[2].number in below)
+            for a in planner.ctl.symbolic_atoms.by_signature("occ", 3)
+            if a.symbol.arguments[1].number >= step
+        ]
+        judged: list[Model] = []
+
+        def on_model(m: clingo.Model) -> None:
+            judged[:] = [Model(model.horizon, m.symbols(atoms=True), cost=tuple(m.cost))]
+            planner.read_model(m)
+
+        planner.ctl.solve(on_model=on_model, assumptions=fixed)
+        return judged[0] if judged else None
+
+    def _adopt(
+        self, model: Model, stronger: Model, step: int, branch: int, lits: list[str],
+        sensed: list[clingo.Symbol],
+    ) -> Model:
+        """After the world's answer: the stronger plan found while acting, if it agrees
+        with what was executed (it was solved with it) and sensed (it projected every
+        result, and the goal is still reached below the node the results lead to); a
+        ``plan`` event with ``"acting"`` (the step whose actions ran).  Otherwise the
+        current plan."""
+        child = _follow(stronger, step, branch, lits)
+        if not self._agrees(stronger, step + 1, child, sensed):
+            return model
+        self.thinking[-1]["adopted"] = True
+        self.think_next = stronger.horizon + 1
+        self._plan_event(stronger, self.thinking[-1]["ms"], step + 1, child, acting=step)
+        return stronger
 
     def _elapsed(self) -> float:
         return time.perf_counter() - self.start
@@ -528,7 +673,9 @@ class Controller:
             + f"; clock {self.clock} s at step {step}"
         )
 
-    def _plan_event(self, model: Model, ms: float, step: int = 0, branch: int = 0) -> None:
+    def _plan_event(
+        self, model: Model, ms: float, step: int = 0, branch: int = 0, acting: int | None = None
+    ) -> None:
         p = model.plan
         event = {
             "event": "plan",
@@ -547,6 +694,8 @@ class Controller:
         }
         if self.timed and self.deadlines:
             event["deadlines"] = self.arrivals(model, step, branch)
+        if acting is not None:  # found while the actions of this step ran (hapx.acting)
+            event["acting"] = acting
         self.emit(event)
 
     def _report(self, model: Model, step: int, branch: int, reported: set[str]) -> None:

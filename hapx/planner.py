@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import functools
 import sys
+import threading
 import time
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
@@ -348,8 +349,12 @@ class Planner:
         timeout: float | None = None,
         on_model: Callable[[clingo.Model], None] | None = None,
         assumptions: Sequence[tuple[clingo.Symbol, bool]] = (),
+        stop: threading.Event | None = None,
     ) -> SolveResult:
-        """Solve at ``horizon``; the last (for optimisation: best) model is the plan."""
+        """Solve at ``horizon``; the last (for optimisation: best) model is the plan.
+        ``stop``: the search is cancelled as soon as it is set (hapx.acting: the world
+        answered while the controller planned ahead), a time-out as far as the result
+        goes."""
         start = time.perf_counter()
         self.set_horizon(horizon)
         found: list[list[clingo.Symbol]] = []
@@ -363,7 +368,10 @@ class Planner:
                 on_model(model)
 
         with self.ctl.solve(on_model=keep, async_=True, assumptions=list(assumptions)) as handle:
-            finished = handle.wait(timeout) if timeout is not None else handle.wait()
+            if stop is not None:
+                finished = wait_unless(handle, timeout, stop)
+            else:
+                finished = handle.wait(timeout) if timeout is not None else handle.wait()
             if not finished:
                 handle.cancel()
             result = handle.get()
@@ -374,6 +382,20 @@ class Planner:
         if not finished or result.interrupted:
             return SolveResult("timeout", horizon, {}, ms)
         return SolveResult("no-plan", horizon, {}, ms)
+
+
+def wait_unless(
+    handle: clingo.SolveHandle, timeout: float | None, stop: threading.Event
+) -> bool:
+    """Wait for ``handle`` up to ``timeout`` seconds (None: no limit), in slices of
+    10 ms, and give up as soon as ``stop`` is set.  True: the search finished."""
+    end = None if timeout is None else time.perf_counter() + timeout
+    while True:
+        left = 0.01 if end is None else min(0.01, end - time.perf_counter())
+        if left <= 0 or stop.is_set():
+            return bool(handle.wait(0))
+        if handle.wait(left):
+            return True
 
 
 def plan(

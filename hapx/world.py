@@ -23,6 +23,7 @@ World file: ASP facts ``true(F).`` (F true at step 0, every other fluent false),
 from __future__ import annotations
 
 import re
+import time
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -296,6 +297,9 @@ class SimulatedWorld:
     Failed actions (preconditions false in the true state) have no effect and sense nothing.
     Exogenous actions of the world file take effect like executed actions (their
     conditional effects evaluated at their step; preconditions, if any, must hold).
+    ``act_seconds``: real seconds that ``execute`` takes for a step at which the agent
+    acts (a sleep; idle steps take none), so that the controller plans while it acts
+    (hapx.acting; ``online --act-seconds S``).  It does not change ``took``.
     """
 
     def __init__(
@@ -306,7 +310,11 @@ class SimulatedWorld:
         *,
         durations: Mapping[str, int] | None = None,
         initial: Sequence[HiddenLiteral] | None = None,
+        act_seconds: float = 0.0,
     ) -> None:
+        if not 0 <= act_seconds < float("inf"):
+            raise ValueError(f"act_seconds {act_seconds}: expected seconds >= 0")
+        self.act_seconds = act_seconds
         self.world_file = world_file
         self._p = _Problem(facts)
         self._durations = dict(durations or {})
@@ -366,14 +374,24 @@ class SimulatedWorld:
 
     @classmethod
     def from_file(
-        cls, facts: str, path: str | Path, *, durations: Mapping[str, int] | None = None
+        cls,
+        facts: str,
+        path: str | Path,
+        *,
+        durations: Mapping[str, int] | None = None,
+        act_seconds: float = 0.0,
     ) -> SimulatedWorld:
         """Read the world file at ``path``."""
         try:
             text = Path(path).read_text(encoding="utf-8")
         except (OSError, UnicodeDecodeError) as exc:
             raise InputError(str(path), 1, 1, f"cannot read world file: {exc}") from None
-        return cls(facts, text, str(path), durations=durations)
+        return cls(facts, text, str(path), durations=durations, act_seconds=act_seconds)
+
+    @property
+    def takes_time(self) -> bool:
+        """Its steps take real time (``act_seconds``): the controller plans meanwhile."""
+        return self.act_seconds > 0
 
     # -- initial state ----------------------------------------------------
 
@@ -482,6 +500,8 @@ class SimulatedWorld:
                 raise WorldError(f"'{text}' is exogenous: the agent cannot execute it")
             acts.append(act)
         acts = _uniq(acts)
+        if acts and self.act_seconds > 0:
+            time.sleep(self.act_seconds)  # the robot acts; the controller thinks meanwhile
 
         out = Outcome()
         effective: list[Symbol] = []
@@ -560,6 +580,7 @@ def load_world(
     problem: str | Path | None = None,
     state: int | None = None,
     durations: Mapping[str, int] | None = None,
+    act_seconds: float = 0.0,
 ) -> SimulatedWorld:
     """The simulated world of a world file (SPEC §3) or of a CLG file's ``state``-th
     hidden state (SPEC §5; 1-based, default 1), whose literals are read against
@@ -568,8 +589,9 @@ def load_world(
         if domain is None or problem is None:
             raise ValueError("a CLG world needs the domain and problem files")
         literals = hidden_state(domain, problem, path, 1 if state is None else state)
-        return SimulatedWorld(facts, "", str(path), durations=durations, initial=literals)
+        return SimulatedWorld(facts, "", str(path), durations=durations, initial=literals,
+                              act_seconds=act_seconds)
     if state is not None:
         raise InputError(str(path), 1, 1, f"--state {state}: only a CLG world (a .pddl "
                          "file of hidden states) has numbered states")
-    return SimulatedWorld.from_file(facts, path, durations=durations)
+    return SimulatedWorld.from_file(facts, path, durations=durations, act_seconds=act_seconds)

@@ -102,6 +102,8 @@ class ProcessWorld:
         self._step = 0  # the step of the next request
         self._closed = False
         self.faulted = False  # it raised a WorldFault: not to be trusted with more
+        # some answer reported a 'took' of more than 0 seconds (hapx.acting.takes_time)
+        self.takes_time = False
         try:
             self.process = subprocess.Popen(
                 list(argv),
@@ -155,6 +157,8 @@ class ProcessWorld:
                 raise WorldFault(f"the world's answer to {what}: 'took' of {name!r} is "
                                  f"{seconds!r}, not a whole number of seconds >= 0")
             out.took[action] = seconds
+            if seconds > 0:  # a world whose steps take time: the controller thinks meanwhile
+                self.takes_time = True
         failed = answer.get("failed", [])
         if not isinstance(failed, list):
             raise WorldFault(f"the world's answer to {what}: 'failed' is not a list")
