@@ -26,11 +26,13 @@ is set at the step reached, and planning goes on from what is known then.
 
 from __future__ import annotations
 
+import threading
 import time
 from collections.abc import Callable, Sequence
 
 import clingo
 
+from hapx.acting import Acting, thinks
 from hapx.controller import Controller, Settings
 from hapx.explain import earliest_steps, without_goals
 from hapx.paths import (
@@ -42,7 +44,7 @@ from hapx.paths import (
 )
 from hapx.planner import split_atom
 from hapx.state import KnowledgeState, RollingUpdate, Update, update
-from hapx.world import World, WorldError
+from hapx.world import Outcome, World, WorldError
 
 Event = dict
 
@@ -182,6 +184,11 @@ class OnlineController:
         self.exo_forgotten = 0  # how many of them lie before the window (and were dropped)
         self.last_report: set[str] = set()
         self.start = time.perf_counter()
+        # planning while acting (prepare): per acted step, "step", "outcomes" (how many
+        # outcomes other than the path's were foreseen), "prepared" (how many got a
+        # plan before the answer), "interrupted" (the answer cancelled one), "adopted"
+        self.thinking: list[dict] = []
+        self.sensors = _sensors(facts)  # action -> the fluents it senses (hasKP/2)
 
     # -- events ---------------------------------------------------------------------
     def emit(self, event: Event) -> None:
@@ -215,6 +222,7 @@ class OnlineController:
         plan = self._new_plan(state, began)
         if plan is None:
             return self.events[-1]
+        thinking = thinks(self.s.think, self.world)
         step = 0
         while True:
             if self._goal_known(state):
@@ -235,7 +243,12 @@ class OnlineController:
                 self.emit({"event": kind, "action": action, "step": step, "branch": 0})
             if not actions:
                 self.narrative.append(clingo.Function("idle", [_num(step), _num(0)]))
-            outcome = self.world.execute(step, actions)
+            prepared: dict = {}
+            reports = None
+            if thinking:  # the world acts in a worker thread; plan for the other outcomes
+                outcome, reports, prepared = self._act_and_prepare(plan, state, step, actions)
+            else:
+                outcome = self.world.execute(step, actions)
             answered = time.perf_counter()
             refused = [a for a in outcome.failed if a in self.requestable]
             if refused:  # not done: no narrative, and not requested again in this run
@@ -244,13 +257,17 @@ class OnlineController:
                 self.narrative.append(clingo.Function("sensed", [_term(lit), _num(step)]))
                 self.emit({"event": "sensed", "literal": lit, "step": step})
             step += 1
-            self._monitor(step)
+            self._monitor(step, reports)
             new = self._update(step)
             if new is None:
                 return self.events[-1]
             state = new
             if not self._agrees(plan, state):
-                plan = self._new_plan(state, answered)
+                ready = prepared.get(_observed(outcome, reports))
+                if ready is not None and ready[0] == state:  # planned while acting
+                    plan = self._adopt(ready[1], state, answered, step - 1)
+                else:
+                    plan = self._new_plan(state, answered)
                 if plan is None:
                     return self.events[-1]
             else:
@@ -278,8 +295,11 @@ class OnlineController:
         self.rolling = None
         self.updater = None
 
-    def _monitor(self, step: int) -> None:
-        reports = self.world.monitor(step)
+    def _monitor(self, step: int, reports: list[str] | None = None) -> None:
+        """Feed the monitoring reports of ``step`` (asked for now, unless given: the
+        worker of hapx.acting asked already)."""
+        if reports is None:
+            reports = self.world.monitor(step)
         for lit in reports:
             self.narrative.append(clingo.Function("sensed", [_term(lit), _num(step)]))
             if lit not in self.last_report:
@@ -444,31 +464,164 @@ class OnlineController:
         assumed = {(lit, t) for t, lit in plan.assumed.items() if t == state.step - 1}
         return projected <= state.knows and assumed <= state.knows
 
-    def _new_plan(self, state: KnowledgeState, since: float) -> PathPlan | None:
+    # -- planning while acting -------------------------------------------------------
+    def _act_and_prepare(
+        self, plan: PathPlan, state: KnowledgeState, step: int, actions: list[str]
+    ) -> tuple[Outcome, list[str], dict]:
+        """Execute the step in a worker thread (hapx.acting, monitoring the next step
+        too) and meanwhile prepare, for each outcome the path does not assume
+        (``_outcomes``), the state it would give and a path from there.  A plan for an
+        outcome that the world's answer is not is cancelled at once.  The outcome, the
+        reports, and {observations: (state, path)} of the prepared plans."""
+        outcomes = self._outcomes(plan, state, step, actions)
+        record = {"step": step, "outcomes": len(outcomes), "prepared": 0,
+                  "interrupted": False, "adopted": False}
+        self.thinking.append(record)
+        stop = threading.Event()  # set by the worker: interrupt the plan being made
+        got = threading.Event()  # the answer is in (real)
+        current: list[tuple | None] = [None]  # the outcome being planned for
+        real: list[tuple | None] = [None]
+
+        def answered(outcome: Outcome, reports: list[str] | None) -> None:  # the worker
+            real[0] = _observed(outcome, reports)
+            got.set()
+            if real[0] != current[0]:
+                stop.set()  # the plan being made is for another outcome: interrupt it
+
+        acting = Acting(self.world, step, actions, monitor=True, on_answer=answered)
+        prepared: dict = {}
+        for observed in outcomes:
+            current[0] = observed
+            stop.clear()
+            if got.is_set() and real[0] != observed:  # answered, and not this outcome
+                record["interrupted"] = bool(prepared) or observed is not outcomes[0]
+                break
+            sensed, reports = observed
+            narrative = [
+                *self.narrative,
+                *(clingo.Function("sensed", [_term(lit), _num(step)]) for lit in sensed),
+                *(clingo.Function("sensed", [_term(lit), _num(step + 1)]) for lit in reports),
+            ]
+            hypothetical = self._hypothetical_update(step + 1, narrative)
+            if hypothetical is None or self._goal_known(hypothetical):
+                continue
+            res = self._search(hypothetical, stop)
+            if res.plan is not None:
+                prepared[observed] = (hypothetical, res.plan)
+                record["prepared"] += 1
+            elif stop.is_set():
+                record["interrupted"] = True
+                break
+        current[0] = None
+        outcome, reports = acting.result()
+        assert reports is not None
+        return outcome, reports, prepared
+
+    def _outcomes(
+        self, plan: PathPlan, state: KnowledgeState, step: int, actions: list[str]
+    ) -> list[tuple[frozenset[str], frozenset[str]]]:
+        """The observations (sensing results at ``step``, monitoring reports of
+        ``step + 1``) the path expects of this step, with the value of one observed
+        fluent flipped: one outcome per fluent, sensed fluents first.  What the path
+        expects: the result it assumes, else what the state knows; the reports of every
+        fluent whose mon_F it projects for step + 1, with the value it projects.  Then,
+        for a sensed fluent that is also reported, the outcome where the report alone
+        differs (it changed right after it was sensed).  No outcomes when it cannot
+        tell what the path expects: an outcome not foreseen is planned for after the
+        answer, as without thinking."""
+        now = state.now()
+        sensed: list[str] = []
+        for action in actions:
+            for f in self.sensors.get(action, ()):
+                assumed = plan.assumed.get(step)
+                if assumed in (f, f"neg({f})"):
+                    sensed.append(assumed)
+                elif f in now or f"neg({f})" in now:
+                    sensed.append(f if f in now else f"neg({f})")
+                else:
+                    return []
+        projected = {lit for lit, t in plan.projected.get(step + 1, ()) if t == step + 1}
+        reports: list[str] = []
+        for lit in sorted(projected):
+            if lit.startswith("mon_"):
+                f = lit[4:]
+                if f in projected or f"neg({f})" in projected:
+                    reports.append(f if f in projected else f"neg({f})")
+                else:
+                    return []
+        def flip(lits: list[str], f: str) -> frozenset[str]:
+            return frozenset(
+                (f"neg({f})" if lit == f else f) if _fluent(lit) == f else lit for lit in lits
+            )
+
+        out = []
+        for f in dict.fromkeys(_fluent(lit) for lit in [*sensed, *reports]):
+            out.append((flip(sensed, f), flip(reports, f)))
+        # a sensed fluent that changes right after it was sensed (Mary closes the door
+        # the chair has just seen open): the report alone differs
+        for f in dict.fromkeys(_fluent(lit) for lit in sensed):
+            if any(_fluent(lit) == f for lit in reports):
+                out.append((frozenset(sensed), flip(reports, f)))
+        return out
+
+    def _hypothetical_update(
+        self, step: int, narrative: list[clingo.Symbol]
+    ) -> KnowledgeState | None:
+        """The state at ``step`` that ``narrative`` would give, by the first update that
+        ``_update`` tries (from the state one step before); no events, nothing kept."""
+        base = self.states.get(step - 1)
+        if base is None:
+            return None
+        narrative = [a for a in narrative if _step_of(a) >= step - 1]
+        allowed = self._exo_allowed(step, step - 1)
+        if self.rolling_ok:
+            if self.updater is None:
+                self.updater = RollingUpdate(self.goalless, self.window, self.consts, REDERIVE + 1)
+            return self.updater.update(base, narrative, step, allowed).state
+        return update(self.goalless, base, narrative, step, self.consts, allowed).state
+
+    def _adopt(
+        self, plan: PathPlan, state: KnowledgeState, since: float, acting: int
+    ) -> PathPlan:
+        """The path prepared while the actions of step ``acting`` ran, for exactly the
+        state the world's answer gave: its ``plan`` event (``"acting"``), at once."""
+        ms = (time.perf_counter() - since) * 1000
+        self.decision_ms.append(ms)
+        self.replan_ms.append(ms)
+        self.thinking[-1]["adopted"] = True
+        self.plan = plan
+        self._plan_event(plan, state, ms, acting)
+        return plan
+
+    def _search(self, state: KnowledgeState, stop: threading.Event | None = None) -> PathResult:
+        """A path from ``state`` to the goal (the rolling program, or one per state)."""
         remaining = max(self._remaining(), 0.0)
-        res: PathResult
         if self.rolling_ok:
             if self.rolling is None:  # one ground program for the rest of this goal
                 self.rolling = RollingPlanner(
                     self.goalless, self.plan_window, self.consts, self.s.options
                 )
-            res = self.rolling.plan(
+            return self.rolling.plan(
                 state,
                 max_horizon=self.s.max_horizon,
                 timeout=remaining,
                 schedule=self.schedule,
                 goal=self.goal_lits,
+                stop=stop,
             )
-        else:
-            res = plan_path(
-                self.facts,
-                state,
-                max_horizon=self.s.max_horizon,
-                consts=self.consts,
-                options=self.s.options,
-                timeout=remaining,
-                schedule=self.schedule,
-            )
+        return plan_path(
+            self.facts,
+            state,
+            max_horizon=self.s.max_horizon,
+            consts=self.consts,
+            options=self.s.options,
+            timeout=remaining,
+            schedule=self.schedule,
+            stop=stop,
+        )
+
+    def _new_plan(self, state: KnowledgeState, since: float) -> PathPlan | None:
+        res = self._search(state)
         ms = (time.perf_counter() - since) * 1000
         self.decision_ms.append(ms)
         if self.plan is not None:  # every plan after the first
@@ -489,8 +642,13 @@ class OnlineController:
             return None
         plan = res.plan
         self.plan = plan
-        self.emit(
-            {
+        self._plan_event(plan, state, ms)
+        return plan
+
+    def _plan_event(
+        self, plan: PathPlan, state: KnowledgeState, ms: float, acting: int | None = None
+    ) -> None:
+        event = {
                 "event": "plan",
                 "horizon": plan.horizon,
                 "strength": None,
@@ -510,13 +668,34 @@ class OnlineController:
                     for t, acts in sorted(plan.actions.items())
                     for a in acts
                 ],
-            }
-        )
-        return plan
+        }
+        if acting is not None:  # prepared while the actions of this step ran
+            event["acting"] = acting
+        self.emit(event)
 
 
 def _fluent(lit: str) -> str:
     return lit[4:-1] if lit.startswith("neg(") else lit
+
+
+def _observed(outcome: Outcome, reports: list[str] | None) -> tuple | None:
+    """The observations of one answer of the world, as ``_outcomes`` writes them; None
+    when an action failed (a refused request changes the program: nothing prepared
+    applies)."""
+    if outcome.failed:
+        return None
+    return frozenset(outcome.sensed), frozenset(reports or ())
+
+
+def _sensors(facts: str) -> dict[str, list[str]]:
+    """action -> the fluents it senses (hasKP/2 of the facts)."""
+    ctl = clingo.Control(logger=lambda c, m: None)
+    ctl.add("base", [], facts)
+    ctl.ground([("base", [])])
+    out: dict[str, list[str]] = {}
+    for a in ctl.symbolic_atoms.by_signature("hasKP", 2):
+        out.setdefault(str(a.symbol.arguments[0]), []).append(str(a.symbol.arguments[1]))
+    return out
 
 
 def _step_of(atom: clingo.Symbol) -> int:

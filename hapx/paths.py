@@ -15,6 +15,7 @@ or ``"geometric"`` (bound, then each horizon half as long again), see
 from __future__ import annotations
 
 import functools
+import threading
 import time
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
@@ -109,10 +110,12 @@ def plan_path(
     timeout: float | None = None,
     schedule: str = "linear",
     extra: str = "",
+    stop: threading.Event | None = None,
 ) -> PathResult:
     """A path plan from ``state`` reaching the goal within ``max_horizon`` steps of it
     (the longest path tried; horizons are absolute in the plan).  ``extra``: more rules
-    for the program (hapx.expand forbids paths it has found wanting with them)."""
+    for the program (hapx.expand forbids paths it has found wanting with them).
+    ``stop``: give up (a time-out) as soon as it is set (hapx.acting)."""
     began = time.perf_counter()
     bound = lower_bound(facts, state, max_horizon)
     if bound is None:
@@ -132,7 +135,7 @@ def plan_path(
         options,
         extra_program=state.facts() + extra,
     )
-    return search(planner, state.step, 0, bound, max_horizon, schedule, began, timeout)
+    return search(planner, state.step, 0, bound, max_horizon, schedule, began, timeout, stop)
 
 
 def search(
@@ -144,6 +147,7 @@ def search(
     schedule: str,
     began: float,
     timeout: float | None,
+    stop: threading.Event | None = None,
 ) -> PathResult:
     """Try the path lengths of ``horizons`` in ``planner`` (whose program starts at step
     ``start``; ``offset`` is added to the steps it reports): the first plan found, or
@@ -156,12 +160,12 @@ def search(
             status = "timeout"
             break
         remaining = None if timeout is None else timeout - (time.perf_counter() - began)
-        if remaining is not None and remaining <= 0:
+        if (remaining is not None and remaining <= 0) or (stop is not None and stop.is_set()):
             status = "timeout"
             break
         tried.append(length)
         found: list[list[clingo.Symbol]] = []
-        res = planner.solve(horizon, timeout=remaining, on_model=_keeper(found))
+        res = planner.solve(horizon, timeout=remaining, on_model=_keeper(found), stop=stop)
         if found:
             ms = (time.perf_counter() - began) * 1000
             path = read_path(found[0], start, horizon, ms, offset)
@@ -274,9 +278,10 @@ class RollingPlanner:
         timeout: float | None = None,
         schedule: str = "linear",
         goal: Sequence[str] = (),
+        stop: threading.Event | None = None,
     ) -> PathResult:
         """A path from ``state`` to ``goal`` (literals, weak: the goal/1 externals of
-        rolling.lp; the facts' own goals when empty)."""
+        rolling.lp; the facts' own goals when empty); ``stop``: as plan_path's."""
         began = time.perf_counter()
         goal = list(goal) or reachability(self.facts).goal
         bound = lower_bound(self.facts, state, max_horizon, goal)
@@ -284,5 +289,5 @@ class RollingPlanner:
             return PathResult("no-plan", None, None, None, (time.perf_counter() - began) * 1000)
         offset = self._switch(state, goal)
         return search(
-            self.planner, self.window, offset, bound, max_horizon, schedule, began, timeout
+            self.planner, self.window, offset, bound, max_horizon, schedule, began, timeout, stop
         )
