@@ -475,7 +475,7 @@ class OnlineController:
         reports, and {observations: (state, path)} of the prepared plans."""
         outcomes = self._outcomes(plan, state, step, actions)
         record = {"step": step, "outcomes": len(outcomes), "prepared": 0,
-                  "interrupted": False, "adopted": False}
+                  "interrupted": False, "adopted": False, "done": False}
         self.thinking.append(record)
         stop = threading.Event()  # set by the worker: interrupt the plan being made
         got = threading.Event()  # the answer is in (real)
@@ -513,6 +513,7 @@ class OnlineController:
                 record["interrupted"] = True
                 break
         current[0] = None
+        record["done"] = True
         outcome, reports = acting.result()
         assert reports is not None
         return outcome, reports, prepared
