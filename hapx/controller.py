@@ -204,6 +204,7 @@ class Controller:
         # answer needed a re-plan); think_next: the horizon the extension goes on from
         self.thinking: list[dict] = []
         self.think_next = 0
+        self.must_replan = False  # the narrative lost something the plan counted on
 
     # -- solver ---------------------------------------------------------------------
     @staticmethod
@@ -379,6 +380,10 @@ class Controller:
                     self.emit(
                         {"event": "took", "step": step, "seconds": seconds, "planned": planned}
                     )
+            refused = [a for a in outcome.failed if f"requestable({a})." in self.facts]
+            if refused:  # not done: out of the narrative, and not requested again
+                self._refused(step, branch, refused)
+                stronger = None  # found with the request in the narrative
             sensed = []
             for lit in outcome.sensed:
                 atom = clingo.Function("sensed", [clingo.parse_term(lit), clingo.Number(step)])
@@ -396,6 +401,24 @@ class Controller:
                 return self.events[-1]
             self.model = model
             self._report(model, step, branch, reported)
+
+    def _refused(self, step: int, branch: int, refused: list[str]) -> None:
+        """Requests the world did not carry out (it lists them in ``failed``): their
+        exec/3 leaves the narrative (idle/2 takes its place if nothing else was done at
+        the node), their requestable/1 facts go (a new solver: the plans of the rest of
+        the run do not count on them), and the plan is solved anew (``_replan``)."""
+        here = (clingo.Number(step), clingo.Number(branch))
+        gone = {clingo.Function("exec", [clingo.parse_term(a), *here]) for a in refused}
+        self.narrative = [a for a in self.narrative if a not in gone]
+        self.pending = [a for a in self.pending if a not in gone]
+        for action in refused:
+            self.emit({"event": "refused", "action": action, "step": step})
+            self.facts = self.facts.replace(f"requestable({action}).", "")
+            self.exogenous.add(action)  # an exogenous action like any other now
+        if not any(a.match("exec", 3) and tuple(a.arguments[1:]) == here for a in self.narrative):
+            self._feed(clingo.Function("idle", list(here)))
+        self.planner = None
+        self.must_replan = True
 
     def _monitor(self, step: int) -> None:
         """Feed the monitoring reports of the state at ``step``; an event when one changed."""
@@ -416,7 +439,8 @@ class Controller:
             self.decision_ms.append((time.perf_counter() - start) * 1000)
             self._fail(missed)
             return None
-        if self._agrees(old, step, branch, pending):
+        must, self.must_replan = self.must_replan, False
+        if not must and self._agrees(old, step, branch, pending):
             self.decision_ms.append((time.perf_counter() - start) * 1000)
             return old
         if self.thinking and self.thinking[-1]["step"] == step - 1:

@@ -81,3 +81,17 @@ def test_tree_controller_sends_the_request_too() -> None:
     make_controller(facts, world, Settings(budget=600, paths=False), events.append).run()
     assert {"event": "request", "action": "fixdoor(d1)", "step": 0, "branch": 0} in events
     assert events[-1] == {"event": "goal", "step": 3}
+
+
+def test_tree_controller_refused_request_re_plans_without_it() -> None:
+    """The tree controller too: a refused request leaves the narrative (the door is
+    not fixed), the next plan may not request it again, and with the only door broken
+    there is none: the run fails at step 1, before it opens the broken door."""
+    facts = translate(DOMAIN, PROBLEM)
+    events: list[dict] = []
+    world = SimulatedWorld.from_file(facts, str(REPO / "domains/maintenance/world_refused.lp"))
+    make_controller(facts, world, Settings(budget=600, paths=False), events.append).run()
+    kinds = [e["event"] for e in events]
+    assert {"event": "refused", "action": "fixdoor(d1)", "step": 0} in events
+    assert kinds.count("request") == 1 and "exec" not in kinds
+    assert events[-1]["event"] == "failed" and "no plan from step 1" in events[-1]["reason"]
