@@ -455,14 +455,20 @@ class OnlineController:
         """The path still holds: the state knows all the path projected about the
         present (so this step's actions are executable: their conditions are about the
         present; every step is checked anew, so no action whose conditions are unknown
-        is executed), the sensing result it assumed at the last step came, and the path
+        is executed), the sensing result it assumed at the last step came, nothing it
+        assumed or projected about an earlier step is known false now (an explanation or
+        a postdiction may say so later: the path's rest was planned on it), and the path
         goes on from here."""
         if state.step > plan.horizon:
             return False
         projected = plan.projected.get(state.step, frozenset())
         # what the path assumed of the sensing it did: known one step after it
         assumed = {(lit, t) for t, lit in plan.assumed.items() if t == state.step - 1}
-        return projected <= state.knows and assumed <= state.knows
+        if not (projected <= state.knows and assumed <= state.knows):
+            return False
+        before = [(lit, t) for t, lit in plan.assumed.items() if t < state.step]
+        before += [k for t, ks in plan.projected.items() if t < state.step for k in ks]
+        return not any((_complement(lit), t) in state.knows for lit, t in before)
 
     # -- planning while acting -------------------------------------------------------
     def _act_and_prepare(
@@ -677,6 +683,10 @@ class OnlineController:
 
 def _fluent(lit: str) -> str:
     return lit[4:-1] if lit.startswith("neg(") else lit
+
+
+def _complement(lit: str) -> str:
+    return lit[4:-1] if lit.startswith("neg(") else f"neg({lit})"
 
 
 def _observed(outcome: Outcome, reports: list[str] | None) -> tuple | None:

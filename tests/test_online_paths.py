@@ -342,3 +342,21 @@ def test_with_exogenous_actions_allowed_the_same_report_is_explained() -> None:
     assert not [e for e in ctl.events if e["event"] == "contradiction"]
     assert {"event": "explained", "action": "exoclosed(d1)", "step": 2} in ctl.events
     assert ctl.events[-1] == {"event": "goal", "step": 7}
+
+
+def test_a_path_whose_assumption_is_now_known_false_is_given_up() -> None:
+    """A path that assumed open(d1) at step 1 (and projected it there) is not kept at
+    step 3 once the state knows neg(open(d1)) at step 1 (an explanation or a
+    postdiction said so), even though all it projected about step 3 holds."""
+    from hapx.paths import PathPlan
+    from hapx.state import KnowledgeState
+
+    plan = PathPlan(start=0, horizon=5, goal_at=5, actions={},
+                    assumed={1: "open(d1)"},
+                    projected={2: frozenset({("open(d1)", 1)}), 3: frozenset({("at(c)", 3)})})
+    holds = KnowledgeState(3, frozenset({("at(c)", 3), ("open(d1)", 1)}))
+    assert OnlineController._agrees(None, plan, holds)  # type: ignore[arg-type]
+    contradicted = KnowledgeState(3, frozenset({("at(c)", 3), ("neg(open(d1))", 1)}))
+    assert not OnlineController._agrees(None, plan, contradicted)  # type: ignore[arg-type]
+    forgotten = KnowledgeState(3, frozenset({("at(c)", 3)}))  # not known false: kept
+    assert OnlineController._agrees(None, plan, forgotten)  # type: ignore[arg-type]
