@@ -338,7 +338,6 @@ class Controller:
         self.model = model
         step, branch = 0, 0
         reported: set[str] = set()
-        thinking = thinks(self.s.think, self.world)
         while True:
             self.path.append((step, branch))
             if model.has("wGoal", step, branch):
@@ -365,7 +364,8 @@ class Controller:
             if not actions:
                 self._feed(clingo.Function("idle", [clingo.Number(step), clingo.Number(branch)]))
             stronger = None
-            if thinking:  # the world acts in a worker thread, the solver looks further
+            # asked at every step: a world process tells with its first answers
+            if thinks(self.s.think, self.world):  # the world acts in a worker thread
                 acting = Acting(self.world, step, actions)
                 stronger = self._think(model, step, branch, acting)
                 outcome, _ = acting.result()

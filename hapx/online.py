@@ -222,7 +222,6 @@ class OnlineController:
         plan = self._new_plan(state, began)
         if plan is None:
             return self.events[-1]
-        thinking = thinks(self.s.think, self.world)
         step = 0
         while True:
             if self._goal_known(state):
@@ -245,7 +244,8 @@ class OnlineController:
                 self.narrative.append(clingo.Function("idle", [_num(step), _num(0)]))
             prepared: dict = {}
             reports = None
-            if thinking:  # the world acts in a worker thread; plan for the other outcomes
+            # asked at every step: a world process tells with its first answers
+            if thinks(self.s.think, self.world):  # plan for the other outcomes meanwhile
                 outcome, reports, prepared = self._act_and_prepare(plan, state, step, actions)
             else:
                 outcome = self.world.execute(step, actions)

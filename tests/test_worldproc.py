@@ -130,7 +130,9 @@ def test_answers_are_read_as_clingo_terms() -> None:
               "'took': {'doopen( d1 )': 2}, 'failed': ['doopen(d1)']}), flush=True)\n")
     with ProcessWorld([sys.executable, "-c", script], fluents=DOOR_FLUENTS) as world:
         assert world.monitor(0) == ["neg(open(d1))"]
+        assert not world.takes_time
         out = world.execute(0, ["doopen(d1)"])
+        assert world.takes_time  # it reported a took > 0: planning while acting is on
         assert (out.sensed, out.took, out.failed) == (["open(d1)"], {"doopen(d1)": 2},
                                                       ["doopen(d1)"])
 
@@ -179,19 +181,22 @@ def test_a_command_that_cannot_start_is_a_fault() -> None:
 
 def test_the_case_study_over_the_protocol_lives_the_same_story() -> None:
     """examples/world_server.py serving domains/baall/world.lp: the same events as the
-    simulator in process (but the planning times), the goal, and the server gone."""
+    simulator in process (but the planning times, and whether a plan was prepared while
+    acting: the server reports took, so the controller plans while acting), the goal,
+    and the server gone."""
     facts = translate(*BAALL)
 
     def story(world) -> list[dict]:
         ctl = OnlineController(facts, world, Settings(max_actions=1))
         ctl.run()
-        return [{k: v for k, v in e.items() if k != "ms"} for e in ctl.events]
+        return [{k: v for k, v in e.items() if k not in ("ms", "acting")} for e in ctl.events]
 
     local = story(SimulatedWorld.from_file(facts, "domains/baall/world.lp"))
     world = ProcessWorld([sys.executable, str(SERVER), *BAALL, "domains/baall/world.lp"],
                          fluents=fluents_of(facts))
     remote = story(world)
     world.end(remote[-1]["event"])
+    assert world.takes_time
     assert remote == local
     assert remote[-1] == {"event": "goal", "step": 13}
     assert {"event": "postdicted", "literal": "ab_doopen(d1)", "step": 0} in remote
@@ -275,10 +280,11 @@ def test_cli_the_case_study_through_world_cmd_is_the_same_as_with_world() -> Non
                                                        world]))
     assert direct.returncode == remote.returncode == 0, remote.stderr
 
-    def strip(evs: list[dict]) -> list[dict]:
-        return [{k: v for k, v in e.items() if k != "ms"} for e in evs]
+    def strip(evs: list[dict]) -> list[dict]:  # the server reports took: remote thinks
+        return [{k: v for k, v in e.items() if k not in ("ms", "acting")} for e in evs]
 
     assert strip(events(remote)) == strip(events(direct))
+    assert not any("acting" in e for e in events(direct))  # an instant world: no thinking
     assert events(remote)[-1] == {"event": "goal", "step": 13}
 
 
