@@ -15,6 +15,7 @@ or ``"geometric"`` (bound, then each horizon half as long again), see
 from __future__ import annotations
 
 import functools
+import threading
 import time
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
@@ -118,10 +119,12 @@ def plan_path(
     timeout: float | None = None,
     schedule: str = "linear",
     extra: str = "",
+    stop: threading.Event | None = None,
 ) -> PathResult:
     """A path plan from ``state`` reaching the goal within ``max_horizon`` steps of it
     (the longest path tried; horizons are absolute in the plan).  ``extra``: more rules
-    for the program (hapx.expand forbids paths it has found wanting with them)."""
+    for the program (hapx.expand forbids paths it has found wanting with them).
+    ``stop``: give up (a time-out) as soon as it is set (hapx.acting)."""
     began = time.perf_counter()
     bound = lower_bound(facts, state, max_horizon)
     if bound is None:
@@ -141,7 +144,8 @@ def plan_path(
         options,
         extra_program=state.facts() + extra,
     )
-    return search(planner, state.step, 0, bound, max_horizon, schedule, began, timeout)
+    return search(planner, state.step, 0, bound, max_horizon, schedule, began, timeout,
+                  stop=stop)
 
 
 def search(
@@ -154,6 +158,7 @@ def search(
     began: float,
     timeout: float | None,
     hint: int | None = None,
+    stop: threading.Event | None = None,
 ) -> PathResult:
     """Try the path lengths of ``horizons`` in ``planner`` (whose program starts at step
     ``start``; ``offset`` is added to the steps it reports): the first plan found, or
@@ -166,12 +171,12 @@ def search(
             status = "timeout"
             break
         remaining = None if timeout is None else timeout - (time.perf_counter() - began)
-        if remaining is not None and remaining <= 0:
+        if (remaining is not None and remaining <= 0) or (stop is not None and stop.is_set()):
             status = "timeout"
             break
         tried.append(length)
         found: list[list[clingo.Symbol]] = []
-        res = planner.solve(horizon, timeout=remaining, on_model=_keeper(found))
+        res = planner.solve(horizon, timeout=remaining, on_model=_keeper(found), stop=stop)
         if found:
             ms = (time.perf_counter() - began) * 1000
             path = read_path(found[0], start, horizon, ms, offset)
@@ -285,9 +290,10 @@ class RollingPlanner:
         schedule: str = "linear",
         goal: Sequence[str] = (),
         hint: int | None = None,
+        stop: threading.Event | None = None,
     ) -> PathResult:
         """A path from ``state`` to ``goal`` (literals, weak: the goal/1 externals of
-        rolling.lp; the facts' own goals when empty)."""
+        rolling.lp; the facts' own goals when empty); ``stop``: as plan_path's."""
         began = time.perf_counter()
         goal = list(goal) or reachability(self.facts).goal
         bound = lower_bound(self.facts, state, max_horizon, goal)
@@ -296,5 +302,5 @@ class RollingPlanner:
         offset = self._switch(state, goal)
         return search(
             self.planner, self.window, offset, bound, max_horizon, schedule, began, timeout,
-            hint,
+            hint, stop,
         )

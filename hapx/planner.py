@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import functools
 import sys
+import threading
 import time
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
@@ -319,10 +320,15 @@ class Planner:
         timeout: float | None = None,
         on_model: Callable[[clingo.Model], None] | None = None,
         assumptions: Sequence[tuple[clingo.Symbol, bool]] = (),
+        stop: threading.Event | None = None,
     ) -> SolveResult:
-        """Solve at ``horizon``; the last (for optimisation: best) model is the plan."""
+        """Solve at ``horizon``; the last (for optimisation: best) model is the plan.
+        ``stop``: the search is cancelled as soon as it is set (hapx.acting: the world
+        answered while the controller planned ahead), a time-out as far as the result
+        goes."""
         self.set_horizon(horizon)
-        res = self.solver.solve(timeout, on_model, assumptions, read=None if on_model else "atoms")
+        res = self.solver.solve(timeout, on_model, assumptions,
+                                read=None if on_model else "atoms", stop=stop)
         self.values = res.values
         if res.found:
             plan = {} if on_model else plan_from_atoms(res.atoms, horizon)

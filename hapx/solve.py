@@ -173,6 +173,7 @@ class Solver:
         read: str | None = "atoms",
         keep: str = "last",
         settle: float | None = None,
+        stop: threading.Event | None = None,
     ) -> Result:
         """Solve asynchronously for at most ``timeout`` seconds (None: no limit).
 
@@ -181,7 +182,9 @@ class Solver:
         optimisation: the best so far) or ``"all"``.  ``on_model`` may return False to
         stop the search (the result is then a plan, not a time-out).  ``settle``: once
         a model is found, search at most this many seconds more for a better one
-        (optimisation with a budget: the best model so far is the plan)."""
+        (optimisation with a budget: the best model so far is the plan).  ``stop``: the
+        search is cancelled as soon as it is set (hapx.acting: the world answered while
+        the controller planned ahead), a time-out unless a model was found."""
         began = time.perf_counter()
         if self.theory is not None:
             self.theory.prepare(self.ctl)
@@ -215,10 +218,10 @@ class Solver:
             with self._lock:
                 self._handle = handle
             try:
-                if settle is None:
+                if settle is None and stop is None:
                     finished = handle.wait(timeout) if timeout is not None else handle.wait()
                 else:
-                    finished = self._wait_settled(handle, began, timeout, settle, first_at)
+                    finished = self._wait_until(handle, began, timeout, settle, first_at, stop)
                 if not finished:
                     handle.cancel()
                 outcome = handle.get()
@@ -234,20 +237,21 @@ class Solver:
         return res
 
     @staticmethod
-    def _wait_settled(handle: clingo.SolveHandle, began: float, timeout: float | None,
-                      settle: float, first_at: list[float]) -> bool:
-        """Wait until the search ends, time is up, or ``settle`` seconds have passed
-        since the first model; True when the search ended by itself."""
+    def _wait_until(handle: clingo.SolveHandle, began: float, timeout: float | None,
+                    settle: float | None, first_at: list[float],
+                    stop: threading.Event | None) -> bool:
+        """Wait in slices of 10 ms until the search ends, time is up, ``settle`` seconds
+        have passed since the first model, or ``stop`` is set; True when the search
+        ended by itself."""
         end = None if timeout is None else began + timeout
         while True:
             now = time.perf_counter()
-            ends = [e for e in (end, first_at[0] + settle if first_at else None) if e is not None]
-            step = 0.05 if not ends else max(0.0, min(min(ends) - now, 0.05))
-            if handle.wait(step):
+            ends = [e for e in (end, first_at[0] + settle if first_at and settle is not None
+                                else None) if e is not None]
+            if (ends and now >= min(ends)) or (stop is not None and stop.is_set()):
+                return bool(handle.wait(0))
+            if handle.wait(min([0.01, *(e - now for e in ends)])):
                 return True
-            now = time.perf_counter()
-            if (end is not None and now >= end) or (first_at and now >= first_at[0] + settle):
-                return False
 
     def interrupt(self) -> None:
         """Stop the running solve (from another thread); it ends as a time-out unless
