@@ -1,4 +1,4 @@
-"""Online control: the loop of the seed's Figure "System Architecture".
+"""Online control with plan trees: the loop of the seed's Figure "System Architecture".
 
 Find a first weak plan by incrementing the horizon, start executing it at once,
 feed every executed action and every sensing result back into one running
@@ -8,6 +8,12 @@ Unexpected changes of monitored fluents are explained by abducing exogenous
 actions (``encodings/explain.lp``); with ``optimize`` the plans are chosen by the
 seed's quality criteria (``encodings/quality.lp``) while acting.
 
+The controller is in three parts: this loop (act, feed the world's answers back,
+keep or re-plan, events), the online solver it feeds (``hapx.tree_solver``:
+``TreeSolver`` and its plans, ``Model``) and the deadline bookkeeping
+(``hapx.deadlines``).  The path controller of ``hapx.online`` is the default for
+weak goals; this one serves --optimize, time and --from-scratch.
+
 The controller talks to the world only through ``hapx.world.World``
 (``monitor(step)``, ``execute(step, actions)``), so a robot can replace the
 simulator.  Events (SPEC §3) go to a callback as dictionaries.
@@ -15,112 +21,20 @@ simulator.  Events (SPEC §3) go to a callback as dictionaries.
 
 from __future__ import annotations
 
-import functools
-import threading
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import clingo
 
 from hapx.acting import Acting, thinks
 from hapx.deadlines import Deadlines
-from hapx.planner import Planner, encoding_files, plan_from_atoms
+from hapx.planner import Planner
+from hapx.solve import facts_of
+from hapx.tree_solver import SPARE_IDS, Model, TreeSolver, follow  # noqa: F401 (re-exported)
 from hapx.world import World, WorldError
 
 Event = dict
-
-
-@dataclass
-class Model:
-    """One answer set of the online program, with what the controller needs of it."""
-
-    horizon: int
-    atoms: list[clingo.Symbol]
-    plan: dict = field(default_factory=dict)
-    cost: tuple[int, ...] = ()  # clingo's cost vector (quality.lp's levels), if optimised
-
-    def has(self, name: str, *args: object) -> bool:
-        target = clingo.Function(name, [_term(a) for a in args])
-        return target in self._set
-
-    def __post_init__(self) -> None:
-        self._set = set(self.atoms)
-        self.plan = plan_from_atoms(self.atoms, self.horizon)
-
-    def actions_at(self, step: int, branch: int, exogenous: set[str]) -> list[str]:
-        return sorted(
-            str(a.arguments[0])
-            for a in self.atoms
-            if a.match("occ", 3)
-            and a.arguments[1].number == step
-            and a.arguments[2].number == branch
-            and str(a.arguments[0]) not in exogenous
-        )
-
-    @functools.cached_property
-    def durations(self) -> dict[tuple[int, int], int]:
-        """Seconds each node (step, branch) takes by the plan (time.lp's nodeDur)."""
-        return {
-            (a.arguments[0].number, a.arguments[1].number): a.arguments[2].number
-            for a in self.atoms
-            if a.match("nodeDur", 3)
-        }
-
-    def node_duration(self, step: int, branch: int) -> int:
-        """Seconds the node (step, branch) takes by the plan (0 without time.lp)."""
-        return self.durations.get((step, branch), 0)
-
-    def children(self, step: int, branch: int) -> list[tuple[int, str]]:
-        """(child, fluent) of the split at node (step, branch), if any."""
-        return [
-            (b["child"], b["literal"][4:-1])  # the child's literal is neg(F)
-            for b in self.plan["branches"]
-            if b["step"] == step and b["parent"] == branch and b["literal"]
-        ]
-
-    def reaches_goal_below(self, step: int, branch: int) -> bool:
-        """Some goal leaf lies in the subtree of node (step, branch)."""
-        below = {branch}
-        for t, b, c in sorted(self.plan_children()):
-            if t >= step and b in below:
-                below.add(c)
-        return any(leaf["goal"] and leaf["branch"] in below for leaf in self.plan["leaves"])
-
-    def plan_children(self) -> list[tuple[int, int, int]]:
-        """(step, parent, child) of every split, from the plan."""
-        return [(b["step"], b["parent"], b["child"]) for b in self.plan["branches"]]
-
-    def path_actions(self, step: int, branch: int) -> list[tuple[int, str]]:
-        """The actions the plan projects from (step, branch) on, staying in ``branch``."""
-        return sorted(
-            (a.arguments[1].number, str(a.arguments[0]))
-            for a in self.atoms
-            if a.match("occ", 3)
-            and a.arguments[1].number >= step
-            and a.arguments[2].number == branch
-        )
-
-
-def _follow(model: Model, step: int, branch: int, sensed: list[str]) -> int:
-    """The branch the real sensing results at node (step, branch) lead to in ``model``:
-    the child of a split whose fluent was sensed false, else ``branch``."""
-    for child, fluent in model.children(step, branch):
-        if f"neg({fluent})" in sensed:
-            return child
-    return branch
-
-
-def _term(value: object) -> clingo.Symbol:
-    if isinstance(value, clingo.Symbol):
-        return value
-    if isinstance(value, int):
-        return clingo.Number(value)
-    return clingo.parse_term(str(value))
-
-
-#: Branch ids kept free beyond the current branch when re-planning (Controller._spare_ids).
-SPARE_IDS = 2
 
 
 @dataclass
@@ -163,37 +77,19 @@ class Controller:
         settings: Settings | None = None,
         on_event: Callable[[Event], None] | None = None,
     ) -> None:
-        self.facts = facts
         self.world = world
         self.s = settings or Settings()
         self.on_event = on_event or (lambda e: None)
         self.exogenous, self.deadlines, has_durations = self._read_problem(facts)
         self.timed = bool(self.deadlines or has_durations) if self.s.timed is None else self.s.timed
-        names = ["hapx_base", "online", "explain", "request"] + (
-            ["quality"] if self.s.optimize else []
-        )
-        names += ["time"] if self.timed else []
-        self.encodings = encoding_files(names)
-        self.consts = {
-            "max_branch": self.s.max_branch,
-            "max_actions": self.s.max_actions,
-            "strong_goals": 0,
-            "weak_path": 0 if self.s.optimize else 1,
-            "exo_mod": self.s.exo_mod,
-            "max_exo": self.s.max_exo,
-            "past_window": self.s.past_window,
-        }
-        self.narrative: list[clingo.Symbol] = []
-        # time: (step, branch, seconds) of every executed node, the robot's clock (the
-        # sum of the real durations so far) and the start time of every lived node
+        # the robot's clock, the start of every lived node, what each took (deadlines)
         self.timeline = Deadlines(self.deadlines)
-        self.took_grounded = 0  # how many of self.took the current solver has
+        self.start = time.perf_counter()
+        self.solver = TreeSolver(facts, self.s, self.timed, self.timeline.took, self._remaining)
         self.replan_ms: list[float] = []  # solve time of every re-plan after an event
         self.decision_ms: list[float] = []  # time from every event to the next decision
         self.pending: list[clingo.Symbol] = []  # narrative since the last solve
         self.events: list[Event] = []
-        self.start = time.perf_counter()
-        self.planner: Planner | None = None
         self.model: Model | None = None  # the plan the controller acts on
         self.path: list[tuple[int, int]] = []  # the nodes (step, branch) really lived
         self.last_report: set[str] = set()
@@ -205,103 +101,51 @@ class Controller:
         self.think_next = 0
         self.must_replan = False  # the narrative lost something the plan counted on
 
-    # -- solver ---------------------------------------------------------------------
+    # -- the problem and the solver (hapx.tree_solver) -------------------------------
     @staticmethod
     def _read_problem(facts: str) -> tuple[set[str], list[tuple[clingo.Symbol, int]], bool]:
         """Exogenous actions, deadlines (literal, seconds), whether there are durations."""
-        ctl = clingo.Control(logger=lambda c, m: None)
-        ctl.add("base", [], facts)
-        ctl.ground([("base", [])])
-        atoms = ctl.symbolic_atoms
+        read = facts_of(facts)
         # the exogenous actions the agent does not send: all but the requestable ones
-        exo = {str(a.symbol.arguments[0]) for a in atoms.by_signature("ea", 1)} - {
-            str(a.symbol.arguments[0]) for a in atoms.by_signature("requestable", 1)
-        }
-        deadlines = sorted(
-            (a.symbol.arguments[0], a.symbol.arguments[1].number)
-            for a in atoms.by_signature("deadline", 2)
-        )
-        return exo, deadlines, any(True for _ in atoms.by_signature("duration", 3))
+        exo = set(read.strings("ea")) - set(read.strings("requestable"))
+        deadlines = sorted((lit, s.number) for lit, s in read.args("deadline", 2))
+        return exo, deadlines, bool(read.atoms("duration", 3))
 
-    def _new_planner(self) -> Planner:
-        self.took_grounded = 0
-        return Planner(self.facts, self.encodings, self.consts, self.s.options, theory=self.timed)
+    @property
+    def facts(self) -> str:
+        return self.solver.facts
+
+    @facts.setter
+    def facts(self, text: str) -> None:
+        self.solver.facts = text
+
+    @property
+    def narrative(self) -> list[clingo.Symbol]:
+        return self.solver.narrative
+
+    @narrative.setter
+    def narrative(self, atoms: list[clingo.Symbol]) -> None:
+        self.solver.narrative = atoms
+
+    @property
+    def planner(self) -> Planner | None:
+        return self.solver.planner
+
+    @property
+    def consts(self) -> dict[str, object]:
+        return self.solver.consts
 
     def _remaining(self) -> float:
         return self.s.budget - (time.perf_counter() - self.start)
 
-    def _prepare(self, horizon: int, relax: bool = False) -> Planner:
-        """The solver at ``horizon`` with the narrative so far (``relax``: ignore
-        deadlines), ready to solve."""
-        if self.s.from_scratch or self.planner is None:
-            self.planner = self._new_planner()
-        planner = self.planner
-        planner.extend(horizon)
-        for atom in self.narrative:
-            planner.ctl.assign_external(atom, True)
-        for t, b, d in self.took[self.took_grounded :]:
-            planner.ground_part("took", [t, b, d])
-        self.took_grounded = len(self.took)
-        if self.timed:
-            planner.ctl.assign_external(clingo.Function("relaxDeadlines"), relax)
-        planner.set_horizon(horizon)
-        planner.prepare()
-        return planner
-
     def _solve(self, horizon: int, relax: bool = False) -> tuple[str, Model | None]:
-        """Solve at ``horizon`` with the narrative so far (``relax``: ignore deadlines)."""
-        planner = self._prepare(horizon, relax)
-        best: list[tuple[list[clingo.Symbol], tuple[int, ...]]] = []
-        first_at: list[float] = []
-
-        def on_model(model: clingo.Model) -> None:
-            best[:] = [(model.symbols(atoms=True), tuple(model.cost))]
-            planner.read_model(model)
-            if not first_at:
-                first_at.append(time.perf_counter())
-
-        remaining = max(self._remaining(), 0.0)
-        with planner.ctl.solve(on_model=on_model, async_=True) as handle:
-            deadline = time.perf_counter() + remaining
-            while not handle.wait(0.01):
-                now = time.perf_counter()
-                if now > deadline or (first_at and now - first_at[0] > self.s.opt_budget):
-                    handle.cancel()
-                    break
-            result = handle.get()
-        if best:
-            return "plan", Model(horizon, best[0][0], cost=best[0][1])
-        if result.interrupted or self._remaining() <= 0:
-            return "timeout", None
-        return "no-plan", None
+        return self.solver.solve(horizon, relax)
 
     def _plan_from(self, low: int, relax: bool = False) -> tuple[str, Model | None, int]:
-        """The first horizon >= low with a plan, as in iterative deepening."""
-        for horizon in range(low, self.s.max_horizon + 1):
-            status, model = self._solve(horizon, relax)
-            if status != "no-plan":
-                return status, model, horizon
-        return "no-plan", None, self.s.max_horizon
-
-    def _spare_ids(self, branch: int) -> None:
-        """Keep SPARE_IDS branch ids free for the splits still to come.  Child ids grow
-        along a path, so the current branch id is about the number of ids the lived
-        path has used; without spare ids every horizon up to max_horizon would be
-        searched in vain before the ids are doubled (_plan_growing)."""
-        need = branch + SPARE_IDS
-        if self.consts["max_branch"] < need:
-            self.consts["max_branch"] = max(2 * self.consts["max_branch"], need)
-            self.planner = None  # a new solver with more ids: re-grounded once
+        return self.solver.plan_from(low, relax)
 
     def _plan_growing(self, low: int, retry_low: int) -> tuple[str, Model | None, int]:
-        """``_plan_from(low)``; when that finds nothing, perhaps the branch ids ran out:
-        try again from ``retry_low`` with a solver that has twice as many (up to 16)."""
-        status, model, horizon = self._plan_from(low)
-        while model is None and status == "no-plan" and self.consts["max_branch"] < 16:
-            self.consts["max_branch"] *= 2
-            self.planner = None
-            status, model, horizon = self._plan_from(retry_low)
-        return status, model, horizon
+        return self.solver.plan_growing(low, retry_low)
 
     # -- events ---------------------------------------------------------------------
     def emit(self, event: Event) -> None:
@@ -309,10 +153,8 @@ class Controller:
         self.on_event(event)
 
     def _feed(self, atom: clingo.Symbol) -> None:
-        self.narrative.append(atom)
+        self.solver.feed(atom)
         self.pending.append(atom)
-        if self.planner is not None and not self.s.from_scratch:
-            self.planner.ctl.assign_external(atom, True)
 
     # -- the loop -------------------------------------------------------------------
     def run(self) -> Event:
@@ -391,7 +233,7 @@ class Controller:
             if stronger is not None:
                 model = self._adopt(model, stronger, step, branch, outcome.sensed, sensed)
             # follow the real sensing result into the child branch, if it was negative
-            branch = _follow(model, step, branch, outcome.sensed)
+            branch = follow(model, step, branch, outcome.sensed)
             step += 1
             self._monitor(step)
             model = self._replan(model, step, branch)
@@ -415,7 +257,7 @@ class Controller:
             self.exogenous.add(action)  # an exogenous action like any other now
         if not any(a.match("exec", 3) and tuple(a.arguments[1:]) == here for a in self.narrative):
             self._feed(clingo.Function("idle", list(here)))
-        self.planner = None
+        self.solver.reset()
         self.must_replan = True
 
     def _monitor(self, step: int) -> None:
@@ -444,7 +286,7 @@ class Controller:
         if self.thinking and self.thinking[-1]["step"] == step - 1:
             self.thinking[-1]["replan"] = True  # the answer needed a re-plan
         self.think_next = 0  # the extension starts anew from the new plan
-        self._spare_ids(branch)
+        self.solver.spare_ids(branch)
         status, model = self._solve(old.horizon)
         horizon = old.horizon
         if model is None and status == "no-plan":
@@ -491,11 +333,11 @@ class Controller:
             self.think_next = horizon
             record["horizons"].append(horizon)
             began = time.perf_counter()
-            found, finished = self._search_while(horizon, acting.done)
+            found, finished = self.solver.search_while(horizon, acting.done, self._key)
             found_ms = (time.perf_counter() - began) * 1000
             if found is not None and found.reaches_goal_below(step, branch):
                 if bar is None:
-                    bar = self._key(self._judge(model, step, branch) or model)
+                    bar = self._key(self.solver.judge(model, step, branch) or model)
                 if self._key(found) > bar:
                     best, bar = found, self._key(found)
                     record["found"] = horizon
@@ -513,69 +355,6 @@ class Controller:
         quality = tuple(-c for c in model.cost) if self.s.optimize else ()
         return (model.plan["strength"], quality)
 
-    def _search_while(self, horizon: int, stop: threading.Event) -> tuple[Model | None, bool]:
-        """Search at ``horizon`` until ``stop`` (the world answered), the search is done,
-        or opt_budget seconds after the first model.  With --optimize the last model is
-        the best; without, models are enumerated and the strongest is kept.  The model,
-        and whether the search ended on its own (not interrupted by ``stop``)."""
-        planner = self._prepare(horizon)
-        conf = planner.ctl.configuration.solve
-        saved = conf.models
-        if not self.s.optimize:
-            conf.models = 0  # every model: the strongest is kept
-        best: list[Model] = []
-        first_at: list[float] = []
-
-        def on_model(m: clingo.Model) -> None:
-            found = Model(horizon, m.symbols(atoms=True), cost=tuple(m.cost))
-            planner.read_model(m)
-            if self.s.optimize or not best or self._key(found) > self._key(best[0]):
-                best[:] = [found]
-            if not first_at:
-                first_at.append(time.perf_counter())
-
-        try:
-            with planner.ctl.solve(on_model=on_model, async_=True) as handle:
-                finished = True
-                while not handle.wait(0.01):
-                    now = time.perf_counter()
-                    if stop.is_set() or self._remaining() <= 0:
-                        finished = False
-                    elif not (first_at and now - first_at[0] > self.s.opt_budget):
-                        continue
-                    handle.cancel()
-                    break
-                handle.get()
-        finally:
-            conf.models = saved
-        return (best[0] if best else None), finished
-
-    def _judge(self, model: Model, step: int, branch: int) -> Model | None:
-        """The current plan judged with the narrative now: its occurrences from node
-        (step, branch) on fixed by assumptions (in its subtree as the plan has them,
-        none elsewhere; before ``step`` the narrative fixes them), so that its strength
-        and cost are those a plan found now would have.  None if the narrative no
-        longer admits it."""
-        planner = self._prepare(model.horizon)
-        occurs = {a for a in model.atoms if a.match("occ", 3)}
-        below = {branch}
-        for t, b, c in sorted(model.plan_children()):
-            if t >= step and b in below:
-                below.add(c)
-        fixed = [
-            (a.symbol, a.symbol in occurs and a.symbol.arguments[2].number in below)
-            for a in planner.ctl.symbolic_atoms.by_signature("occ", 3)
-            if a.symbol.arguments[1].number >= step
-        ]
-        judged: list[Model] = []
-
-        def on_model(m: clingo.Model) -> None:
-            judged[:] = [Model(model.horizon, m.symbols(atoms=True), cost=tuple(m.cost))]
-            planner.read_model(m)
-
-        planner.ctl.solve(on_model=on_model, assumptions=fixed)
-        return judged[0] if judged else None
-
     def _adopt(
         self, model: Model, stronger: Model, step: int, branch: int, lits: list[str],
         sensed: list[clingo.Symbol],
@@ -585,7 +364,7 @@ class Controller:
         result, and the goal is still reached below the node the results lead to); a
         ``plan`` event with ``"acting"`` (the step whose actions ran).  Otherwise the
         current plan."""
-        child = _follow(stronger, step, branch, lits)
+        child = follow(stronger, step, branch, lits)
         if not self._agrees(stronger, step + 1, child, sensed):
             return model
         self.thinking[-1]["adopted"] = True

@@ -279,19 +279,6 @@ class Planner:
         """Ground a part of the encodings' own (e.g. time.lp's ``took(t,b,d)``)."""
         self.solver.ground([(name, args)])
 
-    def prepare(self) -> None:
-        """Call before solving with ``ctl`` directly (clingo-dl reads the theory atoms
-        ground so far); ``solve`` does it itself."""
-        if self.theory is not None:
-            self.theory.prepare(self.ctl)
-
-    def read_model(self, model: clingo.Model) -> None:
-        """In an ``on_model`` of a solve with ``ctl`` directly: keep the
-        difference-logic assignment of ``model``."""
-        if self.theory is not None:
-            self.theory.on_model(model)
-            self.values = {str(k): v for k, v in self.theory.assignment(model.thread_id)}
-
     def extend(self, horizon: int) -> None:
         """Ground the slices up to ``horizon``, in one call to the grounder: every call
         costs clingo a program update that grows with the program so far, so slices
@@ -321,14 +308,16 @@ class Planner:
         on_model: Callable[[clingo.Model], None] | None = None,
         assumptions: Sequence[tuple[clingo.Symbol, bool]] = (),
         stop: threading.Event | None = None,
+        settle: float | None = None,
     ) -> SolveResult:
         """Solve at ``horizon``; the last (for optimisation: best) model is the plan.
         ``stop``: the search is cancelled as soon as it is set (hapx.acting: the world
         answered while the controller planned ahead), a time-out as far as the result
-        goes."""
+        goes.  ``settle``: at most this many seconds after the first model (an
+        optimisation with a budget: the best model so far is the plan)."""
         self.set_horizon(horizon)
         res = self.solver.solve(timeout, on_model, assumptions,
-                                read=None if on_model else "atoms", stop=stop)
+                                read=None if on_model else "atoms", stop=stop, settle=settle)
         self.values = res.values
         if res.found:
             plan = {} if on_model else plan_from_atoms(res.atoms, horizon)
