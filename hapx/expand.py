@@ -55,6 +55,7 @@ import clingo
 
 from hapx.paths import PathPlan, plan_path
 from hapx.planner import encoding_files, no_plan, plan_from_atoms, split_atom
+from hapx.solve import Solver
 from hapx.state import KnowledgeState, update
 
 #: Paths tried per node before it counts as failed (each one forbids a prefix).
@@ -445,18 +446,11 @@ brInvalid(T-1,B) :- time(T), T > start, br(B), not exec(tree,T,B).
 def _solve_shown(program: str, horizon: int, consts: dict[str, object]) -> list[list]:
     """Up to two models (their shown atoms: reading every atom of a large tree costs more
     than grounding it) of hapx_base.lp one-shot with ``program``."""
-    args = ["2", "-c", f"horizon={horizon}"]
-    for key, value in sorted(consts.items()):
-        args += ["-c", f"{key}={value}"]
-    ctl = clingo.Control(args, logger=lambda code, msg: None)
-    ctl.load(encoding_files()[0])
-    ctl.add("base", [], program)
-    ctl.ground([("base", [])])
-    found: list[list] = []
-    with ctl.solve(yield_=True) as handle:
-        for model in handle:
-            found.append(model.symbols(shown=True))
-    return found
+    solver = Solver({"horizon": horizon, **consts}, models=2, defaults=False)
+    solver.load(encoding_files()[:1])
+    solver.add(program)
+    solver.ground()
+    return solver.solve(read="shown", keep="all").models
 
 
 def check_tree(

@@ -43,6 +43,7 @@ from hapx.paths import (
     reachability,
 )
 from hapx.planner import split_atom
+from hapx.solve import facts_of
 from hapx.state import KnowledgeState, RollingUpdate, Update, update
 from hapx.world import Outcome, World, WorldError
 
@@ -708,12 +709,9 @@ def _observed(outcome: Outcome, reports: list[str] | None) -> tuple | None:
 
 def _sensors(facts: str) -> dict[str, list[str]]:
     """action -> the fluents it senses (hasKP/2 of the facts)."""
-    ctl = clingo.Control(logger=lambda c, m: None)
-    ctl.add("base", [], facts)
-    ctl.ground([("base", [])])
     out: dict[str, list[str]] = {}
-    for a in ctl.symbolic_atoms.by_signature("hasKP", 2):
-        out.setdefault(str(a.symbol.arguments[0]), []).append(str(a.symbol.arguments[1]))
+    for action, fluent in facts_of(facts).args("hasKP", 2):
+        out.setdefault(str(action), []).append(str(fluent))
     return out
 
 
@@ -731,13 +729,8 @@ def _goal_literals(facts: str) -> list[str]:
 def _literals(facts: str, *names: str) -> dict[str, list[str]]:
     """The arguments of the facts' ``name/1`` atoms, for each name (goal/1, sGoal/1,
     mGoal/1, requestable/1), from one grounding of the facts."""
-    ctl = clingo.Control(logger=lambda c, m: None)
-    ctl.add("base", [], facts)
-    ctl.ground([("base", [])])
-    return {
-        name: sorted(str(a.symbol.arguments[0]) for a in ctl.symbolic_atoms.by_signature(name, 1))
-        for name in names
-    }
+    read = facts_of(facts)
+    return {name: read.strings(name) for name in names}
 
 
 def _with_goal(facts: str, goal: str) -> str:

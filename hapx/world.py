@@ -32,6 +32,7 @@ from typing import Protocol
 import clingo
 import clingo.ast as cast
 
+from hapx.solve import facts_of
 from translator import HiddenLiteral, InputError, hidden_state
 
 __all__ = [
@@ -117,9 +118,7 @@ class _Problem:
     """The facts of SPEC §2 that the simulation needs, read from the grounded facts."""
 
     def __init__(self, facts: str) -> None:
-        ctl = clingo.Control(["--warn=none"])
-        ctl.add("base", [], facts)
-        ctl.ground([("base", [])])
+        read = facts_of(facts)  # hapx.solve: ground once, shared with the controller
         self.fluents: set[Symbol] = set()
         self.actions: set[Symbol] = set()
         self.exogenous: set[Symbol] = set()
@@ -142,7 +141,7 @@ class _Problem:
             "oneof": self.oneof,
             "orClause": self.orclause,
         }
-        atoms = sorted(a.symbol for a in ctl.symbolic_atoms)
+        atoms = sorted(sym for syms in read.by_signature.values() for sym in syms)
         for sym in atoms:
             if sym.type != clingo.SymbolType.Function:
                 continue

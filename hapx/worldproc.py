@@ -33,6 +33,7 @@ from collections.abc import Sequence
 
 import clingo
 
+from hapx.solve import facts_of
 from hapx.world import Outcome, WorldError
 
 __all__ = ["ProcessWorld", "WorldFault", "fluents_of"]
@@ -64,10 +65,7 @@ def _quiet(_code: clingo.MessageCode, _message: str) -> None:
 
 def fluents_of(facts: str) -> set[str]:
     """The fluents (printed) of the problem's facts: what a world may report."""
-    ctl = clingo.Control(["--warn=none"])
-    ctl.add("base", [], facts)
-    ctl.ground([("base", [])])
-    return {str(a.symbol.arguments[0]) for a in ctl.symbolic_atoms.by_signature("fl", 1)}
+    return set(facts_of(facts).strings("fl"))
 
 
 def _is_neg(term: clingo.Symbol) -> bool:
