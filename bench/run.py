@@ -293,8 +293,10 @@ def job_path_online(
     schedule: str = "hinted",
     options: list[str] | None = None,
     rolling: bool | None = None,
+    act_seconds: float = 0.0,
 ) -> None:
-    """One run of the path controller (hapx.online) against a simulated world."""
+    """One run of the path controller (hapx.online) against a simulated world
+    (``act_seconds``: each step takes that long; the controller plans while acting)."""
     from hapx import api
     from hapx.controller import Settings
     from hapx.online import OnlineController
@@ -310,7 +312,8 @@ def job_path_online(
         options=options or (),
     )
     start = time.perf_counter()
-    ctl = OnlineController(facts, SimulatedWorld(facts, world), settings, goals=goals or (),
+    ctl = OnlineController(facts, SimulatedWorld(facts, world, act_seconds=act_seconds),
+                           settings, goals=goals or (),
                            schedule=schedule, rolling=rolling)
     final = ctl.run()
     plans = [e for e in ctl.events if e["event"] == "plan"]
@@ -1004,6 +1007,9 @@ def section_paths(args: argparse.Namespace) -> str:
     runs = {
         "paths (default)": run_child(
             {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0}, 420),
+        "paths, 0.5 s a step (planning while acting)": run_child(
+            {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
+             "act_seconds": 0.5}, 420),
         "paths, linear horizons (no hint)": run_child(
             {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
              "schedule": "linear"}, 420),
