@@ -294,14 +294,16 @@ def job_path_online(
     options: list[str] | None = None,
     rolling: bool | None = None,
     act_seconds: float = 0.0,
+    spans: bool = True,
 ) -> None:
     """One run of the path controller (hapx.online) against a simulated world
     (``act_seconds``: each step takes that long; the controller plans while acting)."""
-    from hapx import api
+    from hapx import api, planner
     from hapx.controller import Settings
     from hapx.online import OnlineController
     from hapx.world import SimulatedWorld
 
+    planner.SPANS = spans
     facts = api.translate(domain, problem)
     settings = Settings(
         max_horizon=max_horizon,
@@ -388,22 +390,30 @@ def job_ground(domain: str, problem: str, max_actions: int) -> None:
         return time.process_time() * 1000
 
     one_by_one = Planner(goalless, encoding_files(ROLLING_ENCODINGS), all_consts, ())
+    one_by_one.spans = False
     slices = []
     for t in range(0, horizon + 1):
         began = cpu()
         one_by_one.extend(t)
         slices.append(cpu() - began)
     together = Planner(goalless, encoding_files(ROLLING_ENCODINGS), all_consts, ())
+    together.spans = False  # a step(t) instance per slice, all in one call
+    together.extend(2)
     began = cpu()
     together.extend(horizon)
     one_call = cpu() - began
+    spanned = Planner(goalless, encoding_files(ROLLING_ENCODINGS), all_consts, ())
+    spanned.extend(2)  # the window: rolling.lp's base
+    began = cpu()
+    spanned.extend(horizon)  # one span(3,horizon) instance (the default)
+    span = cpu() - began
     oneshot = Solver({**all_consts, "horizon": horizon})
     oneshot.load(encoding_files(ROLLING_ENCODINGS))
     oneshot.add(goalless)
     began = cpu()
     oneshot.ground()
     emit(horizon=horizon, slices=[round(x, 1) for x in slices], one_call=one_call,
-         oneshot=cpu() - began)
+         span=span, oneshot=cpu() - began)
 
 
 JOBS: dict[str, Callable[..., None]] = {
@@ -1010,6 +1020,9 @@ def section_paths(args: argparse.Namespace) -> str:
         "paths, 0.5 s a step (planning while acting)": run_child(
             {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
              "act_seconds": 0.5}, 420),
+        "paths, a step instance per slice (no spans)": run_child(
+            {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
+             "spans": False}, 420),
         "paths, linear horizons (no hint)": run_child(
             {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
              "schedule": "linear"}, 420),
@@ -1201,20 +1214,24 @@ def section_ground(args: argparse.Namespace) -> str:
         sl = r.get("slices") or []
         steps = sl[2:]  # the window's slices (0..2) are the base of rolling.lp
         rows.append([name, r.get("error") or r.get("horizon"),
-                     sum(sl) if sl else None, r.get("one_call"), r.get("oneshot"),
-                     f"{r['one_call'] / r['oneshot']:.1f}x" if r.get("oneshot") else None,
+                     sum(steps) if steps else None, r.get("one_call"), r.get("span"),
+                     r.get("oneshot"),
+                     f"{r['one_call'] / r['span']:.1f}x" if r.get("span") else None,
                      f"{steps[0]:.0f} / {steps[-1]:.0f}" if steps else None])
-    head = ["problem", "horizon (rolling steps)", "slices one call each (ms)",
-            "slices in one call (ms)", "one-shot (ms)", "one call / one-shot",
-            "first / last slice (ms)"]
+    head = ["problem", "horizon (rolling steps)", "slices 3.. one call each (ms)",
+            "slices 3.. in one call (ms)", "slices 3.. as one span (ms)",
+            "one-shot, all (ms)", "one call / span", "first / last slice (ms)"]
     return (
         "## 7. Where a first path plan goes: grounding rolling.lp in slices and one-shot\n\n"
         "CPU time of the grounder (`time.process_time`) for the program of the first path "
-        "plan (encodings/rolling.lp, window 2) up to that plan's horizon: slice by slice "
-        "(one `ground` call each, as the search does), all slices in one call, and the "
-        "same encodings one-shot with `-c horizon=H`. A slice costs more the later it "
-        "is: each new instance of a step rule indexes the whole domain of the predicates "
-        "it looks up (every step so far), which the one-shot grounder does once.\n\n"
+        "plan (encodings/rolling.lp, window 2) up to that plan's horizon, after the "
+        "window's slices 0-2: slice by slice (a `step(t)` instance and a `ground` call "
+        "each), all `step(t)` instances in one call, as one `span(3,H)` instance "
+        "(hapx/incremental.py, what `Planner.extend` does now), and the same encodings "
+        "one-shot with `-c horizon=H` (all slices). Each instance of a step rule indexes "
+        "the whole domain of the predicates it reads (every step so far), so a slice "
+        "costs more the later it is; a span builds its indices once, as the one-shot "
+        "grounder does.\n\n"
         + table(head, rows)
     )
 

@@ -13,6 +13,11 @@ look at a later step than K.  That makes the incremental form mechanical:
 * a rule that mentions the constant ``horizon``  ->  ``#program check(t).``,
   with ``horizon`` replaced by ``t`` and the body extended by the external
   ``query(t)``, exactly like clingo's ``examples/clingo/multishot/tohE.lp``;
+* the same rules once more in ``#program span(lo,hi).`` with ``K = lo..hi``: the
+  slices lo..hi in one instance of each rule, as the one-shot grounder grounds them
+  (``Planner.extend`` grounds several slices at once so: each instance of a step
+  rule indexes the whole domains of the atoms it reads, so one instance for ten
+  slices costs far less than ten; the ground program is the same);
 * the fact ``time(0..horizon)`` and ``#const horizon`` are dropped;
 * a part of the file's own (``#program took(t,b,d).``, for the controller to ground
   on demand) is kept as it is, after the three parts;
@@ -94,16 +99,20 @@ def _mentions_horizon(stm: ast.AST) -> bool:
 
 def split_parts(files: Sequence[str]) -> tuple[list[str], list[str], list[str]]:
     """Return the statements of base, step(t) and check(t), as ASP text."""
-    base, step, check, _ = _split(files)
+    base, step, check, _, _ = _split(files)
     return base, step, check
 
 
-def _split(files: Sequence[str]) -> tuple[list[str], list[str], list[str], list[str]]:
-    """base, step(t), check(t) and the files' own parts (with their #program lines)."""
+def _split(
+    files: Sequence[str],
+) -> tuple[list[str], list[str], list[str], list[str], list[str]]:
+    """base, step(t), check(t), the files' own parts (with their #program lines) and
+    span(lo,hi)."""
     base: list[str] = []
     own: list[str] = []
     in_own = False
     step: list[str] = []
+    span: list[str] = []
     check: list[str] = []
     base_rules: list[ast.AST] = []
     step_heads: set[tuple[str, int]] = set()
@@ -117,7 +126,7 @@ def _split(files: Sequence[str]) -> tuple[list[str], list[str], list[str], list[
         loc = stm.location
         kind = stm.ast_type
         if kind == ast.ASTType.Program:
-            if stm.name in ("step", "check"):
+            if stm.name in ("step", "check", "span"):
                 raise EncodingError(
                     f"{loc.begin.filename}:{loc.begin.line}: #program {stm.name} is reserved"
                     " for the incremental form"
@@ -187,12 +196,15 @@ def _split(files: Sequence[str]) -> tuple[list[str], list[str], list[str], list[
         # also when the program starts at a later step)
         later = compare(param("t"), ast.ComparisonOperator.GreaterThan, param(START))
         step.append(keyed(param("t"), later))
+        # the slices lo..hi at once (each of them after the first slice)
+        after = compare(key, ast.ComparisonOperator.GreaterThan, param(START))
+        span.append(keyed(ast.Interval(loc, param("lo"), param("hi")), after))
 
     for path in files:  # one file at a time: a file's own part ends with the file
         in_own = False
         ast.parse_files([path], on_statement)
     _check_keys(base_rules, step_heads)
-    return base, step, check, own
+    return base, step, check, own, span
 
 
 def _head_signatures(head: ast.AST, out: set[tuple[str, int]]) -> None:
@@ -241,8 +253,9 @@ def _check_keys(base_rules: list[ast.AST], step_heads: set[tuple[str, int]]) -> 
 
 
 def incremental_program(files: Sequence[str], incmode: bool = False) -> str:
-    """The multi-shot program: parts base, step(t) (t >= 1) and check(t)."""
-    base, step, check, own = _split(files)
+    """The multi-shot program: parts base, step(t) (t >= 1), span(lo,hi) (the slices
+    lo..hi at once) and check(t)."""
+    base, step, check, own, span = _split(files)
     out = []
     if incmode:
         out.append("#include <incmode>.")
@@ -250,6 +263,8 @@ def incremental_program(files: Sequence[str], incmode: bool = False) -> str:
     out += base
     out.append("#program step(t).")
     out += step
+    out.append("#program span(lo,hi).")
+    out += span
     out.append("#program check(t).")
     out.append(f"#external {QUERY}(t).")
     out += check

@@ -235,6 +235,11 @@ def _incremental(files: tuple[str, ...]) -> str:
     return text
 
 
+#: Planner.extend grounds several slices as one span(lo,hi) instance (see extend);
+#: False: a step(t) instance per slice (bench/run.py compares the two).
+SPANS = True
+
+
 @dataclass
 class SolveResult:
     status: str  # "plan" | "no-plan" | "timeout"
@@ -274,6 +279,9 @@ class Planner:
         self.slice_ms = 0.0  # grounding time per slice, of the last extend
         self.query: int | None = None
         self.values: dict[str, int] = {}
+        # several slices in one instance of each step rule (incremental.py's span(lo,hi));
+        # False: one step(t) instance per slice, as before (for comparison)
+        self.spans = SPANS
 
     def ground_part(self, name: str, args: Sequence[int]) -> None:
         """Ground a part of the encodings' own (e.g. time.lp's ``took(t,b,d)``)."""
@@ -283,13 +291,23 @@ class Planner:
         """Ground the slices up to ``horizon``, in one call to the grounder: every call
         costs clingo a program update that grows with the program so far, so slices
         ground together take half the time they take one by one (wumpus05, eleven
-        slices of rolling.lp: 0.41 s against 0.85 s)."""
+        slices of rolling.lp: 0.41 s against 0.85 s).  Two slices or more go as one
+        instance of ``span(lo,hi)`` (hapx/incremental.py): the grounder then builds
+        its indices once for all of them instead of once per slice, as one-shot
+        grounding does (the case study's first plan, slices 3-9: 85-95 ms as step
+        instances, 28-46 ms as a span; the ground program is the same)."""
         if self.grounded >= horizon:
             return
         parts: list[tuple[str, list[int]]] = []
-        for t in range(self.grounded + 1, horizon + 1):
-            parts.append(("base", []) if t == self.start else ("step", [t]))
-            parts.append(("check", [t]))
+        first = self.grounded + 1
+        if first == self.start:
+            parts.append(("base", []))
+            first += 1
+        if horizon > first and self.spans:
+            parts.append(("span", [first, horizon]))  # one instance of each step rule
+        else:
+            parts += [("step", [t]) for t in range(first, horizon + 1)]
+        parts += [("check", [t]) for t in range(self.grounded + 1, horizon + 1)]
         self.solver.ground(parts)
         self.slice_ms = self.solver.ground_ms / (horizon - self.grounded)
         self.grounded = horizon
