@@ -182,6 +182,7 @@ class OnlineController:
         self.reported: set[str] = set()  # postdicted literals already reported
         self.explained: list[tuple[str, int]] = []  # abduced exogenous actions, in order
         self.exo_forgotten = 0  # how many of them lie before the window (and were dropped)
+        self.requested: list[tuple[str, int]] = []  # requests the world carried out
         self.last_report: set[str] = set()
         self.start = time.perf_counter()
         # planning while acting (prepare): per acted step, "step", "outcomes" (how many
@@ -253,6 +254,9 @@ class OnlineController:
             refused = [a for a in outcome.failed if a in self.requestable]
             if refused:  # not done: no narrative, and not requested again in this run
                 self._refused(step, refused)
+            self.requested += [
+                (a, step) for a in actions if a in self.requestable and a not in refused
+            ]
             for lit in outcome.sensed:
                 self.narrative.append(clingo.Function("sensed", [_term(lit), _num(step)]))
                 self.emit({"event": "sensed", "literal": lit, "step": step})
@@ -314,8 +318,15 @@ class OnlineController:
     def _exo_allowed(self, step: int, since: int) -> int:
         """How many exogenous actions an update of the steps from ``since`` to ``step``
         may abduce: the bound less those abduced before ``since``."""
-        before = self.exo_forgotten + sum(1 for _, at in self.explained if at < since)
+        before = self.exo_forgotten + sum(
+            1 for _, at in [*self.explained, *self.requested] if at < since
+        )
         return self._exo_bound(step) - before
+
+    def _exo_used(self) -> int:
+        """The exogenous actions of the lived path so far, abduced or requested: a path
+        plan's requests come on top of them within the seed's bound (pathexo.lp)."""
+        return self.exo_forgotten + len(self.explained) + len(self.requested)
 
     def _update(self, step: int) -> KnowledgeState | None:
         """The state at ``step`` from the state one step before (or REDERIVE steps
@@ -623,6 +634,7 @@ class OnlineController:
                 goal=self.goal_lits,
                 hint=self._hint(state),
                 stop=stop,
+                exo_used=self._exo_used(),
             )
         return plan_path(
             self.facts,
@@ -633,6 +645,7 @@ class OnlineController:
             timeout=remaining,
             schedule=self.schedule,
             stop=stop,
+            exo_used=self._exo_used(),
         )
 
     def _new_plan(self, state: KnowledgeState, since: float) -> PathPlan | None:

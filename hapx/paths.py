@@ -26,7 +26,7 @@ from hapx.planner import Planner, encoding_files, split_atom
 from hapx.reach import Reachability
 from hapx.state import KnowledgeState, rolling_consts, state_externals, switch_externals
 
-PATH_ENCODINGS = ("hapx_base", "path", "state", "request")
+PATH_ENCODINGS = ("hapx_base", "path", "state", "request", "pathexo")
 ROLLING_ENCODINGS = (*PATH_ENCODINGS, "rolling")
 
 
@@ -109,6 +109,15 @@ def horizons(
             h += 1
 
 
+def exo_used_atom(consts: dict[str, object] | None, used: int) -> clingo.Symbol:
+    """pathexo.lp's ``exoUsed(U)`` for ``used`` exogenous actions of the lived path,
+    clamped at the largest bound (its externals go no further; more leave nothing)."""
+    consts = consts or {}
+    exo_mod, max_exo = int(consts.get("exo_mod", 10)), int(consts.get("max_exo", -1))
+    cap = max_exo if max_exo >= 0 else exo_mod
+    return clingo.Function("exoUsed", [clingo.Number(min(max(used, 0), cap))])
+
+
 def plan_path(
     facts: str,
     state: KnowledgeState,
@@ -120,11 +129,14 @@ def plan_path(
     schedule: str = "linear",
     extra: str = "",
     stop: threading.Event | None = None,
+    exo_used: int = 0,
 ) -> PathResult:
     """A path plan from ``state`` reaching the goal within ``max_horizon`` steps of it
     (the longest path tried; horizons are absolute in the plan).  ``extra``: more rules
     for the program (hapx.expand forbids paths it has found wanting with them).
-    ``stop``: give up (a time-out) as soon as it is set (hapx.acting)."""
+    ``stop``: give up (a time-out) as soon as it is set (hapx.acting).  ``exo_used``:
+    the exogenous actions of the lived path so far, abduced or requested: with the
+    path's requests at most the seed's bound (7a)-(7c) at the horizon (pathexo.lp)."""
     began = time.perf_counter()
     bound = lower_bound(facts, state, max_horizon)
     if bound is None:
@@ -142,7 +154,7 @@ def plan_path(
         encoding_files(PATH_ENCODINGS),
         all_consts,
         options,
-        extra_program=state.facts() + extra,
+        extra_program=f"{state.facts()}{exo_used_atom(consts, exo_used)}.\n{extra}",
     )
     return search(planner, state.step, 0, bound, max_horizon, schedule, began, timeout,
                   stop=stop)
@@ -265,6 +277,7 @@ class RollingPlanner:
     ) -> None:
         self.facts = facts
         self.window = window
+        self.consts = dict(consts or {})
         all_consts = {**rolling_consts(consts, window), "show_past": 0}
         self.planner = Planner(
             facts, encoding_files(ROLLING_ENCODINGS), all_consts, options
@@ -272,12 +285,16 @@ class RollingPlanner:
         self.planner.extend(window)  # the window's slice: the externals exist from here on
         self.on: set[clingo.Symbol] = set()  # the state externals now true
 
-    def _switch(self, state: KnowledgeState, goal: Sequence[str]) -> int:
-        """Make ``state`` the state and ``goal`` the goal of the program; the offset of
-        the state's steps."""
+    def _switch(self, state: KnowledgeState, goal: Sequence[str], exo_used: int = 0) -> int:
+        """Make ``state`` the state and ``goal`` the goal of the program, with the
+        allowance of exogenous actions (pathexo.lp: ``exo_used`` of the lived path, and
+        the phase of the shifted steps); the offset of the state's steps."""
         offset = state.step - self.window
         new = state_externals(state, offset)
         new |= {clingo.Function("goal", [_lit(lit)]) for lit in goal}
+        exo_mod = int(self.consts.get("exo_mod", 10))
+        new.add(exo_used_atom(self.consts, exo_used))
+        new.add(clingo.Function("exoPhase", [clingo.Number(offset % exo_mod)]))
         self.on = switch_externals(self.planner.ctl, self.on, new)
         return offset
 
@@ -291,15 +308,17 @@ class RollingPlanner:
         goal: Sequence[str] = (),
         hint: int | None = None,
         stop: threading.Event | None = None,
+        exo_used: int = 0,
     ) -> PathResult:
         """A path from ``state`` to ``goal`` (literals, weak: the goal/1 externals of
-        rolling.lp; the facts' own goals when empty); ``stop``: as plan_path's."""
+        rolling.lp; the facts' own goals when empty); ``stop``, ``exo_used``: as
+        plan_path's."""
         began = time.perf_counter()
         goal = list(goal) or reachability(self.facts).goal
         bound = lower_bound(self.facts, state, max_horizon, goal)
         if bound is None:
             return PathResult("no-plan", None, None, None, (time.perf_counter() - began) * 1000)
-        offset = self._switch(state, goal)
+        offset = self._switch(state, goal, exo_used)
         return search(
             self.planner, self.window, offset, bound, max_horizon, schedule, began, timeout,
             hint, stop,

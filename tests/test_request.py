@@ -95,3 +95,93 @@ def test_tree_controller_refused_request_re_plans_without_it() -> None:
     assert {"event": "refused", "action": "fixdoor(d1)", "step": 0} in events
     assert kinds.count("request") == 1 and "exec" not in kinds
     assert events[-1]["event"] == "failed" and "no plan from step 1" in events[-1]["reason"]
+
+
+# -- the seed's bound (7a)-(7c) on the requests of path plans (encodings/pathexo.lp) --
+
+TWO = str(REPO / "domains/maintenance/problem_two.pddl")
+
+
+def _state_at(facts: str, step: int, consts: dict):
+    """The lived path's state after ``step`` idle steps from the initial state."""
+    import clingo
+
+    from hapx.state import update
+
+    idle = [clingo.Function("idle", [clingo.Number(t), clingo.Number(0)]) for t in range(step)]
+    return update(facts, None, idle, step, consts, 0).state
+
+
+def _paths(consts: dict, used: int = 0, step: int = 0):
+    """The path plan of plan_path and of the rolling program, from ``step``."""
+    from hapx.paths import RollingPlanner, plan_path
+
+    facts = translate(DOMAIN, TWO)
+    consts = {"past_window": 2, **consts}
+    state = _state_at(facts, step, consts)
+    one = plan_path(facts, state, max_horizon=8, consts=consts, exo_used=used)
+    rolling = RollingPlanner(facts, 2, consts).plan(state, max_horizon=8, exo_used=used)
+    return one, rolling
+
+
+def _requests(res) -> list[str]:
+    return sorted(a for acts in res.plan.actions.values() for a in acts if a.startswith("fix"))
+
+
+@pytest.mark.parametrize("planner", [0, 1], ids=["plan_path", "rolling"])
+def test_path_needing_two_requests_is_bounded(planner: int) -> None:
+    """Both doors on the only way are broken: two requests.  max_exo=1: no path (the
+    planner would request both otherwise); max_exo=2: the path with both."""
+    assert _paths({"max_exo": 1})[planner].status == "no-plan"
+    res = _paths({"max_exo": 2})[planner]
+    assert res.status == "plan" and _requests(res) == ["fixdoor(d1)", "fixdoor(d2)"]
+    assert res.plan.horizon == 4
+
+
+@pytest.mark.parametrize("planner", [0, 1], ids=["plan_path", "rolling"])
+def test_lived_path_requests_count_against_the_bound(planner: int) -> None:
+    """One exogenous action on the lived path already: max_exo=2 leaves one."""
+    assert _paths({"max_exo": 2}, used=1)[planner].status == "no-plan"
+    assert _paths({"max_exo": 3}, used=1)[planner].status == "plan"
+
+
+@pytest.mark.parametrize("step, horizon", [(0, 5), (1, 5), (3, 8)])
+@pytest.mark.parametrize("planner", [0, 1], ids=["plan_path", "rolling"])
+def test_horizon_mod_n_at_the_absolute_horizon(planner: int, step: int, horizon: int) -> None:
+    """exo_mod=3: two requests need an absolute horizon H with H mod 3 = 2.  From step
+    0 (4 steps needed) that is 5, from step 1 it is 5, from step 3 (H >= 7) it is 8:
+    the rolling program's shifted steps give the same horizon (its phase)."""
+    res = _paths({"exo_mod": 3}, step=step)[planner]
+    assert res.status == "plan" and res.plan.horizon == horizon
+    assert _requests(res) == ["fixdoor(d1)", "fixdoor(d2)"]
+
+
+def _run_two(settings: Settings) -> list[dict]:
+    facts = translate(DOMAIN, TWO)
+    events: list[dict] = []
+    world = SimulatedWorld.from_file(facts, str(REPO / "domains/maintenance/world_two.lp"))
+    make_controller(facts, world, settings, events.append).run()
+    return events
+
+
+def test_path_controller_two_requests_within_the_bound() -> None:
+    events = _run_two(Settings(budget=600, max_exo=2))
+    requests = [e["action"] for e in events if e["event"] == "request"]
+    assert sorted(requests) == ["fixdoor(d1)", "fixdoor(d2)"]
+    assert events[-1]["event"] == "goal"
+
+
+def test_path_controller_bound_too_low_fails() -> None:
+    events = _run_two(Settings(budget=600, max_exo=1))
+    assert "request" not in [e["event"] for e in events]
+    assert events[-1]["event"] == "failed" and "no plan from step 0" in events[-1]["reason"]
+
+
+def test_path_controller_maintenance_with_the_bound() -> None:
+    """domains/maintenance: one request at horizon 3 (3 mod 10 = 3); with max_exo=0 none."""
+    assert run("world.lp")[-1] == {"event": "goal", "step": 3}
+    facts = translate(DOMAIN, PROBLEM)
+    events: list[dict] = []
+    world = SimulatedWorld.from_file(facts, str(REPO / "domains/maintenance/world.lp"))
+    make_controller(facts, world, Settings(budget=600, max_exo=0), events.append).run()
+    assert events[-1]["event"] == "failed" and "request" not in [e["event"] for e in events]
