@@ -185,3 +185,31 @@ def test_path_controller_maintenance_with_the_bound() -> None:
     world = SimulatedWorld.from_file(facts, str(REPO / "domains/maintenance/world.lp"))
     make_controller(facts, world, Settings(budget=600, max_exo=0), events.append).run()
     assert events[-1]["event"] == "failed" and "request" not in [e["event"] for e in events]
+
+
+# -- sensing as an exogenous action (domains/report: the smart home reports a door) --
+
+REPORT = REPO / "domains/report"
+
+
+@pytest.mark.parametrize("paths", [True, False])
+def test_requested_report_is_sensing(paths: bool) -> None:
+    """The chair cannot sense a door; it asks the smart home (a requestable exogenous
+    action that observes), gets the result as a sensing result of that step, and
+    drives through the open door (d2 in world.lp).  Both controllers: the path
+    controller assumes a result, the tree controller branches on it."""
+    facts = translate(str(REPORT / "domain.pddl"), str(REPORT / "problem.pddl"))
+    assert "requestable(reportopen(d1))." in facts and "hasKP(reportopen(d1),open(d1))." in facts
+    events: list[dict] = []
+    world = SimulatedWorld.from_file(facts, str(REPORT / "world.lp"))
+    make_controller(facts, world, Settings(budget=600, paths=paths), events.append).run()
+    requests = [e for e in events if e["event"] == "request"]
+    assert requests and requests[0]["step"] == 0
+    door = requests[0]["action"][len("reportopen("):-1]
+    result = "neg(open(d1))" if door == "d1" else "open(d2)"
+    assert {"event": "sensed", "literal": result, "step": 0} in events
+    drives = [(e["action"], e["step"]) for e in events
+              if e["event"] == "exec" and e["action"].startswith("drive(")]
+    assert drives == [("drive(d2,bedroom,office)", 1)]
+    assert not any(e["event"] == "exec" and e["action"].startswith("drive(d1") for e in events)
+    assert events[-1]["event"] == "goal" and events[-1]["step"] == 2
