@@ -213,3 +213,22 @@ def test_requested_report_is_sensing(paths: bool) -> None:
     assert drives == [("drive(d2,bedroom,office)", 1)]
     assert not any(e["event"] == "exec" and e["action"].startswith("drive(d1") for e in events)
     assert events[-1]["event"] == "goal" and events[-1]["step"] == 2
+
+
+@pytest.mark.parametrize("paths", [True, False])
+def test_refused_report_gives_no_result(paths: bool) -> None:
+    """A report the smart home refuses brings no sensing result; the request leaves the
+    narrative and is not sent again; the plan then asks about the other door, refused
+    too, and with no other way to learn which door is open there is no plan: the run
+    fails before driving through a door it does not know."""
+    facts = translate(str(REPORT / "domain.pddl"), str(REPORT / "problem.pddl"))
+    events: list[dict] = []
+    world = SimulatedWorld.from_file(facts, str(REPORT / "world_refused.lp"))
+    make_controller(facts, world, Settings(budget=600, paths=paths), events.append).run()
+    kinds = [e["event"] for e in events]
+    requested = [e["action"] for e in events if e["event"] == "request"]
+    refused = [e["action"] for e in events if e["event"] == "refused"]
+    assert sorted(requested) == sorted(refused) == ["reportopen(d1)", "reportopen(d2)"]
+    assert "sensed" not in kinds
+    assert not any(e["event"] == "exec" for e in events)
+    assert events[-1]["event"] == "failed"
