@@ -372,9 +372,6 @@ class Controller:
         self._plan_event(stronger, self.thinking[-1]["ms"], step + 1, child, acting=step)
         return stronger
 
-    def _elapsed(self) -> float:
-        return time.perf_counter() - self.start
-
     def _agrees(self, model: Model, step: int, branch: int, new: list[clingo.Symbol]) -> bool:
         """The model projected every new sensing result, still reaches the goal below
         the current node and, with the real durations so far, still meets every

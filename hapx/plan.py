@@ -7,7 +7,8 @@ step, branch), ``branches`` (a sensing split at ``step`` from ``parent`` into
 not copied) and indexes it once for the questions the controllers, the timed
 planner and the pictures ask of a tree:
 
-* ``actions_at(step, branch)``, ``children(step, branch)``, ``splits``;
+* ``actions_at(step, branch)``, ``actions_from(step, branch)``,
+  ``children(step, branch)``, ``splits``;
 * ``path_to(step, branch)``: the nodes from the root down to a node;
 * ``below(step, branch)``: the branches of a node's subtree, and
   ``reaches_goal_below``;
@@ -166,6 +167,13 @@ class Plan:
     def actions_at(self, step: int, branch: int) -> list[str]:
         """The actions of node (step, branch), sorted."""
         return sorted(self._actions.get((step, branch), []))
+
+    def actions_from(self, step: int, branch: int) -> list[tuple[int, str]]:
+        """(step, action) of every occurrence in ``branch`` at ``step`` or later, sorted."""
+        return sorted(
+            (t, a) for (t, b), acts in self._actions.items() if t >= step and b == branch
+            for a in acts
+        )
 
     def children(self, step: int, branch: int) -> list[tuple[int, str | None]]:
         """(child, literal the child takes) of the split at node (step, branch)."""

@@ -255,12 +255,11 @@ class Solver:
 
     def interrupt(self) -> None:
         """Stop the running solve (from another thread); it ends as a time-out unless
-        it has found a model."""
+        it has found a model.  Nothing when no solve runs (``Control.interrupt`` then
+        would cancel the next solve, which may be a real re-plan)."""
         with self._lock:
             if self._handle is not None:
                 self._handle.cancel()
-            else:
-                self.ctl.interrupt()
 
 
 class Facts:

@@ -96,10 +96,7 @@ class Model:
 
     def path_actions(self, step: int, branch: int) -> list[tuple[int, str]]:
         """The actions the plan projects from (step, branch) on, staying in ``branch``."""
-        return sorted(
-            (t, a) for (t, b), acts in self.tree._actions.items()
-            if t >= step and b == branch for a in acts
-        )
+        return self.tree.actions_from(step, branch)
 
 
 def follow(model: Model, step: int, branch: int, sensed: list[str]) -> int:

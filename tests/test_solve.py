@@ -123,6 +123,8 @@ def test_plan_tree_operations() -> None:
     assert plan.found and plan.horizon == 3
     assert plan.actions_at(2, 0) == ["drive(d1)"] and plan.actions_at(2, 1) == ["doopen(d1)"]
     assert plan.children(1, 0) == [(1, "neg(open(d1))")] and plan.children(0, 0) == []
+    assert plan.actions_from(1, 0) == [(1, "senseopen(d1)"), (2, "drive(d1)")]
+    assert plan.actions_from(0, 1) == [(2, "doopen(d1)")]
     assert plan.splits == [(1, 0, 1)]
     assert plan.path_to(3, 1) == [(0, 0), (1, 0), (2, 1), (3, 1)]
     assert plan.path_to(3, 0) == [(0, 0), (1, 0), (2, 0), (3, 0)]
