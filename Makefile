@@ -33,12 +33,17 @@ docs: venv
 lint: venv
 	$(PY) -m ruff check .
 
+# the tests on every core (pytest-xdist); `$(PY) -m pytest` alone runs them one by one
 test: venv
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q -n auto
 
 check: lint test
 
+# Byte-compiled first: the bench times child processes from their start, and an
+# editable install is not compiled (nor is any module when PYTHONDONTWRITEBYTECODE is
+# set, as on the bench machine): every child would compile hapx anew (~90 ms).
 bench: venv
+	$(PY) -m compileall -q hapx translator bench
 	$(PY) bench/run.py
 
 clean:

@@ -86,11 +86,13 @@ def test_tree_controller_sends_the_request_too() -> None:
 def test_tree_controller_refused_request_re_plans_without_it() -> None:
     """The tree controller too: a refused request leaves the narrative (the door is
     not fixed), the next plan may not request it again, and with the only door broken
-    there is none: the run fails at step 1, before it opens the broken door."""
+    there is none: the run fails at step 1, before it opens the broken door (the
+    problem needs 3 steps: a horizon bound of 8 keeps the proof that none exists short)."""
     facts = translate(DOMAIN, PROBLEM)
     events: list[dict] = []
     world = SimulatedWorld.from_file(facts, str(REPO / "domains/maintenance/world_refused.lp"))
-    make_controller(facts, world, Settings(budget=600, paths=False), events.append).run()
+    settings = Settings(budget=600, paths=False, max_horizon=8)
+    make_controller(facts, world, settings, events.append).run()
     kinds = [e["event"] for e in events]
     assert {"event": "refused", "action": "fixdoor(d1)", "step": 0} in events
     assert kinds.count("request") == 1 and "exec" not in kinds
