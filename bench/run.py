@@ -295,15 +295,20 @@ def job_path_online(
     rolling: bool | None = None,
     act_seconds: float = 0.0,
     spans: bool = True,
+    ahead: int | None = None,
 ) -> None:
     """One run of the path controller (hapx.online) against a simulated world
-    (``act_seconds``: each step takes that long; the controller plans while acting)."""
-    from hapx import api, planner
+    (``act_seconds``: each step takes that long; the controller plans while acting;
+    ``ahead``: hapx.paths.AHEAD)."""
+    from hapx import api, paths, planner
     from hapx.controller import Settings
     from hapx.online import OnlineController
+    from hapx.solve import TOTALS
     from hapx.world import SimulatedWorld
 
     planner.SPANS = spans
+    if ahead is not None:
+        paths.AHEAD = ahead
     facts = api.translate(domain, problem)
     settings = Settings(
         max_horizon=max_horizon,
@@ -313,6 +318,7 @@ def job_path_online(
         max_steps=max_steps,
         options=options or (),
     )
+    TOTALS.reset()
     start = time.perf_counter()
     ctl = OnlineController(facts, SimulatedWorld(facts, world, act_seconds=act_seconds),
                            settings, goals=goals or (),
@@ -335,6 +341,9 @@ def job_path_online(
         time_s=time.perf_counter() - start,
         window=ctl.window,
         rolling=ctl.rolling_ok,
+        ground_s=TOTALS.ground_ms / 1000,  # every grounder call of the run
+        solve_s=TOTALS.solve_ms / 1000,  # every solve of the run
+        update_s=sum(ctl.update_ms) / 1000,  # the state updates, grounding and solving
     )
 
 
@@ -467,6 +476,7 @@ def run_child(job: dict, timeout: float) -> dict:
                 result.update(json.loads(line))
         stderr = err.read().strip()
     result["rss_mb"] = usage.ru_maxrss / 1024  # this child's peak (wait4)
+    result["cpu_s"] = usage.ru_utime + usage.ru_stime  # this child's CPU time (wait4)
     result["wall_s"] = time.perf_counter() - start
     if killed:
         result["killed"] = f"killed after {timeout:.0f} s"
@@ -1103,15 +1113,23 @@ def section_paths(args: argparse.Namespace) -> str:
         walls = [r["wall_s"] for r in rs]
         reasons = sorted({(r.get("reason") or r.get("error") or r.get("killed") or "")[:60]
                           for r in rs if not r.get("goal")} - {""})
+        def med(key: str, rs: list[dict] = rs) -> float | None:
+            values = [r[key] for r in rs if r.get(key) is not None]
+            return statistics.median(values) if values else None
+
+        outside = [r["wall_s"] - r["time_s"] for r in rs if r.get("time_s") is not None]
         rows.append([name, f"{len(ok)}/{len(rs)}", statistics.median(walls),
                      statistics.median([r["wall_s"] for r in ok]) if ok else None,
-                     max(walls), KREPLANNER.get(name.split(",")[0]),
+                     max(walls), KREPLANNER.get(name.split(",")[0]), med("cpu_s"),
+                     statistics.median(outside) if outside else None,
+                     med("ground_s"), med("solve_s"), med("update_s"),
                      statistics.median([len(r.get("actions", [])) for r in rs]),
                      statistics.median([len(r.get("replan_ms", [])) for r in rs]),
                      max((r.get("rss_mb") or 0) for r in rs), "; ".join(reasons) or None])
     head = ["instance", "goal", "median wall per state (s)", "median wall, goal runs (s)",
-            "worst wall (s)", "K-replanner median (s)", "median actions",
-            "median re-plans", "peak RSS (MB)", "why not"]
+            "worst wall (s)", "K-replanner median (s)", "median CPU (s)",
+            "outside run() (s)", "grounding (s)", "solving (s)", "state updates (s)",
+            "median actions", "median re-plans", "peak RSS (MB)", "why not"]
     parts.append(
         "### 0b. Contingent benchmarks online, path controller\n\n"
         f"{PATH_STATES} sampled true states per instance ({HEAVY_STATES} for doors15 and "
@@ -1120,7 +1138,11 @@ def section_paths(args: argparse.Namespace) -> str:
         "window (`hapx.online.postdiction_window`: 2, and 12 for medpks010; the row "
         "`medpks010, W = 2` has the window of the case study). *wall* is the child process from "
         "start to exit (Python start, imports and translation included), "
-        f"{args.jobs} at a time.\n\n" + table(head, rows)
+        f"{args.jobs} at a time. *CPU*: the child's user + system time. *outside run()*: "
+        "wall less `run()`'s own time (start, imports, translation, exit). *grounding*, "
+        "*solving*: every grounder call and every solve of the run (hapx.solve.TOTALS); "
+        "*state updates*: the updates of the lived path, their grounding and solving "
+        "included (so they overlap the two columns before).\n\n" + table(head, rows)
     )
     # -- a lifelong run: goals alternating between the ends of a flat -----------------
     n = 4

@@ -47,3 +47,14 @@ The goal now (weak): a long run sets one goal after the other without grounding 
 
 % initialStep/1 comes from the controller, not from the constant.
 :- initial >= 0.
+
+%# Slices ground ahead of the horizon (hapx.paths.AHEAD) ---------------------------------
+%*! beyond(T)
+Step T lies after the horizon of this solve (the planner switches it): nothing is done
+there.  The slices ground for longer plans then cost a shorter plan's solve only
+propagation (every action of theirs is false), not the search over their choices.
+Args:
+  - T: a step
+*%
+#external beyond(T) : time(T).
+:- occ(_,T,_), beyond(T), time(T).

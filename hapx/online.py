@@ -170,6 +170,7 @@ class OnlineController:
             rolling = len(reachability(self.goalless).actions) <= ROLLING_MAX_ACTIONS
         self.rolling_ok = rolling
         self.updater: RollingUpdate | None = None
+        self.update_ms: list[float] = []  # every state update of the lived path (ms)
         self.events: list[Event] = []
         # the lived path's state per step: the last REDERIVE + 1 of them, or all of them
         # with keep_history (tests judge every state; a lifelong run must not grow)
@@ -350,6 +351,7 @@ class OnlineController:
                         self.goalless, self.window, self.consts, REDERIVE + 1
                     )
                 result = self.updater.update(base, narrative, step, allowed)
+            self.update_ms.append(result.ms)
             if result.state is not None or since == 0:
                 break
         if (result is None or result.state is None) and step > 0:

@@ -24,10 +24,23 @@ import clingo
 
 from hapx.planner import Planner, encoding_files, split_atom
 from hapx.reach import Reachability
-from hapx.state import KnowledgeState, rolling_consts, state_externals, switch_externals
+from hapx.state import (
+    KnowledgeState,
+    parse_term,
+    rolling_consts,
+    state_externals,
+    switch_externals,
+)
 
 PATH_ENCODINGS = ("hapx_base", "path", "state", "request", "pathexo")
 ROLLING_ENCODINGS = (*PATH_ENCODINGS, "rolling")
+
+#: When a search must ground further, it grounds this many slices beyond the length it
+#: tries next, in the same call: a call to the grounder costs about as much as three
+#: slices of a span (the grounder indexes every predicate a step rule reads anew), and
+#: the relaxed bound is often a few steps short, so the next lengths come for little
+#: (bench section 0a, rows "ahead").  0: only the slices the next length needs.
+AHEAD = 3
 
 
 @dataclass
@@ -171,15 +184,20 @@ def search(
     timeout: float | None,
     hint: int | None = None,
     stop: threading.Event | None = None,
+    ahead: int | None = None,
 ) -> PathResult:
     """Try the path lengths of ``horizons`` in ``planner`` (whose program starts at step
     ``start``; ``offset`` is added to the steps it reports): the first plan found, or
-    no plan, or a time-out (grounding is checked slice by slice, solving by clingo)."""
+    no plan, or a time-out (grounding is checked slice by slice, solving by clingo).
+    ``ahead``: slices ground beyond a length that needs grounding (AHEAD)."""
+    ahead = AHEAD if ahead is None else ahead
     tried: list[int] = []
     status = "no-plan"
     for length in horizons(bound, max_horizon, schedule, hint):
         horizon = start + length
-        if not _ground_until(planner, horizon, began, timeout):
+        target = horizon if planner.grounded >= horizon else min(
+            horizon + ahead, start + max_horizon)
+        if not _ground_until(planner, target, began, timeout):
             status = "timeout"
             break
         remaining = None if timeout is None else timeout - (time.perf_counter() - began)
@@ -201,7 +219,7 @@ def search(
 
 
 def _lit(text: str) -> clingo.Symbol:
-    return clingo.parse_term(text)
+    return parse_term(text)
 
 
 def _keeper(found: list[list[clingo.Symbol]]):
@@ -282,8 +300,9 @@ class RollingPlanner:
         self.planner = Planner(
             facts, encoding_files(ROLLING_ENCODINGS), all_consts, options
         )
-        self.planner.extend(window)  # the window's slice: the externals exist from here on
+        self.planner.idle_beyond = True  # rolling.lp's beyond/1
         self.on: set[clingo.Symbol] = set()  # the state externals now true
+        self.literals: dict[clingo.Symbol, int] = {}  # switch_externals' look-ups
 
     def _switch(self, state: KnowledgeState, goal: Sequence[str], exo_used: int = 0) -> int:
         """Make ``state`` the state and ``goal`` the goal of the program, with the
@@ -295,7 +314,7 @@ class RollingPlanner:
         exo_mod = int(self.consts.get("exo_mod", 10))
         new.add(exo_used_atom(self.consts, exo_used))
         new.add(clingo.Function("exoPhase", [clingo.Number(offset % exo_mod)]))
-        self.on = switch_externals(self.planner.ctl, self.on, new)
+        self.on = switch_externals(self.planner.ctl, self.on, new, self.literals)
         return offset
 
     def plan(
@@ -309,17 +328,24 @@ class RollingPlanner:
         hint: int | None = None,
         stop: threading.Event | None = None,
         exo_used: int = 0,
+        ahead: int | None = None,
     ) -> PathResult:
         """A path from ``state`` to ``goal`` (literals, weak: the goal/1 externals of
         rolling.lp; the facts' own goals when empty); ``stop``, ``exo_used``: as
-        plan_path's."""
+        plan_path's; ``ahead``: as search's."""
         began = time.perf_counter()
         goal = list(goal) or reachability(self.facts).goal
         bound = lower_bound(self.facts, state, max_horizon, goal)
         if bound is None:
             return PathResult("no-plan", None, None, None, (time.perf_counter() - began) * 1000)
+        if self.planner.grounded < self.window:
+            # the first plan: the window's slices (the externals exist from there on) and
+            # those of the first lengths to try, in one call to the grounder
+            first = bound if hint is None else max(bound, hint)
+            more = AHEAD if ahead is None else ahead
+            self.planner.extend(self.window + min(first + more, max_horizon))
         offset = self._switch(state, goal, exo_used)
         return search(
             self.planner, self.window, offset, bound, max_horizon, schedule, began, timeout,
-            hint, stop,
+            hint, stop, ahead,
         )

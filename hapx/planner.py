@@ -279,6 +279,10 @@ class Planner:
         self.slice_ms = 0.0  # grounding time per slice, of the last extend
         self.query: int | None = None
         self.values: dict[str, int] = {}
+        # encodings/rolling.lp's beyond/1: the steps after the horizon of a solve are
+        # made idle (the planner switches them; hapx.paths.RollingPlanner sets this)
+        self.idle_beyond = False
+        self._beyond: set[int] = set()  # the steps whose beyond/1 is now true
         # several slices in one instance of each step rule (incremental.py's span(lo,hi));
         # False: one step(t) instance per slice, as before (for comparison)
         self.spans = SPANS
@@ -318,6 +322,13 @@ class Planner:
             self.ctl.assign_external(clingo.Function("query", [clingo.Number(self.query)]), False)
         self.ctl.assign_external(clingo.Function("query", [clingo.Number(horizon)]), True)
         self.query = horizon
+        if self.idle_beyond:
+            beyond = set(range(horizon + 1, self.grounded + 1))
+            for t, value in [(t, False) for t in self._beyond - beyond] + [
+                (t, True) for t in beyond - self._beyond
+            ]:
+                self.ctl.assign_external(clingo.Function("beyond", [clingo.Number(t)]), value)
+            self._beyond = beyond
 
     def solve(
         self,

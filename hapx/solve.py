@@ -36,6 +36,23 @@ PLAN, NO_PLAN, TIMEOUT = "plan", "no-plan", "timeout"
 Part = tuple[str, Sequence["int | clingo.Symbol"]]
 
 
+@dataclass
+class Totals:
+    """What this process's solvers spent so far (wall time, ms): the bench's split of a
+    run into grounding and solving (``TOTALS``; ``reset()`` starts anew)."""
+
+    ground_ms: float = 0.0
+    ground_calls: int = 0
+    solve_ms: float = 0.0
+    solve_calls: int = 0
+
+    def reset(self) -> None:
+        self.ground_ms, self.ground_calls, self.solve_ms, self.solve_calls = 0.0, 0, 0.0, 0
+
+
+TOTALS = Totals()
+
+
 def quiet(_code: clingo.MessageCode, _message: str) -> None:
     """A logger that drops clingo's messages (hapx reports its own errors)."""
 
@@ -160,6 +177,8 @@ class Solver:
             for name, args in parts
         ])
         self.ground_ms = (time.perf_counter() - began) * 1000
+        TOTALS.ground_ms += self.ground_ms
+        TOTALS.ground_calls += 1
 
     def assign(self, atom: clingo.Symbol, value: bool | None) -> None:
         self.ctl.assign_external(atom, value)
@@ -229,6 +248,8 @@ class Solver:
                 with self._lock:
                     self._handle = None
         res.ms = (time.perf_counter() - began) * 1000
+        TOTALS.solve_ms += res.ms
+        TOTALS.solve_calls += 1
         res.result = outcome
         if res.status == PLAN:
             return res

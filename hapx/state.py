@@ -20,6 +20,7 @@ even that leaves the narrative inconsistent, the update reports a contradiction.
 
 from __future__ import annotations
 
+import functools
 import time
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
@@ -27,6 +28,7 @@ from dataclasses import dataclass, field
 import clingo
 
 from hapx.planner import Planner, encoding_files
+from hapx.solve import TOTALS
 
 #: The encodings of a state update.
 UPDATE_ENCODINGS = ("hapx_base", "online", "explain", "state", "path", "update", "request")
@@ -135,9 +137,12 @@ def _solve_update(
     ctl: clingo.Control, upto: int, offset: int, exo_allowed: int | None, began: float
 ) -> Update:
     best: list[list[clingo.Symbol]] = []
+    solving = time.perf_counter()
     with ctl.solve(yield_=True) as handle:
         for model in handle:
             best[:] = [model.symbols(shown=True)]
+    TOTALS.solve_ms += (time.perf_counter() - solving) * 1000
+    TOTALS.solve_calls += 1
     ms = (time.perf_counter() - began) * 1000
     if not best:
         return Update(None, [], ms)
@@ -166,7 +171,7 @@ def state_externals(state: KnowledgeState, offset: int) -> set[clingo.Symbol]:
     steps shifted by ``-offset`` (what falls before step 0 is left out): state/2,
     stateApp/2, stateInit/1, stateTouched/1, and initialStep/1 while the initial step
     is in the window."""
-    num, term = clingo.Number, clingo.parse_term
+    num, term = clingo.Number, parse_term
     out = {
         clingo.Function("state", [term(lit), num(t - offset)])
         for lit, t in state.knows
@@ -184,15 +189,33 @@ def state_externals(state: KnowledgeState, offset: int) -> set[clingo.Symbol]:
     return out
 
 
+@functools.lru_cache(maxsize=1 << 16)
+def parse_term(text: str) -> clingo.Symbol:
+    """``clingo.parse_term``, once per text: a state names the same literals at every
+    decision."""
+    return clingo.parse_term(text)
+
+
 def switch_externals(
-    ctl: clingo.Control, on: set[clingo.Symbol], new: set[clingo.Symbol]
+    ctl: clingo.Control,
+    on: set[clingo.Symbol],
+    new: set[clingo.Symbol],
+    literals: dict[clingo.Symbol, int] | None = None,
 ) -> set[clingo.Symbol]:
     """Make exactly the externals ``new`` true (of those switched before, ``on``);
-    the set now true."""
-    for atom in on - new:
-        ctl.assign_external(atom, False)
-    for atom in new - on:
-        ctl.assign_external(atom, True)
+    the set now true.  ``literals``: the program literal of each external, filled
+    here, so that a long run looks each one up once: by literal clingo assigns an
+    external in under a microsecond, by symbol in 6-17 (an atom that is no external
+    of the program, yet, goes by symbol, as clingo's assign_external takes it)."""
+    atoms = ctl.symbolic_atoms
+    for value, changed in ((False, on - new), (True, new - on)):
+        for atom in changed:
+            literal = None if literals is None else literals.get(atom)
+            if literal is None and literals is not None:
+                found = atoms[atom]
+                if found is not None and found.is_external:
+                    literal = literals[atom] = found.literal
+            ctl.assign_external(atom if literal is None else literal, value)
     return new
 
 
@@ -221,6 +244,7 @@ class RollingUpdate:
         self.planner = Planner(facts, encoding_files(ROLLING_UPDATE), all_consts, ())
         self.planner.extend(window + steps)
         self.on: set[clingo.Symbol] = set()
+        self.literals: dict[clingo.Symbol, int] = {}  # switch_externals' look-ups
 
     def update(
         self,
@@ -243,5 +267,5 @@ class RollingUpdate:
         for t in range(upto - offset, self.window + self.steps + 1):  # nothing planned
             new.add(clingo.Function("idle", [num(t), num(0)]))
         new.add(_read_at(upto - offset))  # update.lp: knowledge is shown there only
-        self.on = switch_externals(self.planner.ctl, self.on, new)
+        self.on = switch_externals(self.planner.ctl, self.on, new, self.literals)
         return _solve_update(self.planner.ctl, upto, offset, exo_allowed, began)
