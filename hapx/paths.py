@@ -40,7 +40,7 @@ ROLLING_ENCODINGS = (*PATH_ENCODINGS, "rolling")
 #: slices of a span (the grounder indexes every predicate a step rule reads anew), and
 #: the relaxed bound is often a few steps short, so the next lengths come for little
 #: (bench section 0a, rows "ahead").  0: only the slices the next length needs.
-AHEAD = 3
+AHEAD = 2
 
 
 @dataclass
@@ -169,8 +169,10 @@ def plan_path(
         options,
         extra_program=f"{state.facts()}{exo_used_atom(consts, exo_used)}.\n{extra}",
     )
+    # one program for one state: no slices ahead (without rolling.lp's beyond/1 they
+    # would leave a shorter length's solve their choices to search)
     return search(planner, state.step, 0, bound, max_horizon, schedule, began, timeout,
-                  stop=stop)
+                  stop=stop, ahead=0)
 
 
 def search(

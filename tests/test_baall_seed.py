@@ -64,11 +64,17 @@ def test_the_story_is_the_seeds(story: list[dict]) -> None:
     assert [e["step"] for e in story[:post] if e["event"] == "exec"] == [0]
 
 
-def test_without_the_concurrency_limit_mary_closes_d3_as_it_opens() -> None:
+def test_without_the_concurrency_limit_mary_closes_d3_as_it_opens(monkeypatch) -> None:
     # Without one action a step the plan from step 2 is shorter (horizon 10) and opens
     # d3 at step 5, the very step Mary closes it: the concurrency rule forbids abducing
     # exoclosed(d3) beside doopen(d3), so the closed door is read as a broken one
     # (README, "Closed at the very step it is opened"); with d1 broken too, no plan.
+    # Horizon 10 has several plans; which one the solver takes depends on the slices
+    # ground before it.  Ground none ahead (hapx.paths.AHEAD = 0), and the solver takes
+    # the one that opens d3 at step 5 (with 2 ahead it opens d3 at step 6, after Mary).
+    import hapx.paths
+
+    monkeypatch.setattr(hapx.paths, "AHEAD", 0)
     events = run("domains/baall_seed/world.lp", max_actions=0)
     assert [e["horizon"] for e in events if e["event"] == "plan"] == [7, 10]
     assert {"event": "exec", "action": "doopen(d3)", "step": 5, "branch": 0} in events
