@@ -1015,6 +1015,25 @@ HEAVY_STATES = 1
 WIDE = {"medpks010": 2}  # also run with this window (the default is postdiction_window's)
 
 
+CASE_REPEATS = 5  # runs of the case study's default row
+
+
+def _median_run(runs: list[dict]) -> dict:
+    """One row's figures from repeated runs of one job: the first run's events and
+    plans, the median of each latency (the re-plan and decision lists: the median run's
+    by median re-plan)."""
+    out = dict(runs[0])
+    for key in ("first_plan_ms", "time_s", "wall_s", "rss_mb", "cpu_s"):
+        values = [r[key] for r in runs if r.get(key) is not None]
+        out[key] = statistics.median(values) if values else None
+    ranked = sorted((r for r in runs if r.get("replan_ms")),
+                    key=lambda r: statistics.median(r["replan_ms"]))
+    if ranked:
+        middle = ranked[len(ranked) // 2]
+        out["replan_ms"], out["decision_ms"] = middle["replan_ms"], middle["decision_ms"]
+    return out
+
+
 def section_paths(args: argparse.Namespace) -> str:
     """The path controller: the case study beside the tree controller, the contingent
     instances with 10 sampled states, and a lifelong run."""
@@ -1024,15 +1043,21 @@ def section_paths(args: argparse.Namespace) -> str:
     # -- the case study, path and tree controller, one after the other --------------
     base = {"domain": str(BAALL / "domain.pddl"), "problem": str(BAALL / "problem.pddl")}
     base |= {"world": (BAALL / "world.lp").read_text(), "max_actions": 1}
+    # the default, CASE_REPEATS times: its row gives the median of each figure (one run
+    # of the case study lasts half a second, and this VM's runs vary by tens of ms)
+    repeats = [run_child({"job": "path_online", **base, "max_horizon": 20, "budget": 300.0},
+                         420) for _ in range(CASE_REPEATS)]
     runs = {
-        "paths (default)": run_child(
-            {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0}, 420),
+        f"paths (default), median of {CASE_REPEATS} runs": _median_run(repeats),
         "paths, 0.5 s a step (planning while acting)": run_child(
             {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
              "act_seconds": 0.5}, 420),
         "paths, a step instance per slice (no spans)": run_child(
             {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
              "spans": False}, 420),
+        "paths, no slices ground ahead (AHEAD = 0)": run_child(
+            {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0, "ahead": 0},
+            420),
         "paths, linear horizons (no hint)": run_child(
             {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
              "schedule": "linear"}, 420),
@@ -1064,12 +1089,16 @@ def section_paths(args: argparse.Namespace) -> str:
         rows.append([mode, r.get("error") or ("goal" if r.get("goal") else "failed"),
                      r.get("horizons"), len(r.get("actions", [])), r.get("first_plan_ms"),
                      rep[0], rep[1], dec[0], r.get("time_s"), r.get("wall_s"), r.get("rss_mb")])
-    p, t = stats["paths (default)"], stats["tree (Settings(paths=False))"]
+    default = f"paths (default), median of {CASE_REPEATS} runs"
+    p, t = stats[default], stats["tree (Settings(paths=False))"]
     rows.append(["ratio tree / paths", None, None, None,
                  *(f"{b / a:.0f}x" if a and b else None
                    for a, b in list(zip(p, t, strict=True))[:3]),
                  None, f"{t[3] / p[3]:.0f}x" if p[3] and t[3] else None, None, None])
-    events = runs["paths (default)"].get("events", [])
+    events = runs[default].get("events", [])
+    firsts = sorted(r["first_plan_ms"] for r in repeats if r.get("first_plan_ms") is not None)
+    same = all(r.get("events") == events and r.get("horizons") == repeats[0].get("horizons")
+               for r in repeats)
     head = ["controller", "result", "plan horizons", "actions", "first plan (ms)",
             "re-plan median (ms)", "re-plan worst (ms)", "decision median (ms)",
             "run (s)", "process (s)", "peak RSS (MB)"]
@@ -1082,7 +1111,12 @@ def section_paths(args: argparse.Namespace) -> str:
         "`plan` event's `ms` (from the start of `run()`, the initial state update included); "
         "*re-plan* = `replan_ms`: from the world's answer to the next decision, for every "
         "step at which the controller made a new plan (state update, bound and solve); "
-        "*decision* = every step (kept plans included). Events of the path run: "
+        f"*decision* = every step (kept plans included). The default row: the median of "
+        f"{CASE_REPEATS} runs (first plan, run, process: the median of each; re-plans and "
+        "decisions: those of the run with the median re-plan median); their first plans "
+        f"took {', '.join(f'{x:.0f}' for x in firsts)} ms; the {CASE_REPEATS} runs had "
+        + ("the same" if same else "NOT the same") + " events and plan horizons. "
+        "Events of the path run: "
         + ", ".join(f"`{e['event']} {e.get('literal') or e.get('action') or ''}@{e.get('step')}`"
                     for e in events)
         + "\n\n" + table(head, rows)
