@@ -33,9 +33,11 @@ docs: venv
 lint: venv
 	$(PY) -m ruff check .
 
-# the tests on every core (pytest-xdist); `$(PY) -m pytest` alone runs them one by one
+# the tests on every core (pytest-xdist), a file's tests on one worker in their order
+# (the not-vacuous checks count what the properties before them saw);
+# `$(PY) -m pytest` alone runs them one by one
 test: venv
-	$(PY) -m pytest -q -n auto
+	$(PY) -m pytest -q -n auto --dist loadfile
 
 check: lint test
 

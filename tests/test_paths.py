@@ -142,3 +142,47 @@ def test_horizon_schedules() -> None:
     assert list(horizons(3, 6, "hinted", hint=2)) == [3, 4, 5, 6]  # below the bound
     assert list(horizons(3, 5, "hinted", hint=8)) == [3, 4, 5]  # beyond the most
     assert list(horizons(3, 5, "hinted")) == [3, 4, 5]
+
+
+AHEAD_STATS = {"plans": 0, "idle_beyond": 0}
+
+
+@settings(max_examples=40, deadline=None, database=None,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@given(problems())
+def test_slices_ahead_change_no_plan_length(gp: GenProblem) -> None:
+    """Slices ground ahead of the length tried (hapx.paths.AHEAD) leave every solve's
+    answer as it was: the first path from the initial state has the same status and
+    length with none, with 2 and with 5 slices ahead, nothing is done after the
+    horizon, and the steps after the horizon are the ones switched idle (rolling.lp's
+    beyond/1)."""
+    from hapx.paths import RollingPlanner
+    from hapx.state import update
+
+    consts = {"past_window": 2}
+    state = update(gp.facts, None, [], 0, consts).state
+    if state is None:
+        return
+    planners = [RollingPlanner(gp.facts, 2, consts) for _ in range(3)]
+    results = [p.plan(state, max_horizon=5, ahead=a)
+               for p, a in zip(planners, (0, 2, 5), strict=True)]
+    assert len({r.status for r in results}) == 1, [r.status for r in results]
+    if results[0].plan is None:
+        return
+    lengths = [r.plan.goal_at for r in results]
+    assert len(set(lengths)) == 1, (lengths, gp.facts)
+    AHEAD_STATS["plans"] += 1
+    for p, r in zip(planners[1:], results[1:], strict=True):
+        assert all(t < r.plan.horizon for t in r.plan.actions), (r.plan, gp.facts)
+        # the planner made exactly the steps after the last solve's horizon idle
+        # (beyond/1; what that changes is the search's effort, never its answer: an
+        # action after the horizon is already ruled out once the goal is reached)
+        planner = p.planner
+        assert planner._beyond == set(range(planner.query + 1, planner.grounded + 1))
+        AHEAD_STATS["idle_beyond"] += bool(planner._beyond)
+
+
+def test_slices_ahead_were_not_vacuous() -> None:
+    """Runs after the property above: it compared plans, some with idle slices."""
+    assert AHEAD_STATS["plans"] >= 10, AHEAD_STATS
+    assert AHEAD_STATS["idle_beyond"] >= 10, AHEAD_STATS
