@@ -96,7 +96,7 @@ def lower_bound(
     (the facts' own, or ``goal``) may be known; None when no number of steps up to
     ``max_layer`` can."""
     known = {lit for lit, _ in state.knows} | set(state.initial)
-    return reachability(facts).bound(known, goal=goal, most=max_layer)
+    return reachability(facts).bound(known, goal=goal, most=max_layer, now=state.now())
 
 
 def horizons(

@@ -62,21 +62,23 @@ class Reachability:
         for e, lit in pairs("hasCond"):
             cond[e].append(lit)
         eff = dict(pairs("hasEff"))
+        # the fluents no effect proposition of any action (the agent's or exogenous)
+        # changes: a value known of one of them is its value at every step
+        self.changed = {_both(lit)[0] for lit in eff.values()}
         # per action: (conditions, effect) of each EP, the sensed fluents' literals,
         # and the literals postdiction may give (both signs of every condition)
         self.effects: dict[str, list[tuple[list[str], str]]] = {
             a: [(cond[e], eff[e]) for e in eps[a] if e in eff] for a in self.actions
         }
-        self.gives: dict[str, set[str]] = {a: set() for a in self.actions}
         self.senses: dict[str, set[str]] = {a: set() for a in self.actions}
+        self.postdicts: dict[str, set[str]] = {a: set() for a in self.actions}
         for a, f in pairs("hasKP"):
-            if a in self.gives:
-                self.gives[a] |= set(_both(f))
+            if a in self.senses:
                 self.senses[a] |= set(_both(f))
         for a in self.actions:
             for conds, _ in self.effects[a]:
                 for c in conds:
-                    self.gives[a] |= set(_both(c))
+                    self.postdicts[a] |= set(_both(c))
         # the oneof and or groups, with hapx_base.lp's rules on them (T2): a member
         # holds when every other member is known false; in a oneof, a member known
         # true makes every other one false
@@ -94,13 +96,15 @@ class Reachability:
                 self.negated_in[_neg(lit)].append(group)
         self.goal = sorted(set(singles("goal")) | set(singles("sGoal")))
 
-    def _close(self, reached: set[str], new: Iterable[str]) -> None:
-        """Add ``new`` to ``reached`` and what the oneof/or groups give with it."""
-        todo = [lit for lit in new if lit not in reached]
+    def _close(self, reached: set[str], new: Iterable[str],
+               never: frozenset[str] = frozenset()) -> None:
+        """Add ``new`` to ``reached`` and what the oneof/or groups give with it, but
+        none of ``never``."""
+        todo = [lit for lit in new if lit not in reached and lit not in never]
         reached.update(todo)
 
         def add(lit: str) -> None:
-            if lit not in reached:
+            if lit not in reached and lit not in never:
                 reached.add(lit)
                 todo.append(lit)
 
@@ -117,30 +121,50 @@ class Reachability:
                         add(member)
 
     def bound(self, known: Iterable[str], goal: Iterable[str] | None = None,
-              most: int = 1000) -> int | None:
+              most: int = 1000, now: Iterable[str] = ()) -> int | None:
         """The fewest steps after which every goal literal may be known, starting
-        from the literals ``known``; None when no number of steps (up to ``most``)
-        can do it."""
+        from the literals ``known`` (about any step), of which ``now`` are known about
+        the present; None when no number of steps (up to ``most``) can do it."""
         goal = list(self.goal if goal is None else goal)
+        known = set(known)
+        # a fluent no action changes keeps the value known of it: its other value can
+        # never be known (sound knowledge), even though sensing and postdiction are
+        # taken below to give both (the case study after ab_doopen(d1) is known: the
+        # broken door is not opened in the relaxation either)
+        never = frozenset(
+            _neg(lit) for lit in known
+            if _both(lit)[0] not in self.changed and _neg(lit) not in known
+        )
+        # sensing now or later cannot tell a literal whose complement holds now, until
+        # an effect proposition that makes it true may have fired (an action with one
+        # is possible, and none of its conditions is in never): the case study's door
+        # d1, sensed closed and broken, is not sensed open in the relaxation either
+        present = set(now)
+        locked = {_neg(lit) for lit in present if _neg(lit) not in present} - never
         reached: set[str] = set()
-        self._close(reached, known)
+        self._close(reached, known, never)
         for k in range(most + 1):
             if all(g in reached for g in goal):
                 return k
             new: set[str] = set()
             possible = [a for a in self.actions
                         if all(p in reached for p in self.pre.get(a, ()))]
+            opened = {e for a in possible for conds, e in self.effects[a]
+                      if e in locked and not any(c in never for c in conds)}
+            locked -= opened
             # what sensing in this layer tells about this very step is known at the next
             # one, in time for causation by effects applied at this step (an action that
             # senses its own condition, or a sensing action beside it, reaches the effect
             # in one step)
-            now = set(reached)
-            self._close(now, (lit for a in possible for lit in self.senses[a]))
+            sensed = {lit for a in possible for lit in self.senses[a]} - locked
+            current = set(reached)
+            self._close(current, sensed, never)
             for a in possible:
-                new |= self.gives[a]
-                new |= {e for conds, e in self.effects[a] if all(c in now for c in conds)}
+                new |= self.postdicts[a]
+                new |= {e for conds, e in self.effects[a] if all(c in current for c in conds)}
+            new |= sensed
             size = len(reached)
-            self._close(reached, new)
-            if len(reached) == size:
+            self._close(reached, new, never)
+            if len(reached) == size and not opened:
                 return None  # a fixpoint without the goal
         return None

@@ -11,12 +11,14 @@
 from __future__ import annotations
 
 from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from hapx.paths import horizons, read_path, split_atom
 from hapx.planner import encoding_files, solve_raw
 from hapx.reach import Reachability
 from tests.reference import Problem, check_plan, failure_message
 from tests.strategies import GenProblem, problems
+from tests.test_online_paths import true_state
 
 PATH = encoding_files(["hapx_base", "path"])
 PATH_CONSTS = {"max_branch": 0, "strong_goals": 0}
@@ -186,3 +188,88 @@ def test_slices_ahead_were_not_vacuous() -> None:
     """Runs after the property above: it compared plans, some with idle slices."""
     assert AHEAD_STATS["plans"] >= 10, AHEAD_STATS
     assert AHEAD_STATS["idle_beyond"] >= 10, AHEAD_STATS
+
+
+LATER = {"states": 0, "bounded": 0, "none": 0}
+
+
+def _path_at(facts: str, state, length: int, consts: dict) -> bool:
+    """Whether a path plan of ``length`` steps from ``state`` exists (one solve, the
+    bound not asked)."""
+    import time
+
+    from hapx.paths import PATH_ENCODINGS, exo_used_atom, search
+    from hapx.planner import Planner
+
+    all_consts = {**consts, "start": state.step, "max_branch": 0, "strong_goals": 0,
+                  "weak_path": 0, "show_past": 0}
+    planner = Planner(facts, encoding_files(PATH_ENCODINGS), all_consts, (),
+                      extra_program=f"{state.facts()}{exo_used_atom(consts, 0)}.\n")
+    res = search(planner, state.step, 0, length, length, "linear", time.perf_counter(), None,
+                 ahead=0)
+    return res.plan is not None
+
+
+@settings(max_examples=40, deadline=None, database=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@given(problems(), st.integers(0, 1 << 20))
+def test_the_bound_is_a_lower_bound_from_every_lived_state(gp: GenProblem, pick: int) -> None:
+    """From every knowledge state of a lived path (the path controller against a
+    random true world), no path plan is shorter than hapx.reach says, and none exists
+    when it says none can: what the state knows now of a literal it keeps from being
+    sensed the other way (until an action may change it), what it knows of a fluent
+    no action changes, for good."""
+    from hapx.controller import Settings
+    from hapx.online import OnlineController
+    from hapx.paths import lower_bound
+    from hapx.world import SimulatedWorld
+
+    picked = true_state(gp, pick)
+    if picked is None:
+        return
+    consts = {"past_window": 2}
+    ctl = OnlineController(gp.facts, SimulatedWorld(gp.facts, picked[1]),
+                           Settings(max_horizon=5, budget=30, past_window=2, max_steps=8),
+                           keep_history=True)
+    ctl.run()
+    for state in ctl.states.values():
+        LATER["states"] += 1
+        bound = lower_bound(gp.facts, state, 6)
+        if bound is None:
+            LATER["none"] += 1
+            assert not _path_at(gp.facts, state, 4, consts), (state, gp.facts)
+        elif bound > 0:
+            LATER["bounded"] += 1
+            assert not _path_at(gp.facts, state, bound - 1, consts), (bound, state, gp.facts)
+
+
+def test_the_lived_bounds_were_not_vacuous() -> None:
+    """Runs after the property above: it checked bounds above 0 and claims of no
+    plan at all (what the state knows now rarely raises the bound of these small
+    problems: the case study below is the case in point)."""
+    assert LATER["bounded"] >= 10, LATER
+    assert LATER["none"] >= 5, LATER
+
+
+def test_the_case_study_bound_knows_the_broken_door() -> None:
+    """After the chair has found d1 closed and postdicted that it is broken (step 2),
+    the relaxation no longer senses d1 open (d1 is known closed now, and the only
+    action that opens it needs it not broken, which it stays): 7 steps to the
+    bathroom through d2, not 5 through d1; and no path of 6 steps exists."""
+    from hapx.api import translate
+    from hapx.controller import Settings
+    from hapx.online import OnlineController
+    from hapx.paths import lower_bound
+    from hapx.world import SimulatedWorld
+
+    facts = translate("domains/baall/domain.pddl", "domains/baall/problem.pddl")
+    world = SimulatedWorld.from_file(facts, "domains/baall/world.lp")
+    ctl = OnlineController(facts, world, Settings(max_actions=1, max_steps=3),
+                           keep_history=True)
+    ctl.run()
+    state = ctl.states[2]
+    assert ("ab_doopen(d1)", 2) in state.knows and "neg(open(d1))" in state.now()
+    known = {lit for lit, _ in state.knows} | set(state.initial)
+    assert Reachability(facts).bound(known, most=20) == 5  # without what is known now
+    assert lower_bound(facts, state, 20) == 7
+    assert not _path_at(facts, state, 6, {"past_window": 2})
