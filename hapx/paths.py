@@ -36,10 +36,11 @@ PATH_ENCODINGS = ("hapx_base", "path", "state", "request", "pathexo")
 ROLLING_ENCODINGS = (*PATH_ENCODINGS, "rolling")
 
 #: When a search must ground further, it grounds this many slices beyond the length it
-#: tries next, in the same call: a call to the grounder costs about as much as three
-#: slices of a span (the grounder indexes every predicate a step rule reads anew), and
-#: the relaxed bound is often a few steps short, so the next lengths come for little
-#: (bench section 0a, rows "ahead").  0: only the slices the next length needs.
+#: tries next, in the same call: a call to the grounder costs more than the slices in
+#: it (each new instance of a step rule indexes the whole domain of every predicate it
+#: reads), and the relaxed bound is often a few steps short, so the next lengths come
+#: for little.  rolling.lp's beyond/1 keeps them from slowing down shorter solves.
+#: 0: only the slices the next length needs (bench section 0a's row AHEAD = 0).
 AHEAD = 2
 
 

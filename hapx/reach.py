@@ -14,6 +14,13 @@ reachable there.  The first layer that reaches every goal literal bounds the
 horizon from below; when the layers stop growing before that, no path plan exists
 at any horizon (the planner is not even started).
 
+Two things the state knows keep literals out, since knowledge is sound: the other
+value of a fluent that no effect proposition changes, known of it at any step, is
+never reached; and a literal whose complement is known *now* is not sensed until an
+action with an effect proposition that makes it true (none of whose conditions is
+out for good) is possible.  The case study after the broken door: d1 is neither
+opened nor sensed open, so the bound is 7 (through d2), not 5.
+
 This is a planning heuristic, not part of the h-approximation, and it is computed
 here in Python: as a logic program (one copy of the literals per layer) clingo's
 grounder needs tens of seconds for doors15's 60 layers; this loop needs
