@@ -54,6 +54,7 @@ from dataclasses import dataclass, field
 import clingo
 
 from hapx.paths import PathPlan, plan_path
+from hapx.plan import complement, fluent_of
 from hapx.planner import encoding_files, no_plan, plan_from_atoms, split_atom
 from hapx.solve import Solver
 from hapx.state import KnowledgeState, update
@@ -106,14 +107,6 @@ class Expansion:
 # -- one node: a path and its open outcomes (run in a worker or here) -----------------
 
 
-def _lit_fluent(lit: str) -> str:
-    return lit[4:-1] if lit.startswith("neg(") else lit
-
-
-def _complement(lit: str) -> str:
-    return _lit_fluent(lit) if lit.startswith("neg(") else f"neg({lit})"
-
-
 def _narrative(path: PathPlan, upto: int, last: str) -> list[clingo.Symbol]:
     """exec/idle of the path's steps from its start to ``upto`` (inclusive), the
     results it assumed before ``upto`` and ``last`` at ``upto``."""
@@ -157,7 +150,7 @@ def plan_node(
     for t, lit in sorted(path.assumed.items()):
         if timeout is not None and time.perf_counter() - began > timeout:
             return "timeout", None, []
-        other = _complement(lit)
+        other = complement(lit)
         new = update(facts, state, _narrative(path, t, other), t + 1, consts, 0)
         opens.append((t, other, new.state))
     return "plan", path, opens
@@ -580,7 +573,7 @@ def _number(tree: Subtree, horizon: int, cut: Sig = ()) -> _Numbered:
                 step, keep = cut[len(s)]
                 if step != t or cut[: len(s)] != s:
                     raise ValueError(f"the cut {cut} is not a path of the tree")
-                fluent = _lit_fluent(lit)
+                fluent = fluent_of(lit)
                 gone = c if keep else b
                 narrative.append(f"sensed({fluent if keep else f'neg({fluent})'},{t}).")
                 narrative.append(f"brInvalid({t},{gone}).")

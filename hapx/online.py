@@ -42,6 +42,7 @@ from hapx.paths import (
     plan_path,
     reachability,
 )
+from hapx.plan import complement, fluent_of
 from hapx.planner import split_atom
 from hapx.solve import facts_of
 from hapx.state import KnowledgeState, RollingUpdate, Update, update
@@ -93,9 +94,6 @@ def postdiction_window(facts: str) -> int:
     never).  One action may then be followed by one sensing action per member, each
     postdicting about that action's step: the window must reach back over all of them
     (size + 1 steps).  A heuristic of the window's size only: every window is sound."""
-    def fluent(lit: str) -> str:
-        return lit[4:-1] if lit.startswith("neg(") else lit
-
     sensed: set[str] = set()
     effect: dict[str, str] = {}
     conditions: dict[str, set[str]] = {}
@@ -105,11 +103,11 @@ def postdiction_window(facts: str) -> int:
         if name == "hasKP" and len(args) == 2:
             sensed.add(args[1])
         elif name == "hasEff" and len(args) == 2:
-            effect[args[0]] = fluent(args[1])
+            effect[args[0]] = fluent_of(args[1])
         elif name == "hasCond" and len(args) == 2:
-            conditions.setdefault(args[0], set()).add(fluent(args[1]))
+            conditions.setdefault(args[0], set()).add(fluent_of(args[1]))
         elif name == "oneof" and len(args) == 2:
-            groups.setdefault(args[0], set()).add(fluent(args[1]))
+            groups.setdefault(args[0], set()).add(fluent_of(args[1]))
     indirect = set()
     for ep, f in effect.items():
         if f in sensed:
@@ -402,8 +400,8 @@ class OnlineController:
         ]
         doubted = set()
         for lit, at in observed:
-            fluent = _fluent(lit)
-            opposite = fluent if lit.startswith("neg(") else f"neg({fluent})"
+            fluent = fluent_of(lit)
+            opposite = complement(lit)
             # what the state knew about that step (or, for the step after it, about now)
             if (opposite, min(at, base.step)) in base.knows and fluent not in doubted:
                 doubted.add(fluent)
@@ -420,7 +418,7 @@ class OnlineController:
         # the rest as usual.  It is not an explanation and does not count as one.
         changes = ""
         for lit, at in observed:
-            f = _fluent(lit)
+            f = fluent_of(lit)
             if f in doubted and at == step:
                 act = f"unexplained({f})"
                 changes += (f"a({act}). ea({act}). hasEP({act},ep({act},0)). "
@@ -437,9 +435,11 @@ class OnlineController:
         st = result.state
         result.state = KnowledgeState(
             st.step,
-            frozenset((lit, t) for lit, t in st.knows if t >= step or _fluent(lit) not in doubted),
+            frozenset(
+                (lit, t) for lit, t in st.knows if t >= step or fluent_of(lit) not in doubted
+            ),
             frozenset((e, t) for e, t in st.applied if "unexplained(" not in e),
-            frozenset(lit for lit in st.initial if _fluent(lit) not in doubted),
+            frozenset(lit for lit in st.initial if fluent_of(lit) not in doubted),
             st.touched | doubted,
         )
         return result
@@ -482,7 +482,7 @@ class OnlineController:
             return False
         before = [(lit, t) for t, lit in plan.assumed.items() if t < state.step]
         before += [k for t, ks in plan.projected.items() if t < state.step for k in ks]
-        return not any((_complement(lit), t) in state.knows for lit, t in before)
+        return not any((complement(lit), t) in state.knows for lit, t in before)
 
     def _hint(self, state: KnowledgeState) -> int | None:
         """The steps the last path had left from ``state`` (``hint`` of the schedule):
@@ -579,16 +579,16 @@ class OnlineController:
                     return []
         def flip(lits: list[str], f: str) -> frozenset[str]:
             return frozenset(
-                (f"neg({f})" if lit == f else f) if _fluent(lit) == f else lit for lit in lits
+                (f"neg({f})" if lit == f else f) if fluent_of(lit) == f else lit for lit in lits
             )
 
         out = []
-        for f in dict.fromkeys(_fluent(lit) for lit in [*sensed, *reports]):
+        for f in dict.fromkeys(fluent_of(lit) for lit in [*sensed, *reports]):
             out.append((flip(sensed, f), flip(reports, f)))
         # a sensed fluent that changes right after it was sensed (Mary closes the door
         # the chair has just seen open): the report alone differs
-        for f in dict.fromkeys(_fluent(lit) for lit in sensed):
-            if any(_fluent(lit) == f for lit in reports):
+        for f in dict.fromkeys(fluent_of(lit) for lit in sensed):
+            if any(fluent_of(lit) == f for lit in reports):
                 out.append((frozenset(sensed), flip(reports, f)))
         return out
 
@@ -703,14 +703,6 @@ class OnlineController:
         if acting is not None:  # prepared while the actions of this step ran
             event["acting"] = acting
         self.emit(event)
-
-
-def _fluent(lit: str) -> str:
-    return lit[4:-1] if lit.startswith("neg(") else lit
-
-
-def _complement(lit: str) -> str:
-    return lit[4:-1] if lit.startswith("neg(") else f"neg({lit})"
 
 
 def _observed(outcome: Outcome, reports: list[str] | None) -> tuple | None:

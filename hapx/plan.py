@@ -62,6 +62,13 @@ def complement(literal: str) -> str:
     return f"neg({literal})"
 
 
+def fluent_of(literal: str) -> str:
+    """``F`` for ``F`` and for ``neg(F)``."""
+    if literal.startswith("neg(") and literal.endswith(")"):
+        return literal[4:-1]
+    return literal
+
+
 def plan_tree(plan: dict[str, Any]) -> Node | None:
     """The plan as a tree of ``Node``s rooted at (start, 0); None when there is no plan."""
     if plan.get("status") != "plan":

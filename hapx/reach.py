@@ -32,15 +32,12 @@ from __future__ import annotations
 from collections import defaultdict
 from collections.abc import Iterable
 
+from hapx.plan import complement, fluent_of
 from hapx.solve import facts_of
 
 
-def _neg(lit: str) -> str:
-    return lit[4:-1] if lit.startswith("neg(") else f"neg({lit})"
-
-
 def _both(lit: str) -> tuple[str, str]:
-    fluent = lit[4:-1] if lit.startswith("neg(") else lit
+    fluent = fluent_of(lit)
     return fluent, f"neg({fluent})"
 
 
@@ -71,7 +68,7 @@ class Reachability:
         eff = dict(pairs("hasEff"))
         # the fluents no effect proposition of any action (the agent's or exogenous)
         # changes: a value known of one of them is its value at every step
-        self.changed = {_both(lit)[0] for lit in eff.values()}
+        self.changed = {fluent_of(lit) for lit in eff.values()}
         # per action: (conditions, effect) of each EP, the sensed fluents' literals,
         # and the literals postdiction may give (both signs of every condition)
         self.effects: dict[str, list[tuple[list[str], str]]] = {
@@ -100,7 +97,7 @@ class Reachability:
             group = sorted(members)
             for lit in group:
                 self.member_of[lit].append((oneof, group))
-                self.negated_in[_neg(lit)].append(group)
+                self.negated_in[complement(lit)].append(group)
         self.goal = sorted(set(singles("goal")) | set(singles("sGoal")))
 
     def _close(self, reached: set[str], new: Iterable[str],
@@ -121,10 +118,10 @@ class Reachability:
                 if oneof:  # the others are false
                     for other in group:
                         if other != lit:
-                            add(_neg(other))
+                            add(complement(other))
             for group in self.negated_in.get(lit, ()):  # a member may be the last one left
                 for member in group:
-                    if all(_neg(o) in reached for o in group if o != member):
+                    if all(complement(o) in reached for o in group if o != member):
                         add(member)
 
     def bound(self, known: Iterable[str], goal: Iterable[str] | None = None,
@@ -139,15 +136,15 @@ class Reachability:
         # taken below to give both (the case study after ab_doopen(d1) is known: the
         # broken door is not opened in the relaxation either)
         never = frozenset(
-            _neg(lit) for lit in known
-            if _both(lit)[0] not in self.changed and _neg(lit) not in known
+            complement(lit) for lit in known
+            if fluent_of(lit) not in self.changed and complement(lit) not in known
         )
         # sensing now or later cannot tell a literal whose complement holds now, until
         # an effect proposition that makes it true may have fired (an action with one
         # is possible, and none of its conditions is in never): the case study's door
         # d1, sensed closed and broken, is not sensed open in the relaxation either
         present = set(now)
-        locked = {_neg(lit) for lit in present if _neg(lit) not in present} - never
+        locked = {complement(lit) for lit in present if complement(lit) not in present} - never
         reached: set[str] = set()
         self._close(reached, known, never)
         for k in range(most + 1):
