@@ -324,10 +324,8 @@ class Planner:
         self.query = horizon
         if self.idle_beyond:
             beyond = set(range(horizon + 1, self.grounded + 1))
-            for t, value in [(t, False) for t in self._beyond - beyond] + [
-                (t, True) for t in beyond - self._beyond
-            ]:
-                self.ctl.assign_external(clingo.Function("beyond", [clingo.Number(t)]), value)
+            for t in beyond ^ self._beyond:  # the steps whose beyond/1 changes
+                self.ctl.assign_external(clingo.Function("beyond", [clingo.Number(t)]), t in beyond)
             self._beyond = beyond
 
     def solve(

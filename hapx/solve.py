@@ -49,6 +49,11 @@ class Totals:
     def reset(self) -> None:
         self.ground_ms, self.ground_calls, self.solve_ms, self.solve_calls = 0.0, 0, 0.0, 0
 
+    def solved(self, ms: float) -> None:
+        """One more solve, of ``ms`` milliseconds."""
+        self.solve_ms += ms
+        self.solve_calls += 1
+
 
 TOTALS = Totals()
 
@@ -248,8 +253,7 @@ class Solver:
                 with self._lock:
                     self._handle = None
         res.ms = (time.perf_counter() - began) * 1000
-        TOTALS.solve_ms += res.ms
-        TOTALS.solve_calls += 1
+        TOTALS.solved(res.ms)
         res.result = outcome
         if res.status == PLAN:
             return res

@@ -138,11 +138,12 @@ def _solve_update(
 ) -> Update:
     best: list[list[clingo.Symbol]] = []
     solving = time.perf_counter()
+    # a synchronous solve, not hapx.solve.Solver.solve's asynchronous one: an update has
+    # no time-out, and a thread per solve would cost it about 1 ms of its 2-10
     with ctl.solve(yield_=True) as handle:
         for model in handle:
             best[:] = [model.symbols(shown=True)]
-    TOTALS.solve_ms += (time.perf_counter() - solving) * 1000
-    TOTALS.solve_calls += 1
+    TOTALS.solved((time.perf_counter() - solving) * 1000)
     ms = (time.perf_counter() - began) * 1000
     if not best:
         return Update(None, [], ms)
@@ -200,18 +201,18 @@ def switch_externals(
     ctl: clingo.Control,
     on: set[clingo.Symbol],
     new: set[clingo.Symbol],
-    literals: dict[clingo.Symbol, int] | None = None,
+    literals: dict[clingo.Symbol, int],
 ) -> set[clingo.Symbol]:
     """Make exactly the externals ``new`` true (of those switched before, ``on``);
     the set now true.  ``literals``: the program literal of each external, filled
-    here, so that a long run looks each one up once: by literal clingo assigns an
-    external in under a microsecond, by symbol in 6-17 (an atom that is no external
-    of the program, yet, goes by symbol, as clingo's assign_external takes it)."""
+    here, so that a long run looks each one up once (by symbol, clingo's
+    assign_external looks the atom up at every call: 6-17 µs more each); an atom that
+    is no external of the program, yet, goes by symbol, as assign_external takes it."""
     atoms = ctl.symbolic_atoms
     for value, changed in ((False, on - new), (True, new - on)):
         for atom in changed:
-            literal = None if literals is None else literals.get(atom)
-            if literal is None and literals is not None:
+            literal = literals.get(atom)
+            if literal is None:
                 found = atoms[atom]
                 if found is not None and found.is_external:
                     literal = literals[atom] = found.literal
