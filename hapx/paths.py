@@ -132,6 +132,33 @@ def exo_used_atom(consts: dict[str, object] | None, used: int) -> clingo.Symbol:
     return clingo.Function("exoUsed", [clingo.Number(min(max(used, 0), cap))])
 
 
+def state_planner(
+    facts: str,
+    state: KnowledgeState,
+    consts: dict[str, object] | None = None,
+    options: Sequence[str] = (),
+    exo_used: int = 0,
+    extra: str = "",
+) -> Planner:
+    """The path program of one state (encodings/state.lp with the state as facts, its
+    first step the state's), nothing ground yet: plan_path's."""
+    all_consts = {
+        **(consts or {}),
+        "start": state.step,
+        "max_branch": 0,
+        "strong_goals": 0,
+        "weak_path": 0,
+        "show_past": 0,  # a path is checked against what it projected about each present
+    }
+    return Planner(
+        facts,
+        encoding_files(PATH_ENCODINGS),
+        all_consts,
+        options,
+        extra_program=f"{state.facts()}{exo_used_atom(consts, exo_used)}.\n{extra}",
+    )
+
+
 def plan_path(
     facts: str,
     state: KnowledgeState,
@@ -155,21 +182,7 @@ def plan_path(
     bound = lower_bound(facts, state, max_horizon)
     if bound is None:
         return PathResult("no-plan", None, None, None, (time.perf_counter() - began) * 1000)
-    all_consts = {
-        **(consts or {}),
-        "start": state.step,
-        "max_branch": 0,
-        "strong_goals": 0,
-        "weak_path": 0,
-        "show_past": 0,  # a path is checked against what it projected about each present
-    }
-    planner = Planner(
-        facts,
-        encoding_files(PATH_ENCODINGS),
-        all_consts,
-        options,
-        extra_program=f"{state.facts()}{exo_used_atom(consts, exo_used)}.\n{extra}",
-    )
+    planner = state_planner(facts, state, consts, options, exo_used, extra)
     # one program for one state: no slices ahead (without rolling.lp's beyond/1 they
     # would leave a shorter length's solve their choices to search)
     return search(planner, state.step, 0, bound, max_horizon, schedule, began, timeout,
@@ -198,9 +211,8 @@ def search(
     status = "no-plan"
     for length in horizons(bound, max_horizon, schedule, hint):
         horizon = start + length
-        target = horizon if planner.grounded >= horizon else min(
-            horizon + ahead, start + max_horizon)
-        if not _ground_until(planner, target, began, timeout):
+        if not _ground_until(planner, _extent(planner, start, length, max_horizon, ahead),
+                             began, timeout):
             status = "timeout"
             break
         remaining = None if timeout is None else timeout - (time.perf_counter() - began)
@@ -219,6 +231,15 @@ def search(
             break
     ms = (time.perf_counter() - began) * 1000
     return PathResult(status, None, tried[-1] if tried else None, bound, ms, tried)
+
+
+def _extent(planner: Planner, start: int, length: int, most: int, ahead: int) -> int:
+    """The last step to ground before trying ``length``: none more when its slices are
+    ground, else ``ahead`` slices beyond it (at most up to the longest length)."""
+    horizon = start + length
+    if planner.grounded >= horizon:
+        return horizon
+    return min(horizon + ahead, start + most)
 
 
 def _lit(text: str) -> clingo.Symbol:
@@ -344,9 +365,9 @@ class RollingPlanner:
         if self.planner.grounded < self.window:
             # the first plan: the window's slices (the externals exist from there on) and
             # those of the first lengths to try, in one call to the grounder
-            first = bound if hint is None else max(bound, hint)
+            first = next(horizons(bound, max_horizon, schedule, hint), bound)
             more = AHEAD if ahead is None else ahead
-            self.planner.extend(self.window + min(first + more, max_horizon))
+            self.planner.extend(_extent(self.planner, self.window, first, max_horizon, more))
         offset = self._switch(state, goal, exo_used)
         return search(
             self.planner, self.window, offset, bound, max_horizon, schedule, began, timeout,

@@ -198,15 +198,10 @@ def _path_at(facts: str, state, length: int, consts: dict) -> bool:
     bound not asked)."""
     import time
 
-    from hapx.paths import PATH_ENCODINGS, exo_used_atom, search
-    from hapx.planner import Planner
+    from hapx.paths import search, state_planner
 
-    all_consts = {**consts, "start": state.step, "max_branch": 0, "strong_goals": 0,
-                  "weak_path": 0, "show_past": 0}
-    planner = Planner(facts, encoding_files(PATH_ENCODINGS), all_consts, (),
-                      extra_program=f"{state.facts()}{exo_used_atom(consts, 0)}.\n")
-    res = search(planner, state.step, 0, length, length, "linear", time.perf_counter(), None,
-                 ahead=0)
+    res = search(state_planner(facts, state, consts), state.step, 0, length, length, "linear",
+                 time.perf_counter(), None, ahead=0)
     return res.plan is not None
 
 
