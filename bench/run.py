@@ -290,7 +290,7 @@ def job_path_online(
     window: int = -1,
     goals: list[str] | None = None,
     max_steps: int = 0,
-    schedule: str = "hinted",
+    schedule: str = "shortest",
     options: list[str] | None = None,
     rolling: bool | None = None,
     act_seconds: float = 0.0,
@@ -1058,6 +1058,9 @@ def section_paths(args: argparse.Namespace) -> str:
         "paths, no slices ground ahead (AHEAD = 0)": run_child(
             {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0, "ahead": 0},
             420),
+        "paths, a solve per length, the hint first (hinted, the schedule before)": run_child(
+            {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
+             "schedule": "hinted"}, 420),
         "paths, linear horizons (no hint)": run_child(
             {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
              "schedule": "linear"}, 420),
@@ -1105,8 +1108,10 @@ def section_paths(args: argparse.Namespace) -> str:
     parts.append(
         "### 0a. The case study: domains/baall, world.lp, `Settings(max_actions=1)`\n\n"
         "The runs one after the other, nothing else running; the first row is the default "
-        "(window 2, linear horizons from the relaxed-reachability bound, a re-plan first "
-        "trying the length the last path had left (`hinted`), `--heuristic=Domain` with "
+        "(window 2, the schedule `shortest`: one solve that minimises the goal step "
+        "(encodings/goalstep.lp) at the longest length already ground, at least the "
+        "relaxed-reachability bound and, for a re-plan, the length the last path had left; "
+        "a longer length only when it has no plan; `--heuristic=Domain` with "
         "hapx_base.lp's `#heuristic`, one rolling program). *first plan* = the first "
         "`plan` event's `ms` (from the start of `run()`, the initial state update included); "
         "*re-plan* = `replan_ms`: from the world's answer to the next decision, for every "
@@ -1138,6 +1143,9 @@ def section_paths(args: argparse.Namespace) -> str:
             if d.name in WIDE:  # the same states with the window the instance needs
                 jobs.append(({**job, "window": WIDE[d.name]}, budget + 60))
                 keys.append((f"{d.name}, W = {WIDE[d.name]}", i + 1))
+            if d.name in KREPLANNER:  # the same states, a solve per length (the schedule before)
+                jobs.append(({**job, "schedule": "hinted"}, budget + 60))
+                keys.append((f"{d.name}, hinted", i + 1))
     results: dict[str, list[dict]] = {}
     for (name, _), r in zip(keys, parallel(jobs, args.jobs), strict=True):
         results.setdefault(name, []).append(r)
@@ -1170,7 +1178,9 @@ def section_paths(args: argparse.Namespace) -> str:
         f"wumpus10, with a budget of {HEAVY_BUDGET:.0f} s: a run there takes minutes), the "
         "same sampling as section 1b; `Settings(max_horizon=60, budget=60)`, the default "
         "window (`hapx.online.postdiction_window`: 2, and 12 for medpks010; the row "
-        "`medpks010, W = 2` has the window of the case study). *wall* is the child process from "
+        "`medpks010, W = 2` has the window of the case study; the rows *hinted* have the schedule "
+        "before `shortest`: a solve per length from the bound, a re-plan first trying the "
+        "length the last path had left). *wall* is the child process from "
         "start to exit (Python start, imports and translation included), "
         f"{args.jobs} at a time. *CPU*: the child's user + system time. *outside run()*: "
         "wall less `run()`'s own time (start, imports, translation, exit). *grounding*, "

@@ -36,6 +36,7 @@ from hapx.acting import Acting, thinks
 from hapx.controller import Controller, Settings
 from hapx.explain import earliest_steps, without_goals
 from hapx.paths import (
+    SHORTEST,
     PathPlan,
     PathResult,
     RollingPlanner,
@@ -128,7 +129,7 @@ class OnlineController:
         settings: Settings | None = None,
         on_event: Callable[[Event], None] | None = None,
         goals: Sequence[str] = (),
-        schedule: str = "hinted",
+        schedule: str = "shortest",
         keep_history: bool = False,
         rolling: bool | None = None,
     ) -> None:
@@ -160,6 +161,9 @@ class OnlineController:
         lits = _literals(facts, "mGoal", "requestable")
         self.maintain = lits["mGoal"]  # maintenance goals: the m-value of a plan
         self.requestable = frozenset(lits["requestable"])  # request.lp
+        if self.schedule == SHORTEST and self.requestable:
+            # their bound depends on the horizon itself: lengths one by one
+            self.schedule = "hinted"
         # the programs of a long run have no goal of their own: rolling.lp's goal/1
         # externals say which goal holds now, so one ground program serves every goal
         self.goalless = without_goals(facts)
@@ -486,8 +490,10 @@ class OnlineController:
 
     def _hint(self, state: KnowledgeState) -> int | None:
         """The steps the last path had left from ``state`` (``hint`` of the schedule):
-        with the ``hinted`` schedule, a re-plan tries that length first."""
-        if self.plan is None or self.schedule != "hinted":
+        with the ``hinted`` schedule, a re-plan tries that length first; with
+        ``shortest``, its one solve is at least that long (it still finds the shortest
+        path: the solve minimises the goal step)."""
+        if self.plan is None or self.schedule not in ("hinted", SHORTEST):
             return None
         return self.plan.horizon - state.step
 
@@ -627,7 +633,8 @@ class OnlineController:
         if self.rolling_ok:
             if self.rolling is None:  # one ground program for the rest of this goal
                 self.rolling = RollingPlanner(
-                    self.goalless, self.plan_window, self.consts, self.s.options
+                    self.goalless, self.plan_window, self.consts, self.s.options,
+                    shortest=self.schedule == SHORTEST,
                 )
             return self.rolling.plan(
                 state,

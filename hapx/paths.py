@@ -7,18 +7,22 @@ multi-shot solver extended step by step.  The horizon search starts at the lower
 bound of hapx.reach (relaxed reachability of knowledge) instead of at zero, so the
 short horizons that cannot work are never proved unsatisfiable one by one; when
 there is no bound, there is no plan at any horizon and nothing is solved.
-The horizons are tried as ``schedule`` says: ``"linear"`` (bound, bound+1, ...)
-or ``"geometric"`` (bound, then each horizon half as long again), see
-``horizons``; ``make bench`` compares them.
+The horizons are tried as ``schedule`` says: ``"shortest"`` (the default of the
+controller: one solve at the longest length already ground, at least the bound,
+that minimises the goal step, encodings/goalstep.lp; a longer one only when it has
+no plan), ``"linear"`` (bound, bound+1, ...), ``"hinted"`` (linear, but a re-plan
+first tries the length the last path had left) or ``"geometric"`` (bound, then each
+horizon half as long again), see ``horizons``; ``make bench`` compares them.
 """
 
 from __future__ import annotations
 
 import functools
+import re
 import threading
 import time
 from collections.abc import Iterator, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import clingo
 
@@ -34,6 +38,26 @@ from hapx.state import (
 
 PATH_ENCODINGS = ("hapx_base", "path", "state", "request", "pathexo")
 ROLLING_ENCODINGS = (*PATH_ENCODINGS, "rolling")
+#: The schedule that minimises the goal step in one solve (encodings/goalstep.lp).
+SHORTEST = "shortest"
+
+
+def shortest_applies(facts: str) -> bool:
+    """Whether one solve at a longer length answers for the shorter ones, so that the
+    schedule ``shortest`` finds what a ladder of lengths finds.  Not with requestable
+    exogenous actions (request.lp): the seed's bound (7a)-(7c) allows  H mod exo_mod
+    of them at the horizon H itself (pathexo.lp), which is not monotone in H (with
+    exo_mod = 3, horizon 5 allows two requests, horizon 6 none)."""
+    return re.search(r"(?:^|[\s.])requestable\(", facts) is None
+
+
+def _check_shortest(facts: str) -> None:
+    if not shortest_applies(facts):
+        raise ValueError(
+            "the schedule 'shortest' needs a problem without requestable exogenous "
+            "actions: their bound depends on the horizon itself (pathexo.lp); use "
+            "'hinted' or 'linear'"
+        )
 
 #: When a search must ground further, it grounds this many slices beyond the length it
 #: tries next, in the same call: a call to the grounder costs more than the slices in
@@ -106,7 +130,9 @@ def horizons(
     """Path lengths to try, from ``bound`` up to ``most``: every one (``linear``), or
     each about 1.5 times the last (``geometric``, as Rintanen's algorithm B/C skip
     ahead): a longer horizon still finds a short plan, since the goal may be
-    reached before the horizon and the path then stays idle.
+    reached before the horizon and the path then stays idle.  (``shortest`` does
+    not try lengths one by one; ``search`` chooses its lengths.  Here it counts as
+    ``hinted``: the first length the first plan grounds for.)
 
     ``hint`` (a re-plan: the length the last path had left): tried first when it is
     above ``bound``.  A plan within ``hint`` steps is then found in one solve (it may
@@ -139,9 +165,11 @@ def state_planner(
     options: Sequence[str] = (),
     exo_used: int = 0,
     extra: str = "",
+    shortest: bool = False,
 ) -> Planner:
     """The path program of one state (encodings/state.lp with the state as facts, its
-    first step the state's), nothing ground yet: plan_path's."""
+    first step the state's), nothing ground yet: plan_path's.  ``shortest``: with
+    encodings/goalstep.lp (the schedule ``shortest``)."""
     all_consts = {
         **(consts or {}),
         "start": state.step,
@@ -152,7 +180,7 @@ def state_planner(
     }
     return Planner(
         facts,
-        encoding_files(PATH_ENCODINGS),
+        encoding_files((*PATH_ENCODINGS, "goalstep") if shortest else PATH_ENCODINGS),
         all_consts,
         options,
         extra_program=f"{state.facts()}{exo_used_atom(consts, exo_used)}.\n{extra}",
@@ -179,10 +207,13 @@ def plan_path(
     the exogenous actions of the lived path so far, abduced or requested: with the
     path's requests at most the seed's bound (7a)-(7c) at the horizon (pathexo.lp)."""
     began = time.perf_counter()
+    if schedule == SHORTEST:
+        _check_shortest(facts)
     bound = lower_bound(facts, state, max_horizon)
     if bound is None:
         return PathResult("no-plan", None, None, None, (time.perf_counter() - began) * 1000)
-    planner = state_planner(facts, state, consts, options, exo_used, extra)
+    planner = state_planner(facts, state, consts, options, exo_used, extra,
+                            shortest=schedule == SHORTEST)
     # one program for one state: no slices ahead (without rolling.lp's beyond/1 they
     # would leave a shorter length's solve their choices to search)
     return search(planner, state.step, 0, bound, max_horizon, schedule, began, timeout,
@@ -205,14 +236,22 @@ def search(
     """Try the path lengths of ``horizons`` in ``planner`` (whose program starts at step
     ``start``; ``offset`` is added to the steps it reports): the first plan found, or
     no plan, or a time-out (grounding is checked slice by slice, solving by clingo).
-    ``ahead``: slices ground beyond a length that needs grounding (AHEAD)."""
+    ``ahead``: slices ground beyond a length that needs grounding (AHEAD).  With the
+    schedule ``shortest`` (``planner`` loads encodings/goalstep.lp) the lengths are
+    those of ``shortest_lengths`` and each solve's last model is its shortest path."""
     ahead = AHEAD if ahead is None else ahead
     tried: list[int] = []
     status = "no-plan"
-    for length in horizons(bound, max_horizon, schedule, hint):
+    if schedule == SHORTEST:
+        lengths = shortest_lengths(planner, start, bound, max_horizon, hint, ahead)
+    else:
+        lengths = horizons(bound, max_horizon, schedule, hint)
+    for length in lengths:
         horizon = start + length
-        if not _ground_until(planner, _extent(planner, start, length, max_horizon, ahead),
-                             began, timeout):
+        # shortest_lengths has the slices ahead in its lengths already
+        extent = (start + length if schedule == SHORTEST
+                  else _extent(planner, start, length, max_horizon, ahead))
+        if not _ground_until(planner, extent, began, timeout):
             status = "timeout"
             break
         remaining = None if timeout is None else timeout - (time.perf_counter() - began)
@@ -225,12 +264,51 @@ def search(
         if found:
             ms = (time.perf_counter() - began) * 1000
             path = read_path(found[0], start, horizon, ms, offset)
+            if schedule == SHORTEST:  # the path ends where it reaches the goal
+                path = _ending_at_goal(path)
             return PathResult("plan", path, length, bound, ms, tried)
         if res.status == "timeout":
             status = "timeout"
             break
     ms = (time.perf_counter() - began) * 1000
     return PathResult(status, None, tried[-1] if tried else None, bound, ms, tried)
+
+
+def _ending_at_goal(path: PathPlan) -> PathPlan:
+    """``path`` with its horizon at its goal step: a solve of the schedule
+    ``shortest`` is at a length that may lie beyond the goal, and the steps after the
+    goal are idle (as the path of a ladder of lengths, whose horizon is its goal step)."""
+    return replace(
+        path,
+        horizon=path.goal_at,
+        projected={t: k for t, k in path.projected.items() if t <= path.goal_at},
+    )
+
+
+def shortest_lengths(
+    planner: Planner, start: int, bound: int, most: int, hint: int | None, ahead: int
+) -> Iterator[int]:
+    """The lengths the schedule ``shortest`` solves at, each solve minimising the goal
+    step (encodings/goalstep.lp), so that one solve answers for every length up to
+    its own: first at least the bound and the hint (a re-plan: the length the last
+    path had left, which a path of that length usually still reaches), and at least
+    as long as the slices already ground (they cost nothing more to use; the search
+    grounds ``ahead`` slices beyond when it must ground); when that has no plan,
+    ``ahead + 1`` longer, up to ``most``.  Read lazily: each length looks at the
+    slices ground by then."""
+    low = max(bound, 0)
+    if hint is not None and low < hint <= most:
+        low = hint
+    if low > most:
+        return
+    length = max(low, min(planner.grounded - start, most))
+    if planner.grounded < start + length:  # none ground up to it yet: ahead as well
+        length = min(length + ahead, most)
+    while True:
+        yield length
+        if length >= most:
+            return
+        length = min(length + ahead + 1, most)
 
 
 def _extent(planner: Planner, start: int, length: int, most: int, ahead: int) -> int:
@@ -316,14 +394,21 @@ class RollingPlanner:
         window: int,
         consts: dict[str, object] | None = None,
         options: Sequence[str] = (),
+        shortest: bool | None = None,
     ) -> None:
         self.facts = facts
         self.window = window
+        # encodings/goalstep.lp: plan() takes the schedule "shortest" (None: when
+        # shortest_applies); False: the others, which solve one length after the other
+        if shortest is None:
+            shortest = shortest_applies(facts)
+        elif shortest:
+            _check_shortest(facts)
+        self.shortest = shortest
         self.consts = dict(consts or {})
         all_consts = {**rolling_consts(consts, window), "show_past": 0}
-        self.planner = Planner(
-            facts, encoding_files(ROLLING_ENCODINGS), all_consts, options
-        )
+        names = (*ROLLING_ENCODINGS, "goalstep") if shortest else ROLLING_ENCODINGS
+        self.planner = Planner(facts, encoding_files(names), all_consts, options)
         self.planner.idle_beyond = True  # rolling.lp's beyond/1
         self.on: set[clingo.Symbol] = set()  # the state externals now true
         self.literals: dict[clingo.Symbol, int] = {}  # switch_externals' look-ups
@@ -347,7 +432,7 @@ class RollingPlanner:
         *,
         max_horizon: int,
         timeout: float | None = None,
-        schedule: str = "linear",
+        schedule: str | None = None,
         goal: Sequence[str] = (),
         hint: int | None = None,
         stop: threading.Event | None = None,
@@ -356,7 +441,14 @@ class RollingPlanner:
     ) -> PathResult:
         """A path from ``state`` to ``goal`` (literals, weak: the goal/1 externals of
         rolling.lp; the facts' own goals when empty); ``stop``, ``exo_used``: as
-        plan_path's; ``ahead``: as search's."""
+        plan_path's; ``ahead``: as search's.  ``schedule``: ``shortest`` when the
+        program has goalstep.lp (None: that one, or else ``linear``)."""
+        if schedule is None:
+            schedule = SHORTEST if self.shortest else "linear"
+        if (schedule == SHORTEST) != self.shortest:
+            raise ValueError(f"schedule {schedule!r} with a RollingPlanner(shortest="
+                             f"{self.shortest}): the program decides whether solves "
+                             "minimise the goal step")
         began = time.perf_counter()
         goal = list(goal) or reachability(self.facts).goal
         bound = lower_bound(self.facts, state, max_horizon, goal)

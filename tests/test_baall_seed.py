@@ -35,6 +35,18 @@ def index(events: list[dict], **match) -> int:
 
 
 def test_the_story_is_the_seeds(story: list[dict]) -> None:
+    """The seed's section "Case Study": a first plan of horizon 7; d1 is opened, its
+    open-state monitored, and ab_doOpen(d1) postdicted, knows(ab_doOpen(d1),0,1,0);
+    the route via the office needs a plan of horizon 12; "Doors d2 and d3 are
+    opened", then the chair drives through d2; Mary closes d3, sensed(neg(open(d3)),6)
+    is explained as occ(exoClosed(d3),5,_) with a horizon of 13; d3 is opened again
+    and the rest of the plan executed.  (Which of d2 and d3 is opened first the seed
+    does not say: the two plans of horizon 12 are equally short.)"""
+    opened = [i for i, e in enumerate(story) if e["event"] == "exec"
+              and e["action"] in ("doopen(d2)", "doopen(d3)") and 2 <= e["step"] <= 5]
+    assert len(opened) == 2, opened  # both doors, once each, before Mary closes d3
+    assert {story[i]["action"] for i in opened} == {"doopen(d2)", "doopen(d3)"}
+    drive = index(story, event="exec", action="drive(d2,bedroom,office)")
     order = [
         index(story, event="plan", horizon=7),
         index(story, event="exec", action="doopen(d1)", step=0),
@@ -43,17 +55,19 @@ def test_the_story_is_the_seeds(story: list[dict]) -> None:
         index(story, event="postdicted", literal="ab_doopen(d1)", step=0),
         index(story, event="plan", horizon=12),
         # the smart home opens d2 and d3; the chair is in the bedroom all the while
-        index(story, event="exec", action="doopen(d2)", step=2),
-        index(story, event="exec", action="doopen(d3)", step=3),
-        index(story, event="exec", action="drive(d2,bedroom,office)", step=5),
+        *opened,
         # sensed(neg(open(d3)),6), explained as occ(exoclosed(d3),5,_)
         index(story, event="sensed", literal="neg(open(d3))", step=6),
         index(story, event="explained", action="exoclosed(d3)", step=5),
         index(story, event="plan", horizon=13),
-        index(story, event="exec", action="doopen(d3)", step=10),
         index(story, event="exec", action="drive(d3,study,hallway)", step=11),
         index(story, event="goal", step=13),
     ]
+    assert opened[-1] < drive < order[-1]
+    # d3 is opened again after Mary closed it, before the chair drives through it
+    again = [i for i, e in enumerate(story) if e["event"] == "exec"
+             and e["action"] == "doopen(d3)" and e["step"] > 6]
+    assert again and order[-4] < again[0] < order[-2], again
     assert order == sorted(order)
     assert [e["horizon"] for e in story if e["event"] == "plan"] == [7, 12, 13]
     assert [e for e in story if e["event"] == "explained"] == [

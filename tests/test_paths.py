@@ -146,7 +146,7 @@ def test_horizon_schedules() -> None:
     assert list(horizons(3, 5, "hinted")) == [3, 4, 5]
 
 
-AHEAD_STATS = {"plans": 0, "idle_beyond": 0}
+AHEAD_STATS = {"plans": 0, "idle_beyond": 0, "shortest_beyond_goal": 0}
 
 
 @settings(max_examples=40, deadline=None, database=None,
@@ -154,10 +154,12 @@ AHEAD_STATS = {"plans": 0, "idle_beyond": 0}
 @given(problems())
 def test_slices_ahead_change_no_plan_length(gp: GenProblem) -> None:
     """Slices ground ahead of the length tried (hapx.paths.AHEAD) leave every solve's
-    answer as it was: the first path from the initial state has the same status and
-    length with none, with 2 and with 5 slices ahead, nothing is done after the
-    horizon, and the steps after the horizon are the ones switched idle (rolling.lp's
-    beyond/1)."""
+    answer as it was: the first path from the initial state of the linear ladder of
+    lengths has the same status and length with none, with 2 and with 5 slices ahead,
+    nothing is done after the horizon, and the steps after the horizon are the ones
+    switched idle (rolling.lp's beyond/1).  The schedule ``shortest`` (one solve at
+    the longest length ground, minimising the goal step: encodings/goalstep.lp) finds
+    a path just as short, also when it solves at a length beyond it."""
     from hapx.paths import RollingPlanner
     from hapx.state import update
 
@@ -165,14 +167,22 @@ def test_slices_ahead_change_no_plan_length(gp: GenProblem) -> None:
     state = update(gp.facts, None, [], 0, consts).state
     if state is None:
         return
-    planners = [RollingPlanner(gp.facts, 2, consts) for _ in range(3)]
+    planners = [RollingPlanner(gp.facts, 2, consts, shortest=False) for _ in range(3)]
     results = [p.plan(state, max_horizon=5, ahead=a)
                for p, a in zip(planners, (0, 2, 5), strict=True)]
-    assert len({r.status for r in results}) == 1, [r.status for r in results]
+    shortest = RollingPlanner(gp.facts, 2, consts, shortest=True).plan(state, max_horizon=5)
+    statuses = [r.status for r in (*results, shortest)]
+    assert len(set(statuses)) == 1, (statuses, gp.facts)
     if results[0].plan is None:
         return
-    lengths = [r.plan.goal_at for r in results]
+    lengths = [r.plan.goal_at for r in (*results, shortest)]
     assert len(set(lengths)) == 1, (lengths, gp.facts)
+    # the shortest path ends at its goal step (its solve's length may lie beyond it)
+    assert shortest.plan.horizon == shortest.plan.goal_at
+    assert all(t < shortest.plan.goal_at for t in shortest.plan.actions), shortest.plan
+    # (PathResult.horizon: the length of the last solve, from the path's start)
+    AHEAD_STATS["shortest_beyond_goal"] += (
+        shortest.horizon > shortest.plan.goal_at - shortest.plan.start)
     AHEAD_STATS["plans"] += 1
     for p, r in zip(planners[1:], results[1:], strict=True):
         assert all(t < r.plan.horizon for t in r.plan.actions), (r.plan, gp.facts)
@@ -185,9 +195,11 @@ def test_slices_ahead_change_no_plan_length(gp: GenProblem) -> None:
 
 
 def test_slices_ahead_were_not_vacuous() -> None:
-    """Runs after the property above: it compared plans, some with idle slices."""
+    """Runs after the property above: it compared plans, some with idle slices, and
+    some whose shortest solve was at a length longer than the path it found."""
     assert AHEAD_STATS["plans"] >= 10, AHEAD_STATS
     assert AHEAD_STATS["idle_beyond"] >= 10, AHEAD_STATS
+    assert AHEAD_STATS["shortest_beyond_goal"] >= 5, AHEAD_STATS
 
 
 LATER = {"states": 0, "bounded": 0, "none": 0}

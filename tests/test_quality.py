@@ -74,6 +74,9 @@ def test_path_m_value() -> None:
 
 
 def test_online_plan_events_carry_the_m_value() -> None:
+    """Both controllers take the route that keeps Paul out of the kitchen (m-value 100):
+    the tree controller optimising quality.lp, the path controller among its shortest
+    paths (encodings/goalstep.lp, level 0); through the kitchen it is as short."""
     facts = translate(*KITCHEN)
     for settings in (Settings(), Settings(optimize=True)):
         world = SimulatedWorld.from_file(facts, str(REPO / "domains/kitchen/world.lp"))

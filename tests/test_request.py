@@ -234,3 +234,22 @@ def test_refused_report_gives_no_result(paths: bool) -> None:
     assert "sensed" not in kinds
     assert not any(e["event"] == "exec" for e in events)
     assert events[-1]["event"] == "failed"
+
+
+def test_requests_keep_the_ladder_of_lengths() -> None:
+    """The bound on requests depends on the horizon itself (H mod exo_mod), so one
+    solve at a longer length does not answer for the shorter ones: the schedule
+    ``shortest`` is refused for a problem with requestable actions, and the path
+    controller tries the lengths one by one there (``hinted``)."""
+    from hapx.online import OnlineController
+    from hapx.paths import RollingPlanner, shortest_applies
+
+    facts = translate(DOMAIN, TWO)
+    assert not shortest_applies(facts)
+    with pytest.raises(ValueError, match="requestable"):
+        RollingPlanner(facts, 2, {"past_window": 2}, shortest=True)
+    assert RollingPlanner(facts, 2, {"past_window": 2}).shortest is False
+    world = SimulatedWorld.from_file(facts, str(REPO / "domains/maintenance/world_two.lp"))
+    assert OnlineController(facts, world, Settings(max_exo=2)).schedule == "hinted"
+    assert shortest_applies(translate(str(REPO / "domains/baall/domain.pddl"),
+                                      str(REPO / "domains/baall/problem.pddl")))
