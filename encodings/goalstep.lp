@@ -13,8 +13,8 @@ Input predicates:  mGoal/1 (translator: (:maintain ...))
 Used predicates:   notGoal/2, uBr/2, knows/4, time/1 (hapx_base.lp)
 Output predicates: (none: two optimisation criteria, levels 1 and 0)
 Call:              python only (hapx.paths, the schedule "shortest"): with hapx_base.lp
-                   path.lp state.lp [rolling.lp]; hapx.paths.search solves it at the
-                   longest length already ground, and longer ones when it has no plan
+                   path.lp state.lp [rolling.lp]; hapx.paths.search solves it a few
+                   steps beyond the lower bound, and longer ones when it has no plan
 *%
 
 #defined mGoal/1.

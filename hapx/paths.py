@@ -8,9 +8,9 @@ bound of hapx.reach (relaxed reachability of knowledge) instead of at zero, so t
 short horizons that cannot work are never proved unsatisfiable one by one; when
 there is no bound, there is no plan at any horizon and nothing is solved.
 The horizons are tried as ``schedule`` says: ``"shortest"`` (the default of the
-controller: one solve at the longest length already ground, at least the bound,
-that minimises the goal step, encodings/goalstep.lp; a longer one only when it has
-no plan), ``"linear"`` (bound, bound+1, ...), ``"hinted"`` (linear, but a re-plan
+controller: one solve, AHEAD steps beyond the bound (or a re-plan's hint), that
+minimises the goal step, encodings/goalstep.lp; a longer one only when it has no
+plan), ``"linear"`` (bound, bound+1, ...), ``"hinted"`` (linear, but a re-plan
 first tries the length the last path had left) or ``"geometric"`` (bound, then each
 horizon half as long again), see ``horizons``; ``make bench`` compares them.
 """
@@ -290,20 +290,23 @@ def shortest_lengths(
 ) -> Iterator[int]:
     """The lengths the schedule ``shortest`` solves at, each solve minimising the goal
     step (encodings/goalstep.lp), so that one solve answers for every length up to
-    its own: first at least the bound and the hint (a re-plan: the length the last
-    path had left, which a path of that length usually still reaches), and at least
-    as long as the slices already ground (they cost nothing more to use; the search
-    grounds ``ahead`` slices beyond when it must ground); when that has no plan,
-    ``ahead + 1`` longer, up to ``most``.  Read lazily: each length looks at the
-    slices ground by then."""
+    its own: at least the greater of the bound and the hint (a re-plan: the length
+    the last path had left, which a path of that length usually still reaches), and
+    up to ``ahead`` more as far as slices are ground already (``ahead`` more, ground
+    now, when none is); when that has no plan, ``ahead + 1`` longer, up to ``most``.
+    The steps after the length are idle (rolling.lp's beyond/1)."""
     low = max(bound, 0)
     if hint is not None and low < hint <= most:
         low = hint
     if low > most:
         return
-    length = max(low, min(planner.grounded - start, most))
-    if planner.grounded < start + length:  # none ground up to it yet: ahead as well
-        length = min(length + ahead, most)
+    # within ahead of the least length, not the whole ground extent: a solve far
+    # beyond the path leaves the solver free steps to search (doors15, late in a run:
+    # 13 s at the ground extent, 32, for a path of 25); and no grounding when slices
+    # from the least length on are ground (a call to the grounder late in a run costs
+    # several times the same slices in the first call)
+    ground = planner.grounded - start
+    length = min(max(low, min(ground, low + ahead)) if ground >= low else low + ahead, most)
     while True:
         yield length
         if length >= most:

@@ -157,8 +157,8 @@ def test_slices_ahead_change_no_plan_length(gp: GenProblem) -> None:
     answer as it was: the first path from the initial state of the linear ladder of
     lengths has the same status and length with none, with 2 and with 5 slices ahead,
     nothing is done after the horizon, and the steps after the horizon are the ones
-    switched idle (rolling.lp's beyond/1).  The schedule ``shortest`` (one solve at
-    the longest length ground, minimising the goal step: encodings/goalstep.lp) finds
+    switched idle (rolling.lp's beyond/1).  The schedule ``shortest`` (one solve a
+    few steps beyond the bound, minimising the goal step: encodings/goalstep.lp) finds
     a path just as short, also when it solves at a length beyond it."""
     from hapx.paths import RollingPlanner
     from hapx.state import update
