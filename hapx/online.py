@@ -42,6 +42,7 @@ from hapx.paths import (
     RollingPlanner,
     plan_path,
     reachability,
+    shortest_applies,
 )
 from hapx.plan import complement, fluent_of
 from hapx.planner import split_atom
@@ -161,8 +162,9 @@ class OnlineController:
         lits = _literals(facts, "mGoal", "requestable")
         self.maintain = lits["mGoal"]  # maintenance goals: the m-value of a plan
         self.requestable = frozenset(lits["requestable"])  # request.lp
-        if self.schedule == SHORTEST and self.requestable:
-            # their bound depends on the horizon itself: lengths one by one
+        if self.schedule == SHORTEST and not shortest_applies(facts):
+            # requestable actions: their bound depends on the horizon itself, so the
+            # lengths one by one
             self.schedule = "hinted"
         # the programs of a long run have no goal of their own: rolling.lp's goal/1
         # externals say which goal holds now, so one ground program serves every goal

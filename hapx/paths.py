@@ -18,7 +18,6 @@ horizon half as long again), see ``horizons``; ``make bench`` compares them.
 from __future__ import annotations
 
 import functools
-import re
 import threading
 import time
 from collections.abc import Iterator, Sequence
@@ -28,6 +27,7 @@ import clingo
 
 from hapx.planner import Planner, encoding_files, split_atom
 from hapx.reach import Reachability
+from hapx.solve import facts_of
 from hapx.state import (
     KnowledgeState,
     parse_term,
@@ -48,7 +48,7 @@ def shortest_applies(facts: str) -> bool:
     exogenous actions (request.lp): the seed's bound (7a)-(7c) allows  H mod exo_mod
     of them at the horizon H itself (pathexo.lp), which is not monotone in H (with
     exo_mod = 3, horizon 5 allows two requests, horizon 6 none)."""
-    return re.search(r"(?:^|[\s.])requestable\(", facts) is None
+    return not facts_of(facts).atoms("requestable", 1)
 
 
 def _check_shortest(facts: str) -> None:
@@ -305,8 +305,11 @@ def shortest_lengths(
     # 13 s at the ground extent, 32, for a path of 25); and no grounding when slices
     # from the least length on are ground (a call to the grounder late in a run costs
     # several times the same slices in the first call)
+    length = low + ahead
     ground = planner.grounded - start
-    length = min(max(low, min(ground, low + ahead)) if ground >= low else low + ahead, most)
+    if ground >= low:  # slices from the least length on are ground: no more grounding
+        length = min(length, ground)
+    length = min(length, most)
     while True:
         yield length
         if length >= most:

@@ -47,6 +47,8 @@ def test_the_story_is_the_seeds(story: list[dict]) -> None:
     assert len(opened) == 2, opened  # both doors, once each, before Mary closes d3
     assert {story[i]["action"] for i in opened} == {"doopen(d2)", "doopen(d3)"}
     drive = index(story, event="exec", action="drive(d2,bedroom,office)")
+    explained = index(story, event="explained", action="exoclosed(d3)", step=5)
+    through_d3 = index(story, event="exec", action="drive(d3,study,hallway)", step=11)
     order = [
         index(story, event="plan", horizon=7),
         index(story, event="exec", action="doopen(d1)", step=0),
@@ -58,16 +60,16 @@ def test_the_story_is_the_seeds(story: list[dict]) -> None:
         *opened,
         # sensed(neg(open(d3)),6), explained as occ(exoclosed(d3),5,_)
         index(story, event="sensed", literal="neg(open(d3))", step=6),
-        index(story, event="explained", action="exoclosed(d3)", step=5),
+        explained,
         index(story, event="plan", horizon=13),
-        index(story, event="exec", action="drive(d3,study,hallway)", step=11),
+        through_d3,
         index(story, event="goal", step=13),
     ]
     assert opened[-1] < drive < order[-1]
     # d3 is opened again after Mary closed it, before the chair drives through it
     again = [i for i, e in enumerate(story) if e["event"] == "exec"
              and e["action"] == "doopen(d3)" and e["step"] > 6]
-    assert again and order[-4] < again[0] < order[-2], again
+    assert again and explained < again[0] < through_d3, again
     assert order == sorted(order)
     assert [e["horizon"] for e in story if e["event"] == "plan"] == [7, 12, 13]
     assert [e for e in story if e["event"] == "explained"] == [
