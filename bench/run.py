@@ -296,10 +296,11 @@ def job_path_online(
     act_seconds: float = 0.0,
     spans: bool = True,
     ahead: int | None = None,
+    merge_still: bool = True,
 ) -> None:
     """One run of the path controller (hapx.online) against a simulated world
     (``act_seconds``: each step takes that long; the controller plans while acting;
-    ``ahead``: hapx.paths.AHEAD)."""
+    ``ahead``: hapx.paths.AHEAD; ``merge_still``: Settings.merge_still)."""
     from hapx import api, paths, planner
     from hapx.controller import Settings
     from hapx.online import OnlineController
@@ -317,6 +318,7 @@ def job_path_online(
         past_window=window,
         max_steps=max_steps,
         options=options or (),
+        merge_still=merge_still,
     )
     TOTALS.reset()
     start = time.perf_counter()
@@ -1012,7 +1014,9 @@ PATH_STATES = 10  # sampled true states per instance for the path controller
 HEAVY = {"doors15", "wumpus10"}  # 1680 / 660 ground actions: one state, a longer budget
 HEAVY_BUDGET = 600.0
 HEAVY_STATES = 1
-WIDE = {"medpks010": 2}  # also run with this window (the default is postdiction_window's)
+#: also run without merging still steps (Settings.merge_still=False: the window counts
+#: every step, postdiction_window gives medpks010 12, as before merging)
+UNMERGED = {"medpks010"}
 
 
 CASE_REPEATS = 5  # runs of the case study's default row
@@ -1140,9 +1144,9 @@ def section_paths(args: argparse.Namespace) -> str:
                    "max_horizon": 60, "budget": budget}
             jobs.append((job, budget + 60))
             keys.append((d.name, i + 1))
-            if d.name in WIDE:  # the same states with the window the instance needs
-                jobs.append(({**job, "window": WIDE[d.name]}, budget + 60))
-                keys.append((f"{d.name}, W = {WIDE[d.name]}", i + 1))
+            if d.name in UNMERGED:  # the same states, every step counted in the window
+                jobs.append(({**job, "merge_still": False}, budget + 60))
+                keys.append((f"{d.name}, still steps not merged", i + 1))
             if d.name in KREPLANNER:  # the same states, a solve per length (the schedule before)
                 jobs.append(({**job, "schedule": "hinted"}, budget + 60))
                 keys.append((f"{d.name}, hinted", i + 1))
@@ -1177,8 +1181,11 @@ def section_paths(args: argparse.Namespace) -> str:
         f"{PATH_STATES} sampled true states per instance ({HEAVY_STATES} for doors15 and "
         f"wumpus10, with a budget of {HEAVY_BUDGET:.0f} s: a run there takes minutes), the "
         "same sampling as section 1b; `Settings(max_horizon=60, budget=60)`, the default "
-        "window (`hapx.online.postdiction_window`: 2, and 12 for medpks010; the row "
-        "`medpks010, W = 2` has the window of the case study; the rows *hinted* have the schedule "
+        "window (`hapx.online.postdiction_window`: 2; the steps over which the world stood "
+        "still, sensing and idle steps of a problem without exogenous actions, are merged "
+        "with the next, so the window counts only steps at which something may change; "
+        "the row *still steps not merged* counts every step, and medpks010 needs 12 then, "
+        "as before merging); the rows *hinted* have the schedule "
         "before `shortest`: a solve per length from the bound, a re-plan first trying the "
         "length the last path had left). *wall* is the child process from "
         "start to exit (Python start, imports and translation included), "

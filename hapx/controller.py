@@ -67,6 +67,11 @@ class Settings:
     # The path controller: at most this many steps in the whole run (0: no limit; the
     # budget still ends it).  max_horizon bounds each path (steps ahead of the state).
     max_steps: int = 0
+    # The path controller: merge the steps over which the world stood still (sensing
+    # and idle steps of a problem without exogenous actions) with the step after them,
+    # so that the window counts only the steps at which something may have changed
+    # (hapx.state.KnowledgeState.still).  False: the window counts every step.
+    merge_still: bool = True
 
 
 class Controller:

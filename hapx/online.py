@@ -47,7 +47,7 @@ from hapx.paths import (
 from hapx.plan import complement, fluent_of
 from hapx.planner import split_atom
 from hapx.solve import facts_of
-from hapx.state import KnowledgeState, RollingUpdate, Update, update
+from hapx.state import KnowledgeState, RollingUpdate, Update, still_steps, update
 from hapx.world import Outcome, World, WorldError
 
 Event = dict
@@ -88,22 +88,27 @@ def _num(n: int) -> clingo.Symbol:
     return clingo.Number(n)
 
 
-def postdiction_window(facts: str) -> int:
+def postdiction_window(facts: str, merged: bool = False) -> int:
     """The default past window for a problem: DEFAULT_WINDOW, or wider when the problem
     learns a oneof group only by postdiction.  That is a group none of whose fluents is
     sensed, whose fluents are conditions of EPs with sensed effects (medpks010: the
     illness is the condition of the stain's colour; a stain is inspected, the illness
     never).  One action may then be followed by one sensing action per member, each
     postdicting about that action's step: the window must reach back over all of them
-    (size + 1 steps).  A heuristic of the window's size only: every window is sound."""
-    sensed: set[str] = set()
+    (size + 1 steps).  ``merged``: the steps over which the world stood still are
+    merged with the next (KnowledgeState.still), so sensing actions without effects
+    do not count.  A heuristic of the window's size only: every window is sound."""
+    sensed: dict[str, set[str]] = {}  # fluent -> the actions that sense it
+    changing: set[str] = set()  # actions with an effect proposition
     effect: dict[str, str] = {}
     conditions: dict[str, set[str]] = {}
     groups: dict[str, set[str]] = {}
     for line in facts.splitlines():
         name, args = split_atom(line.strip().rstrip("."))
         if name == "hasKP" and len(args) == 2:
-            sensed.add(args[1])
+            sensed.setdefault(args[1], set()).add(args[0])
+        elif name == "hasEP" and len(args) == 2:
+            changing.add(args[0])
         elif name == "hasEff" and len(args) == 2:
             effect[args[0]] = fluent_of(args[1])
         elif name == "hasCond" and len(args) == 2:
@@ -112,10 +117,11 @@ def postdiction_window(facts: str) -> int:
             groups.setdefault(args[0], set()).add(fluent_of(args[1]))
     indirect = set()
     for ep, f in effect.items():
-        if f in sensed:
+        if f in sensed and not (merged and not sensed[f] & changing):
             indirect |= conditions.get(ep, set())
     size = max(
-        (len(m) for m in groups.values() if m & indirect and not m & sensed), default=0
+        (len(m) for m in groups.values() if m & indirect and not m & sensed.keys()),
+        default=0,
     )
     return max(DEFAULT_WINDOW, size + 1 if size else 0)
 
@@ -138,8 +144,13 @@ class OnlineController:
         self.world = world
         self.s = settings or Settings()
         self.on_event = on_event or (lambda e: None)
+        # the actions that may change the world (None: every step may, and no step is
+        # merged with the next, hapx.state.KnowledgeState.still)
+        self.changing = still_steps(facts) if self.s.merge_still else None
         self.window = (
-            self.s.past_window if self.s.past_window > 0 else postdiction_window(facts)
+            self.s.past_window
+            if self.s.past_window > 0
+            else postdiction_window(facts, merged=self.changing is not None)
         )
         # by default a path plan gets a shorter window than the state (its postdiction is
         # mostly about its own steps; the lived path's state keeps the whole window);
@@ -347,14 +358,17 @@ class OnlineController:
                 break
             narrative = [a for a in self.narrative if _step_of(a) >= since]
             allowed = self._exo_allowed(step, since)
+            still = self._still(narrative, since, step)
             if base is None or not self.rolling_ok:
-                result = update(self.goalless, base, narrative, step, self.consts, allowed)
+                result = update(
+                    self.goalless, base, narrative, step, self.consts, allowed, still
+                )
             else:
                 if self.updater is None:
                     self.updater = RollingUpdate(
                         self.goalless, self.window, self.consts, REDERIVE + 1
                     )
-                result = self.updater.update(base, narrative, step, allowed)
+                result = self.updater.update(base, narrative, step, allowed, still)
             self.update_ms.append(result.ms)
             if result.state is not None or since == 0:
                 break
@@ -389,6 +403,18 @@ class OnlineController:
                 self.reported.add(lit)
                 self.emit({"event": "postdicted", "literal": lit, "step": earliest})
         return result.state
+
+    def _still(self, narrative: list[clingo.Symbol], since: int, step: int) -> list[int]:
+        """The steps from ``since`` to ``step - 1`` over which the world stood still:
+        nothing that may change it was executed (KnowledgeState.still)."""
+        if self.changing is None:
+            return []
+        moved = {
+            _step_of(a)
+            for a in narrative
+            if a.match("exec", 3) and str(a.arguments[0]) in self.changing
+        }
+        return [t for t in range(since, step) if t not in moved]
 
     def _believe_observations(self, step: int, failed: Update | None) -> Update | None:
         """A contradiction (SPEC §5): the observations of the last step contradict what
@@ -610,11 +636,12 @@ class OnlineController:
             return None
         narrative = [a for a in narrative if _step_of(a) >= step - 1]
         allowed = self._exo_allowed(step, step - 1)
+        still = self._still(narrative, step - 1, step)
         if self.rolling_ok:
             if self.updater is None:
                 self.updater = RollingUpdate(self.goalless, self.window, self.consts, REDERIVE + 1)
-            return self.updater.update(base, narrative, step, allowed).state
-        return update(self.goalless, base, narrative, step, self.consts, allowed).state
+            return self.updater.update(base, narrative, step, allowed, still).state
+        return update(self.goalless, base, narrative, step, self.consts, allowed, still).state
 
     def _adopt(
         self, plan: PathPlan, state: KnowledgeState, since: float, acting: int

@@ -30,6 +30,7 @@ from hapx.reach import Reachability
 from hapx.solve import facts_of
 from hapx.state import (
     KnowledgeState,
+    initial_const,
     parse_term,
     rolling_consts,
     state_externals,
@@ -173,6 +174,7 @@ def state_planner(
     all_consts = {
         **(consts or {}),
         "start": state.step,
+        "initial": initial_const(state),
         "max_branch": 0,
         "strong_goals": 0,
         "weak_path": 0,

@@ -38,19 +38,63 @@ ROLLING_UPDATE = (*UPDATE_ENCODINGS, "rolling")
 @dataclass(frozen=True)
 class KnowledgeState:
     """What the lived path knows at ``step``: (literal, step it is about) pairs and
-    (effect proposition, step) pairs of the EPs applied within the window."""
+    (effect proposition, step) pairs of the EPs applied within the window.
+
+    ``still``: steps t < ``step`` over which the world stood still (what was executed
+    at t has no effect proposition, and the problem has no exogenous action, so the
+    world at t+1 is the world at t; ``still_steps``).  The programs see such a step
+    merged with the step after it (``virtual``): the window of W steps reaches back
+    over W steps at which something may have changed, however many sensing or idle
+    steps lie between (medpks010: the stain, then ten inspections, postdicts with
+    W = 2).  ``knows`` stays in real steps: knowledge about a merged step is kept at
+    each of its real steps (the world was the same at all of them).  ``still_from``:
+    ``still`` is complete from that step on; ``still_before`` still steps lay before
+    it (the program needs their count to place the initial step)."""
 
     step: int
     knows: frozenset[tuple[str, int]]
     applied: frozenset[tuple[str, int]] = frozenset()
     initial: frozenset[str] = frozenset()  # knowsInit/3: literals known to hold initially
     touched: frozenset[str] = frozenset()  # touched/3: fluents an applied EP may have changed
+    still: frozenset[int] = frozenset()
+    still_from: int = 0
+    still_before: int = 0
+
+    def virtual(self, t: int) -> int:
+        """The program's step for real step ``t`` (``still_from <= t <= step``, or 0):
+        t plus the still steps from t on; the present is its own step."""
+        later = sum(1 for q in self.still if q >= t)
+        return t + later + (self.still_before if t <= 0 else 0)
+
+    def initial_step(self) -> int | None:
+        """The program's step of the initial state (its real step 0), or None when the
+        state no longer covers it: then the effect propositions applied between it and
+        ``still_from`` are not kept, and inertia from the initial state over them
+        would be unsound (a state without still steps places it at 0 always: the
+        window cuts it off)."""
+        if not self.still:
+            return 0
+        return self.virtual(0) if self.still_from == 0 else None
+
+    def real_steps(self, lowest: int) -> dict[int, list[int]]:
+        """Program step -> the real steps it stands for, for the program's steps from
+        ``lowest`` to ``step`` (those whose real steps lie before ``still_from`` are
+        left out: nothing is kept about them)."""
+        out: dict[int, list[int]] = {}
+        v, t = self.step, self.step
+        while t >= self.still_from and v >= lowest:
+            out.setdefault(v, []).append(t)
+            t -= 1
+            if t not in self.still:
+                v -= 1
+        return out
 
     def facts(self) -> str:
         """``state/2``, ``stateApp/2``, ``stateInit/1``, ``stateTouched/1`` facts for
-        encodings/state.lp."""
-        out = [f"state({lit},{t})." for lit, t in sorted(self.knows)]
-        out += [f"stateApp({e},{t})." for e, t in sorted(self.applied)]
+        encodings/state.lp, at the program's steps (``virtual``)."""
+        v = _program_steps(self)
+        out = sorted({f"state({lit},{v(t)})." for lit, t in self.knows})
+        out += sorted({f"stateApp({e},{v(t)})." for e, t in self.applied})
         out += [f"stateInit({lit})." for lit in sorted(self.initial)]
         out += [f"stateTouched({f})." for f in sorted(self.touched)]
         return "\n".join(out) + "\n"
@@ -58,6 +102,24 @@ class KnowledgeState:
     def now(self) -> set[str]:
         """The literals known to hold at ``step``."""
         return {lit for lit, t in self.knows if t == self.step}
+
+
+#: A still step's knowledge is kept at each of its real steps, but at no more than
+#: this many real steps before the present besides the first (a robot idle for hours
+#: keeps a state of bounded size).
+KEEP_REAL = 64
+
+
+def still_steps(facts: str) -> frozenset[str] | None:
+    """The actions that may change the world (those with an effect proposition), or
+    None when the world may change at any step (the problem has exogenous actions,
+    ea/1, or requestable ones): then no step is still."""
+    from hapx.solve import facts_of
+
+    f = facts_of(facts)
+    if f.atoms("ea", 1) or f.atoms("requestable", 1):
+        return None
+    return frozenset(str(a[0]) for a in f.args("hasEP", 2))
 
 
 @dataclass
@@ -106,6 +168,7 @@ def update(
     upto: int,
     consts: dict[str, object],
     exo_allowed: int | None = None,
+    still: Iterable[int] = (),
 ) -> Update:
     """The state at step ``upto``, from ``state`` (None: the initial state, step 0)
     and the narrative (``exec(A,T,0)``, ``idle(T,0)``, ``sensed(L,T)``) of the steps
@@ -113,10 +176,13 @@ def update(
     results up to ``upto``.  ``exo_allowed``: at most that many exogenous actions
     abduced in these steps (the seed's bound, rules (7a)-(7c), less those abduced
     before them): the update prefers the fewest (update.lp), so when even those are
-    too many, no explanation within the bound exists."""
+    too many, no explanation within the bound exists.  ``still``: the steps from the
+    state's step on over which the world stood still (KnowledgeState.still)."""
     began = time.perf_counter()
     start = 0 if state is None else state.step
     consts = {**consts, "start": start, "max_branch": 0, "strong_goals": 0, "show_past": -1}
+    if state is not None:
+        consts["initial"] = initial_const(state)
     program = "" if state is None else state.facts()
     planner = Planner(facts, encoding_files(UPDATE_ENCODINGS), consts, (), extra_program=program)
     planner.extend(upto)
@@ -126,7 +192,14 @@ def update(
     idle = clingo.Function("idle", [clingo.Number(upto), clingo.Number(0)])
     planner.ctl.assign_external(idle, True)
     planner.ctl.assign_external(_read_at(upto), True)
-    return _solve_update(planner.ctl, upto, 0, exo_allowed, began)
+    return _solve_update(planner.ctl, upto, 0, exo_allowed, began, state, still)
+
+
+def initial_const(state: KnowledgeState) -> int:
+    """The constant ``initial`` of a program of ``state`` (hapx_base.lp): the step of
+    the initial state, -1 for none."""
+    step = state.initial_step()
+    return -1 if step is None else step
 
 
 def _read_at(step: int) -> clingo.Symbol:
@@ -134,7 +207,13 @@ def _read_at(step: int) -> clingo.Symbol:
 
 
 def _solve_update(
-    ctl: clingo.Control, upto: int, offset: int, exo_allowed: int | None, began: float
+    ctl: clingo.Control,
+    upto: int,
+    offset: int,
+    exo_allowed: int | None,
+    began: float,
+    base: KnowledgeState | None = None,
+    still: Iterable[int] = (),
 ) -> Update:
     best: list[list[clingo.Symbol]] = []
     solving = time.perf_counter()
@@ -156,38 +235,77 @@ def _solve_update(
     if exo_allowed is not None and len(explained) > max(exo_allowed, 0):
         return Update(None, explained, ms)
     state = state_from_atoms(atoms, upto - offset)
-    if state is not None and offset:
-        state = KnowledgeState(
-            upto,
-            frozenset((lit, t + offset) for lit, t in state.knows if t + offset >= 0),
-            frozenset((e, t + offset) for e, t in state.applied if t + offset >= 0),
-            state.initial,
-            state.touched,
-        )
-    return Update(state, explained, ms)
+    if state is None:
+        return Update(None, explained, ms)
+    return Update(_real(state, upto, offset, base, still), explained, ms)
+
+
+def _real(
+    state: KnowledgeState, upto: int, offset: int, base: KnowledgeState | None,
+    still: Iterable[int],
+) -> KnowledgeState:
+    """The state read from a program (its steps shifted by ``offset``, still steps
+    merged as ``base`` merged them) in real steps, with ``base``'s still steps and
+    ``still``."""
+    merged = base is not None and bool(base.still)
+    steps: dict[int, list[int]] = {}
+    if merged:
+        lowest = min((t for _, t in state.knows), default=upto - offset) + offset
+        steps = base.real_steps(lowest)
+
+    def real(t: int) -> list[int]:
+        u = t + offset
+        if not merged or u > base.step:
+            return [u] if u >= 0 else []
+        ts = steps.get(u, [])  # latest first: the first real step and the KEEP_REAL last
+        return ts if len(ts) <= KEEP_REAL else [*ts[:KEEP_REAL], ts[-1]]
+
+    knows = frozenset((lit, r) for lit, t in state.knows for r in real(t))
+    applied = frozenset((e, r) for e, t in state.applied for r in real(t))
+    old = base.still if base is not None else frozenset()
+    every = old | {t for t in still if t < upto}
+    if not every:
+        return KnowledgeState(upto, knows, applied, state.initial, state.touched)
+    kept = min((t for _, t in knows | applied), default=upto)
+    before = (base.still_before if base is not None else 0) + sum(1 for t in every if t < kept)
+    return KnowledgeState(
+        upto, knows, applied, state.initial, state.touched,
+        frozenset(t for t in every if t >= kept), kept, before,
+    )
 
 
 def state_externals(state: KnowledgeState, offset: int) -> set[clingo.Symbol]:
     """The externals of rolling.lp that make ``state`` the state of the program, its
     steps shifted by ``-offset`` (what falls before step 0 is left out): state/2,
     stateApp/2, stateInit/1, stateTouched/1, and initialStep/1 while the initial step
-    is in the window."""
+    is in the window.  A still step is the program's step after it
+    (KnowledgeState.virtual)."""
     num, term = clingo.Number, parse_term
+    at = _program_steps(state)
     out = {
-        clingo.Function("state", [term(lit), num(t - offset)])
+        clingo.Function("state", [term(lit), num(at(t) - offset)])
         for lit, t in state.knows
-        if t - offset >= 0
+        if at(t) - offset >= 0
     }
     out |= {
-        clingo.Function("stateApp", [term(e), num(t - offset)])
+        clingo.Function("stateApp", [term(e), num(at(t) - offset)])
         for e, t in state.applied
-        if t - offset >= 0
+        if at(t) - offset >= 0
     }
     out |= {clingo.Function("stateInit", [term(lit)]) for lit in state.initial}
     out |= {clingo.Function("stateTouched", [term(f)]) for f in state.touched}
-    if offset <= 0:  # the initial state (step 0) lies in the window
-        out.add(clingo.Function("initialStep", [num(-offset)]))
+    origin = state.initial_step()
+    if origin is not None and origin - offset >= 0:  # the initial state lies in the window
+        out.add(clingo.Function("initialStep", [num(origin - offset)]))
     return out
+
+
+def _program_steps(state: KnowledgeState):
+    """Real step -> the program's step, for the steps of ``state``."""
+    if not state.still:
+        return lambda t: t
+    table = {t: v for v, ts in state.real_steps(-(1 << 30)).items() for t in ts}
+    return lambda t: table[t] if t in table else state.virtual(t)
 
 
 @functools.lru_cache(maxsize=1 << 16)
@@ -253,6 +371,7 @@ class RollingUpdate:
         narrative: Sequence[clingo.Symbol],
         upto: int,
         exo_allowed: int | None = None,
+        still: Iterable[int] = (),
     ) -> Update:
         began = time.perf_counter()
         if not 0 < upto - state.step <= self.steps:
@@ -269,4 +388,6 @@ class RollingUpdate:
             new.add(clingo.Function("idle", [num(t), num(0)]))
         new.add(_read_at(upto - offset))  # update.lp: knowledge is shown there only
         self.on = switch_externals(self.planner.ctl, self.on, new, self.literals)
-        return _solve_update(self.planner.ctl, upto, offset, exo_allowed, began)
+        return _solve_update(
+            self.planner.ctl, upto, offset, exo_allowed, began, state, still
+        )

@@ -13,6 +13,7 @@ import json
 import os
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -26,6 +27,11 @@ from hapx.world import SimulatedWorld
 from tests.recorder import Recorder
 from tests.reference import Problem, check_plan, failure_message
 from tests.strategies import GenProblem, problems
+
+ROOT = Path(__file__).resolve().parents[1]
+CONTINGENT = Path(__file__).resolve().parents[2] / "shared" / "benchmarks" / "contingent"
+if not CONTINGENT.is_dir():
+    CONTINGENT = Path("/work/shared/benchmarks/contingent")
 
 BAALL = ("domains/baall/domain.pddl", "domains/baall/problem.pddl")
 DOOR = ("domains/door/domain.pddl", "domains/door/problem.pddl")
@@ -159,7 +165,7 @@ def test_cli_online_bad_goals_file(tmp_path) -> None:
 # -- soundness on random problems and worlds ------------------------------------------
 
 COUNTS = {"runs": 0, "goal": 0, "states": 0, "literals": 0, "postdicted": 0, "explained": 0,
-          "replans": 0}
+          "replans": 0, "still": 0, "beyond_window": 0}
 
 
 def lived_plan(ctl: OnlineController) -> dict:
@@ -201,19 +207,20 @@ def lived_plan(ctl: OnlineController) -> dict:
             "knowledge": knowledge}
 
 
-def judge_run(facts: str, true: str, window: int, rolling: bool, exogenous: bool = False) -> None:
+def judge_run(facts: str, true: str, window: int, rolling: bool, exogenous: bool = False,
+              max_steps: int = 12, reference: bool = True) -> OnlineController:
     """The lived states against the possible-worlds reference (every world that agrees
     with the sensing results, with the abduced exogenous actions) and, unless
     exogenous actions really happen (``exogenous``: the h-approximation assumes
     that nothing happens that is not abduced), against the real world."""
     world = Recorder(SimulatedWorld(facts, true))
-    settings = Settings(max_horizon=5, budget=30, past_window=window, max_steps=12)
+    settings = Settings(max_horizon=5, budget=30, past_window=window, max_steps=max_steps)
     ctl = OnlineController(facts, world, settings, keep_history=True, rolling=rolling)
     final = ctl.run()
     assert final["event"] in ("goal", "failed"), final
     assert not world.failed, (
         f"executed with a false precondition: {world.failed}\n{facts}\n{true}\n{ctl.events}")
-    if ctl.states:
+    if ctl.states and reference:
         problem = Problem.from_facts(facts.replace("sGoal(", "goal("))
         plan = lived_plan(ctl)
         report = check_plan(problem, plan)
@@ -224,7 +231,7 @@ def judge_run(facts: str, true: str, window: int, rolling: bool, exogenous: bool
     COUNTS["explained"] += sum(1 for e in ctl.events if e["event"] == "explained")
     COUNTS["replans"] += max(0, sum(1 for e in ctl.events if e["event"] == "plan") - 1)
     if exogenous:
-        return
+        return ctl
     judge = world.world
     for step, state in ctl.states.items():
         for lit, t in state.knows:
@@ -234,10 +241,14 @@ def judge_run(facts: str, true: str, window: int, rolling: bool, exogenous: bool
             assert judge.holds(lit, 0), f"unsound initial {lit} at {step}\n{facts}\n{true}"
         COUNTS["states"] += 1
         COUNTS["literals"] += len(state.knows)
+        # merged still steps: knowledge about real steps the window alone would not keep
+        COUNTS["still"] += bool(state.still)
+        COUNTS["beyond_window"] += sum(1 for _, t in state.knows if t < step - ctl.window)
     if final["event"] == "goal":
         COUNTS["goal"] += 1
         for lit in goal_literals(facts):
             assert judge.holds(lit, final["step"]), (lit, final, facts, true)
+    return ctl
 
 
 def true_state(gp: GenProblem, pick: int) -> tuple[Problem, str] | None:
@@ -279,6 +290,40 @@ def test_path_controller_explains_soundly(gp: GenProblem, pick: int, when: int, 
                   exogenous=True)
 
 
+@pytest.mark.parametrize("name", ["medpks5", "medpks010"])
+def test_still_steps_keep_postdiction_over_many_inspections(name: str) -> None:
+    """medpks: one staining, then up to one inspection per stain (no effects: the world
+    stands still over them), each postdicting about the staining's step.  With the
+    still steps merged the default window is 2, yet every true state reaches the goal,
+    and what is known about steps before the window (the illnesses excluded at the
+    staining) is true in the real world and, for tests/data/medpks5 (13 fluents), in
+    the possible-worlds reference (medpks010 of ../shared/benchmarks has 23, more than
+    the reference enumerates)."""
+    d = ROOT / "tests" / "data" / name if name == "medpks5" else CONTINGENT / name
+    facts = translate(str(d / "domain.pddl"), str(d / "problem.pddl"))
+    size = 5 if name == "medpks5" else 10
+    from hapx.online import postdiction_window
+    assert postdiction_window(facts, merged=True) == 2
+    assert postdiction_window(facts) == size + 2  # every step counted
+    beyond = 0
+    for ill in range(size + 1):
+        true = f"true(stain(s0)). true(ill(i{ill})).\n"
+        ctl = judge_run(facts, true, -1, True, max_steps=size + 4,
+                        reference=name == "medpks5")
+        assert ctl.window == 2
+        assert ctl.events[-1]["event"] == "goal", ctl.events[-1]
+        last = ctl.states[max(ctl.states)]
+        beyond += sum(1 for _, t in last.knows if t < last.step - ctl.window)
+        excluded = {lit for lit, t in last.knows if t == 0 and lit.startswith("neg(ill(")}
+        # every stain seen clean excludes its illness, at the staining's step 0
+        for e in ctl.events:
+            lit = e.get("literal", "")
+            if e["event"] == "sensed" and lit.startswith("neg(stain(s"):
+                number = lit[len("neg(stain(s"):-2]
+                assert f"neg(ill(i{number}))" in excluded, (lit, excluded)
+    assert beyond >= size
+
+
 def test_the_random_runs_were_not_vacuous() -> None:
     """Runs after the two properties above (derandomized, so that these counts are the
     same in every run; HAPX_EXAMPLES=1000 explores further): they reached goals,
@@ -289,6 +334,10 @@ def test_the_random_runs_were_not_vacuous() -> None:
     print(f"\nrandom runs: {COUNTS}")
     assert COUNTS["replans"] >= 10, COUNTS
     assert COUNTS["postdicted"] >= 2, COUNTS  # explanation: the case study tests it
+    # states with steps over which the world stood still, merged with the next
+    # (KnowledgeState.still), and what they knew about steps before the window
+    assert COUNTS["still"] >= 20, COUNTS
+    assert COUNTS["beyond_window"] >= 10, COUNTS
 
 
 # -- contradictions (SPEC §5): a sensor that lies ---------------------------------------

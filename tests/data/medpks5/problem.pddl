@@ -1,0 +1,5 @@
+(define (problem medicalPKS5)
+(:domain medicalPKS5)
+(:init (stain s0) (ndead)
+       (oneof (ill i0) (ill i1) (ill i2) (ill i3) (ill i4) (ill i5)))
+(:goal (and (ill i0) (ndead))))
