@@ -33,6 +33,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from collections.abc import Callable, Iterator
 from concurrent.futures import ThreadPoolExecutor
@@ -454,21 +455,30 @@ def child_main(spec: str) -> int:
 
 def run_child(job: dict, timeout: float) -> dict:
     """Run one job in a child process; its JSON lines merged, plus peak RSS and wall time."""
-    cmd = [sys.executable, str(Path(__file__).resolve()), "--one", json.dumps(job)]
+    # this file imported as a module, not run as a script: a script is compiled anew at
+    # every start (~20 ms for this one), a module is read from its byte code
+    here = str(Path(__file__).resolve().parent)
+    cmd = [sys.executable, "-c",
+           f"import sys; sys.path.insert(0, {here!r}); import run; "
+           "sys.exit(run.child_main(sys.argv[1]))", json.dumps(job)]
     start = time.perf_counter()
     with tempfile.TemporaryFile("w+") as out, tempfile.TemporaryFile("w+") as err:
         proc = subprocess.Popen(cmd, stdout=out, stderr=err, text=True)
-        killed = False
-        while True:
-            pid, status, usage = os.wait4(proc.pid, os.WNOHANG)
-            if pid:
-                break
-            if time.perf_counter() - start > timeout:
-                proc.kill()
-                _, status, usage = os.wait4(proc.pid, 0)
-                killed = True
-                break
-            time.sleep(0.05)
+        # a blocking wait (a poll every 50 ms would add 25 ms to the wall time on
+        # average); a timer kills the child at its time-out
+        timed_out = threading.Event()
+
+        def kill() -> None:
+            timed_out.set()
+            proc.kill()
+
+        timer = threading.Timer(timeout, kill)
+        timer.start()
+        try:
+            _, status, usage = os.wait4(proc.pid, 0)
+        finally:
+            timer.cancel()
+        killed = timed_out.is_set()
         proc.returncode = os.waitstatus_to_exitcode(status)
         out.seek(0)
         err.seek(0)
@@ -1164,11 +1174,14 @@ def section_paths(args: argparse.Namespace) -> str:
             return statistics.median(values) if values else None
 
         outside = [r["wall_s"] - r["time_s"] for r in rs if r.get("time_s") is not None]
-        rows.append([name, f"{len(ok)}/{len(rs)}", statistics.median(walls),
-                     statistics.median([r["wall_s"] for r in ok]) if ok else None,
-                     max(walls), KREPLANNER.get(name.split(",")[0]), med("cpu_s"),
-                     statistics.median(outside) if outside else None,
-                     med("ground_s"), med("solve_s"), med("update_s"),
+
+        def cs(value: float | None) -> str | None:  # seconds to the hundredth
+            return None if value is None else f"{value:.2f}"
+        rows.append([name, f"{len(ok)}/{len(rs)}", cs(statistics.median(walls)),
+                     cs(statistics.median([r["wall_s"] for r in ok]) if ok else None),
+                     cs(max(walls)), cs(KREPLANNER.get(name.split(",")[0])), cs(med("cpu_s")),
+                     cs(statistics.median(outside) if outside else None),
+                     cs(med("ground_s")), cs(med("solve_s")), cs(med("update_s")),
                      statistics.median([len(r.get("actions", [])) for r in rs]),
                      statistics.median([len(r.get("replan_ms", [])) for r in rs]),
                      max((r.get("rss_mb") or 0) for r in rs), "; ".join(reasons) or None])
