@@ -147,6 +147,9 @@ class OnlineController:
         # the actions that may change the world (None: every step may, and no step is
         # merged with the next, hapx.state.KnowledgeState.still)
         self.changing = still_steps(facts) if self.s.merge_still else None
+        # an update re-derives REDERIVE steps back only to place an exogenous action
+        # there: without any (ea/1), the state one step before is all the past says
+        self.rederive = REDERIVE if facts_of(facts).atoms("ea", 1) else 0
         self.window = (
             self.s.past_window
             if self.s.past_window > 0
@@ -347,11 +350,12 @@ class OnlineController:
 
     def _update(self, step: int) -> KnowledgeState | None:
         """The state at ``step`` from the state one step before (or REDERIVE steps
-        before, when the last step alone cannot explain what was observed) and the
+        before, when the last step alone cannot explain what was observed and the
+        problem has exogenous actions) and the
         narrative since; events for what was explained and postdicted.  None (and a
         failed event): a contradiction no exogenous action within the bound explains."""
         result = None
-        for back in range(1, REDERIVE + 2) if step > 0 else [0]:
+        for back in range(1, self.rederive + 2) if step > 0 else [0]:
             since = max(step - back, 0)
             base = self.states.get(since) if step > 0 else None
             if step > 0 and base is None:
@@ -366,7 +370,7 @@ class OnlineController:
             else:
                 if self.updater is None:
                     self.updater = RollingUpdate(
-                        self.goalless, self.window, self.consts, REDERIVE + 1
+                        self.goalless, self.window, self.consts, self.rederive + 1
                     )
                 result = self.updater.update(base, narrative, step, allowed, still)
             self.update_ms.append(result.ms)
@@ -639,7 +643,9 @@ class OnlineController:
         still = self._still(narrative, step - 1, step)
         if self.rolling_ok:
             if self.updater is None:
-                self.updater = RollingUpdate(self.goalless, self.window, self.consts, REDERIVE + 1)
+                self.updater = RollingUpdate(
+                    self.goalless, self.window, self.consts, self.rederive + 1
+                )
             return self.updater.update(base, narrative, step, allowed, still).state
         return update(self.goalless, base, narrative, step, self.consts, allowed, still).state
 

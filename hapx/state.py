@@ -70,11 +70,11 @@ class KnowledgeState:
         """The program's step of the initial state (its real step 0), or None when the
         state no longer covers it: then the effect propositions applied between it and
         ``still_from`` are not kept, and inertia from the initial state over them
-        would be unsound (a state without still steps places it at 0 always: the
+        would be unsound (a state that never merged a step places it at 0: the
         window cuts it off)."""
-        if not self.still:
-            return 0
-        return self.virtual(0) if self.still_from == 0 else None
+        if self.still_from > 0:
+            return None
+        return self.virtual(0)
 
     def real_steps(self, lowest: int) -> dict[int, list[int]]:
         """Program step -> the real steps it stands for, for the program's steps from

@@ -17,7 +17,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from hapx.solve import facts_of
-from hapx.state import KnowledgeState, RollingUpdate, still_steps, update
+from hapx.state import KnowledgeState, RollingUpdate, state_externals, still_steps, update
 from hapx.world import SimulatedWorld, WorldError
 from tests.reference import Problem
 from tests.strategies import GenProblem, problems
@@ -133,3 +133,7 @@ def test_still_steps_merge_with_the_step_after_them() -> None:
     later = KnowledgeState(4, s.knows, s.applied, still=frozenset({2, 3}), still_from=1)
     assert later.initial_step() is None
     assert later.real_steps(0) == {4: [4, 3, 2], 3: [1]}
+    # nor does one whose still steps all lay before what it keeps
+    trimmed = KnowledgeState(4, frozenset({("p", 3)}), still_from=3, still_before=2)
+    assert trimmed.initial_step() is None
+    assert "initialStep" not in {a.name for a in state_externals(trimmed, 2)}
