@@ -1174,14 +1174,14 @@ def section_paths(args: argparse.Namespace) -> str:
             return statistics.median(values) if values else None
 
         outside = [r["wall_s"] - r["time_s"] for r in rs if r.get("time_s") is not None]
-
-        def cs(value: float | None) -> str | None:  # seconds to the hundredth
-            return None if value is None else f"{value:.2f}"
-        rows.append([name, f"{len(ok)}/{len(rs)}", cs(statistics.median(walls)),
-                     cs(statistics.median([r["wall_s"] for r in ok]) if ok else None),
-                     cs(max(walls)), cs(KREPLANNER.get(name.split(",")[0])), cs(med("cpu_s")),
-                     cs(statistics.median(outside) if outside else None),
-                     cs(med("ground_s")), cs(med("solve_s")), cs(med("update_s")),
+        seconds = [  # to the hundredth
+            statistics.median(walls),
+            statistics.median([r["wall_s"] for r in ok]) if ok else None,
+            max(walls), KREPLANNER.get(name.split(",")[0]), med("cpu_s"),
+            statistics.median(outside) if outside else None,
+            med("ground_s"), med("solve_s"), med("update_s"),
+        ]
+        rows.append([name, f"{len(ok)}/{len(rs)}", *(fmt(v, 2) for v in seconds),
                      statistics.median([len(r.get("actions", [])) for r in rs]),
                      statistics.median([len(r.get("replan_ms", [])) for r in rs]),
                      max((r.get("rss_mb") or 0) for r in rs), "; ".join(reasons) or None])

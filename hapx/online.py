@@ -351,8 +351,8 @@ class OnlineController:
     def _update(self, step: int) -> KnowledgeState | None:
         """The state at ``step`` from the state one step before (or REDERIVE steps
         before, when the last step alone cannot explain what was observed and the
-        problem has exogenous actions) and the
-        narrative since; events for what was explained and postdicted.  None (and a
+        problem has exogenous actions) and the narrative since; events for what was
+        explained and postdicted.  None (and a
         failed event): a contradiction no exogenous action within the bound explains."""
         result = None
         for back in range(1, self.rederive + 2) if step > 0 else [0]:
@@ -360,19 +360,7 @@ class OnlineController:
             base = self.states.get(since) if step > 0 else None
             if step > 0 and base is None:
                 break
-            narrative = [a for a in self.narrative if _step_of(a) >= since]
-            allowed = self._exo_allowed(step, since)
-            still = self._still(narrative, since, step)
-            if base is None or not self.rolling_ok:
-                result = update(
-                    self.goalless, base, narrative, step, self.consts, allowed, still
-                )
-            else:
-                if self.updater is None:
-                    self.updater = RollingUpdate(
-                        self.goalless, self.window, self.consts, self.rederive + 1
-                    )
-                result = self.updater.update(base, narrative, step, allowed, still)
+            result = self._update_from(base, self.narrative, since, step)
             self.update_ms.append(result.ms)
             if result.state is not None or since == 0:
                 break
@@ -407,6 +395,28 @@ class OnlineController:
                 self.reported.add(lit)
                 self.emit({"event": "postdicted", "literal": lit, "step": earliest})
         return result.state
+
+    def _update_from(
+        self,
+        base: KnowledgeState | None,
+        narrative: list[clingo.Symbol],
+        since: int,
+        step: int,
+    ) -> Update:
+        """The update from ``base`` (the state at ``since``; None: the initial state)
+        to ``step`` with the narrative from ``since`` on: by the rolling update program
+        (made at its first use), or by a program of its own for the initial state and
+        when the controller grounds a program per decision."""
+        narrative = [a for a in narrative if _step_of(a) >= since]
+        allowed = self._exo_allowed(step, since)
+        still = self._still(narrative, since, step)
+        if base is None or not self.rolling_ok:
+            return update(self.goalless, base, narrative, step, self.consts, allowed, still)
+        if self.updater is None:
+            self.updater = RollingUpdate(
+                self.goalless, self.window, self.consts, self.rederive + 1
+            )
+        return self.updater.update(base, narrative, step, allowed, still)
 
     def _still(self, narrative: list[clingo.Symbol], since: int, step: int) -> list[int]:
         """The steps from ``since`` to ``step - 1`` over which the world stood still:
@@ -638,16 +648,7 @@ class OnlineController:
         base = self.states.get(step - 1)
         if base is None:
             return None
-        narrative = [a for a in narrative if _step_of(a) >= step - 1]
-        allowed = self._exo_allowed(step, step - 1)
-        still = self._still(narrative, step - 1, step)
-        if self.rolling_ok:
-            if self.updater is None:
-                self.updater = RollingUpdate(
-                    self.goalless, self.window, self.consts, self.rederive + 1
-                )
-            return self.updater.update(base, narrative, step, allowed, still).state
-        return update(self.goalless, base, narrative, step, self.consts, allowed, still).state
+        return self._update_from(base, narrative, step - 1, step).state
 
     def _adopt(
         self, plan: PathPlan, state: KnowledgeState, since: float, acting: int

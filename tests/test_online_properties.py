@@ -26,6 +26,7 @@ from hapx.world import SimulatedWorld
 from tests.recorder import Recorder
 from tests.reference import Problem, check_plan
 from tests.strategies import GenProblem, problems
+from tests.test_online_paths import true_state
 
 
 def compl(lit: clingo.Symbol) -> clingo.Symbol:
@@ -36,12 +37,10 @@ def compl(lit: clingo.Symbol) -> clingo.Symbol:
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 @given(problems(), st.integers(0, 1 << 20))
 def test_controller_acts_soundly(gp: GenProblem, pick: int) -> None:
-    problem = Problem.from_facts(gp.facts)
-    worlds = problem.worlds()
-    if not worlds:
+    picked = true_state(gp, pick)
+    if picked is None:
         return
-    state = worlds[pick % len(worlds)]
-    true = "".join(f"true({f})." for i, f in enumerate(problem.fluents) if state >> i & 1)
+    true = picked[1]
     world = Recorder(SimulatedWorld(gp.facts, true))
     ctl = Controller(gp.facts, world, Settings(max_horizon=4, max_branch=3, budget=30))
     final = ctl.run()
@@ -92,12 +91,10 @@ def test_unexpected_changes_are_explained_soundly(gp: GenProblem, pick: int, whe
     target = data.draw(st.sampled_from(normal))
     effect = target if sign else f"neg({target})"
     facts = gp.facts + (f"a(exo). ea(exo). hasEP(exo,ep(exo,0)). hasEff(ep(exo,0),{effect}).\n")
-    problem = Problem.from_facts(facts)
-    worlds = problem.worlds()
-    if not worlds:
+    picked = true_state(GenProblem(facts, gp.fluents, gp.actions), pick)
+    if picked is None:
         return
-    state = worlds[pick % len(worlds)]
-    true = "".join(f"true({f})." for i, f in enumerate(problem.fluents) if state >> i & 1)
+    true = picked[1]
     world = Recorder(SimulatedWorld(facts, true + f"happens(exo,{when})."))
     ctl = Controller(facts, world, Settings(max_horizon=5, max_branch=3, budget=30))
     final = ctl.run()

@@ -19,8 +19,8 @@ from hypothesis import strategies as st
 from hapx.solve import facts_of
 from hapx.state import KnowledgeState, RollingUpdate, state_externals, still_steps, update
 from hapx.world import SimulatedWorld, WorldError
-from tests.reference import Problem
 from tests.strategies import GenProblem, problems
+from tests.test_online_paths import true_state
 
 COUNTS = {"narratives": 0, "states": 0, "merged": 0, "beyond_window": 0, "uncovered": 0}
 
@@ -38,12 +38,10 @@ def test_merged_states_are_true(gp: GenProblem, pick: int, window: int, rolling:
                                 choices: list[int]) -> None:
     changing = still_steps(gp.facts)
     assert changing is not None  # the generated problems have no exogenous actions
-    problem = Problem.from_facts(gp.facts)
-    worlds = problem.worlds()
-    if not worlds:
+    picked = true_state(gp, pick)
+    if picked is None:
         return
-    bits = worlds[pick % len(worlds)]
-    true = "".join(f"true({f})." for i, f in enumerate(problem.fluents) if bits >> i & 1)
+    true = picked[1]
     world = SimulatedWorld(gp.facts, true)
     facts = facts_of(gp.facts)
     pre: dict[str, list[str]] = {}
