@@ -9,7 +9,8 @@ Used predicates:   exec/3, sensed/2, brInvalid/2  (the narrative, defined by onl
                    assumeResults/0 (path.lp: no splits)
 Output predicates: occ/3, nextBr/3, sRes/3, uBr/2, wGoal/2, knows/4   (#show)
 Defined predicates: apply/3, app/4, appEff/4, kw/4, notGoal/2, knowsInit/3, touched/3, sensing/3,
-                   split/3, compl/2, fluentOf/2, time/1, br/1, possible/3, executed/2
+                   split/3, compl/2, fluentOf/2, fixedLit/1, time/1, br/1, possible/3,
+                   executed/2
                    (read by the other encodings; not shown)
 Call (one shot):   clingo encodings/hapx_base.lp FACTS -c horizon=N
                    (from a knowledge state: with state.lp and -c start=N; see its header)
@@ -204,6 +205,20 @@ then three times cheaper; -1: none (update.lp shows the step it reads).
 *%
 #const show_past = 1.
 
+%*! fixed_past
+1 (default): knowledge about past steps is kept for every literal, as in the seed;
+0: not for the literals of fixed fluents (fixedLit/1: no effect proposition of any
+action has an effect on them, so they have the same value at every step).  What is
+known of a fixed fluent now is then known of every step through knowsInit/3, which
+carries it from step to step, and the knowledge about a past step that causation,
+inertia and postdiction read about a fixed condition of an applied EP is brought
+back from the present (the rule after T6c): the knowledge about the present is the
+same, the ground program smaller, and its positive loops (forward against backward
+inertia) fewer.  For programs that read the present only: a path planner (hapx.paths,
+show_past = 0) sets 0.
+*%
+#const fixed_past = 1.
+
 #defined ea/1.      #defined hasPre/2.  #defined hasKP/2.   #defined hasCond/2.
 #defined init/1.    #defined oneof/2.   #defined orClause/2.
 #defined goal/1.    #defined sGoal/1.   #defined exec/3.    #defined sensed/2.
@@ -358,6 +373,14 @@ L is the literal F or neg(F).
 fluentOf(F,F) :- fl(F).
 fluentOf(neg(F),F) :- fl(F).
 
+%*! fixedLit(L)
+With fixed_past = 0: L is a literal of a fluent on which no effect proposition (of any
+action, exogenous ones included) has an effect; no knowledge about the past is kept
+about it (see fixed_past).
+*%
+effectFluent(F) :- hasEff(_,L), fluentOf(L,F).
+fixedLit(L) :- fluentOf(L,F), not effectFluent(F), fixed_past = 0.
+
 %*! touched(F,T1,B)
 At step T1 in branch B some effect proposition with an effect on F has been applied on
 B's path (it may not have fired).  An untouched fluent still has its initial value.
@@ -402,12 +425,14 @@ knowsInit(L,T1,B) :- orClause(G,L), uBr(T1,B), time(T1),
                      knowsInit(LC,T1,B) : orClause(G,L2), L2 != L, compl(L2,LC).
 :- knowsInit(F,T1,B), knowsInit(neg(F),T1,B), uBr(T1,B), time(T1).
 
-% - knowledge is never forgotten (persistence, T3) ----
-knows(L,T,T1,B) :- knows(L,T,T1-1,B), uBr(T1,B), recall(T,T1), time(T1), T1 > 0.
+% - knowledge is never forgotten (persistence, T3; with fixed_past = 0, knowsInit/3
+%   keeps what is known of a fixed fluent instead) ----
+knows(L,T,T1,B) :- knows(L,T,T1-1,B), uBr(T1,B), recall(T,T1), not fixedLit(L), time(T1),
+                   T1 > 0.
 
 % - a child branch inherits its parent's knowledge at the split (T9) ----
 knows(L,T,T1,B1) :- knows(L,T,T1-1,B), nextBr(T1-1,B,B1), uBr(T1,B1), recall(T,T1),
-                    time(T1), T1 > 0.
+                    not fixedLit(L), time(T1), T1 > 0.
 
 % - sensing results are known one step after sensing (T8) ----
 knows(L,T,T1,B) :- sRes(L,T,B), T1 = T+1, uBr(T1,B), time(T1).
@@ -438,7 +463,7 @@ knows(L,T+1,T1,B) :- knows(L,T,T1,B), T < T1, time(T1), compl(L,LC),
 
 % - backward inertia (T5): L held at T if it holds at T+1 and every applied EP with
 %   effect L is known not to fire at T ----
-knows(L,T,T1,B) :- knows(L,T2,T1,B), T = T2-1, recall(T,T1), time(T1),
+knows(L,T,T1,B) :- knows(L,T2,T1,B), T = T2-1, recall(T,T1), not fixedLit(L), time(T1),
                    not appEff(L,T,T1,B).
 knows(L,T,T1,B) :- knows(L,T2,T1,B), T = T2-1, recall(T,T1), time(T1),
                    hasEff(E,L), app(E,T,T1,B), kNotFire(E,T,T1,B).
@@ -458,6 +483,12 @@ knows(C,T,T1,B) :- app(E,T,T1,B), hasEff(E,L), compl(L,LC), hasCond(E,C),
 knows(CC,T,T1,B) :- app(E,T,T1,B), hasEff(E,L), compl(L,LC), knows(LC,T+1,T1,B),
                     hasCond(E,C), compl(C,CC), time(T1),
                     knows(C2,T,T1,B) : hasCond(E,C2), C2 != C.
+
+% - with fixed_past = 0: what is known now of a fixed condition of an EP applied in the
+%   window held at the EP's step (backward inertia, T5, over steps that cannot change
+%   it), for causation, postdiction and kNotFire above ----
+knows(C,T,T1,B) :- app(E,T,T1,B), hasCond(E,C0), fluentOf(C0,F), fluentOf(C,F), fixedLit(C),
+                   knows(C,T1,T1,B), time(T1).
 
 %*! kw(F,T,T1,B)
 At step T1 in branch B it is known whether F held at step T.

@@ -179,6 +179,7 @@ def state_planner(
         "strong_goals": 0,
         "weak_path": 0,
         "show_past": 0,  # a path is checked against what it projected about each present
+        "fixed_past": 0,  # it reads the present only: no past of fixed fluents (hapx_base.lp)
     }
     return Planner(
         facts,
@@ -414,7 +415,7 @@ class RollingPlanner:
             _check_shortest(facts)
         self.shortest = shortest
         self.consts = dict(consts or {})
-        all_consts = {**rolling_consts(consts, window), "show_past": 0}
+        all_consts = {**rolling_consts(consts, window), "show_past": 0, "fixed_past": 0}
         names = (*ROLLING_ENCODINGS, "goalstep") if shortest else ROLLING_ENCODINGS
         self.planner = Planner(facts, encoding_files(names), all_consts, options)
         self.planner.idle_beyond = True  # rolling.lp's beyond/1

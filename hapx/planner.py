@@ -296,10 +296,13 @@ class Planner:
         costs clingo a program update that grows with the program so far, so slices
         ground together take half the time they take one by one (wumpus05, eleven
         slices of rolling.lp: 0.41 s against 0.85 s).  Two slices or more go as one
-        instance of ``span(lo,hi)`` (hapx/incremental.py): the grounder then builds
-        its indices once for all of them instead of once per slice, as one-shot
-        grounding does (the case study's first plan, slices 3-9: 85-95 ms as step
-        instances, 28-46 ms as a span; the ground program is the same)."""
+        instance of ``span(lo,hi)`` (hapx/incremental.py) in the first call, with the
+        base part: the grounder then builds its indices once for all of them instead
+        of once per slice, as one-shot grounding does (the case study's first plan,
+        slices 3-9: 85-95 ms as step instances, 28-46 ms as a span; the ground program
+        is the same).  A later call grounds step instances: a span then joins its
+        slices with the whole program ground so far and costs several times more
+        (wumpus05, slices 16-17 after 1-15: 462 ms as a span, 136 ms as two steps)."""
         if self.grounded >= horizon:
             return
         parts: list[tuple[str, list[int]]] = []
@@ -307,7 +310,7 @@ class Planner:
         if first == self.start:
             parts.append(("base", []))
             first += 1
-        if horizon > first and self.spans:
+        if horizon > first and self.spans and parts:
             parts.append(("span", [first, horizon]))  # one instance of each step rule
         else:
             parts += [("step", [t]) for t in range(first, horizon + 1)]

@@ -80,21 +80,29 @@ def test_the_story_is_the_seeds(story: list[dict]) -> None:
     assert [e["step"] for e in story[:post] if e["event"] == "exec"] == [0]
 
 
-def test_without_the_concurrency_limit_mary_closes_d3_as_it_opens(monkeypatch) -> None:
-    # Without one action a step the plan from step 2 is shorter (horizon 10) and opens
-    # d3 at step 5, the very step Mary closes it: the concurrency rule forbids abducing
-    # exoclosed(d3) beside doopen(d3), so the closed door is read as a broken one
-    # (README, "Closed at the very step it is opened"); with d1 broken too, no plan.
-    # Horizon 10 has several plans; which one the solver takes depends on the slices
-    # ground before it.  Ground none ahead (hapx.paths.AHEAD = 0), and the solver takes
-    # the one that opens d3 at step 5 (with 2 ahead it opens d3 at step 6, after Mary).
-    import hapx.paths
-
-    monkeypatch.setattr(hapx.paths, "AHEAD", 0)
-    events = run("domains/baall_seed/world.lp", max_actions=0)
+def test_without_the_concurrency_limit_mary_closes_d3_as_it_opens(tmp_path) -> None:
+    # Without one action a step the plan from step 2 is shorter (horizon 10); Mary
+    # closes d3 at the very step the chair's plan opens it: the concurrency rule forbids
+    # abducing exoclosed(d3) beside doopen(d3), so the closed door is read as a broken
+    # one (README, "Closed at the very step it is opened"); with d1 broken too, no plan.
+    # Horizon 10 has several plans, and which one the solver takes (the step at which it
+    # opens d3) is the search's choice, so the world is made to fit it: a run without
+    # Mary finds that step, and in the second run Mary closes d3 then.  The controller
+    # is deterministic: until that step the second run sees what the first saw.
+    broken = "true(at(bedroom)).\ntrue(ab_doopen(d1)).\n"
+    calm = tmp_path / "calm.lp"
+    calm.write_text(broken)
+    first = run(str(calm), max_actions=0)
+    assert [e["horizon"] for e in first if e["event"] == "plan"] == [7, 10]
+    opens = next(e["step"] for e in first
+                 if e["event"] == "exec" and e["action"] == "doopen(d3)")
+    mary = tmp_path / "mary.lp"
+    mary.write_text(f"{broken}happens(exoclosed(d3),{opens}).\n")
+    events = run(str(mary), max_actions=0)
     assert [e["horizon"] for e in events if e["event"] == "plan"] == [7, 10]
-    assert {"event": "exec", "action": "doopen(d3)", "step": 5, "branch": 0} in events
-    assert {"event": "postdicted", "literal": "ab_doopen(d3)", "step": 4} in events
+    assert {"event": "exec", "action": "doopen(d3)", "step": opens, "branch": 0} in events
+    assert [e for e in events if e["event"] == "postdicted"
+            and e["literal"] == "ab_doopen(d3)" and e["step"] <= opens]
     assert not [e for e in events if e["event"] == "explained"]
     assert events[-1]["event"] == "failed"
 
