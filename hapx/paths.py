@@ -296,8 +296,11 @@ def shortest_lengths(
     its own: at least the greater of the bound and the hint (a re-plan: the length
     the last path had left, which a path of that length usually still reaches), and
     up to ``ahead`` more as far as slices are ground already (``ahead`` more, ground
-    now, when none is); when that has no plan, ``ahead + 1`` longer, up to ``most``.
-    The steps after the length are idle (rolling.lp's beyond/1)."""
+    now, when none is); when that has no plan, ``ahead + 1`` longer, or, when more
+    slices are ground already, as far as they go but at most half as long again (a
+    re-plan whose bound is far below its path: wumpus05 from bound 4, lengths 7 and
+    11 instead of 7, 10 and 13, one solve without a plan and a grounding less), up to
+    ``most``.  The steps after the length are idle (rolling.lp's beyond/1)."""
     low = max(bound, 0)
     if hint is not None and low < hint <= most:
         low = hint
@@ -317,7 +320,10 @@ def shortest_lengths(
         yield length
         if length >= most:
             return
-        length = min(length + ahead + 1, most)
+        # no plan within length: ahead + 1 longer, or as far as slices are ground
+        # already (no grounding), up to half as long again
+        ground = planner.grounded - start
+        length = min(max(length + ahead + 1, min(ground, (3 * length + 1) // 2)), most)
 
 
 def _extent(planner: Planner, start: int, length: int, most: int, ahead: int) -> int:
