@@ -364,6 +364,10 @@ def _ground_until(planner: Planner, horizon: int, began: float, timeout: float |
     return True
 
 
+#: The atoms a path is read from, by name: their arity.
+_PATH_ATOMS = {"occ": 3, "knows": 4, "assumed": 3, "wGoal": 2}
+
+
 def read_path(
     atoms: list[clingo.Symbol], start: int, horizon: int, ms: float, offset: int = 0
 ) -> PathPlan:
@@ -374,7 +378,11 @@ def read_path(
     projected: dict[int, set[tuple[str, int]]] = {}
     goal_at = horizon
     for atom in atoms:
-        name, args = split_atom(str(atom))
+        text = str(atom)
+        arity = _PATH_ATOMS.get(text[:text.find("(")])
+        if arity is None:
+            continue
+        name, args = split_atom(text, arity)
         if name == "occ" and args[2] == "0":
             actions.setdefault(int(args[1]) + offset, []).append(args[0])
         elif name == "knows" and args[3] == "0":  # about the present only (show_past = 0)

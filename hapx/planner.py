@@ -52,14 +52,22 @@ def encoding_files(names: Iterable[str] = ("hapx_base",)) -> list[str]:
     return [str(ENCODINGS / f"{name}.lp") for name in names]
 
 
-def split_atom(text: str) -> tuple[str, list[str]]:
+def split_atom(text: str, arity: int = 0) -> tuple[str, list[str]]:
     """``"knows(open(d1),3,4,0)"`` -> ``("knows", ["open(d1)", "3", "4", "0"])``: the
     name and the top-level arguments of a printed atom.  The one reader of atoms in
     hapx: one C call per atom (``str``) instead of one per argument, since reading
-    models is the inner loop of every controller and planner."""
+    models is the inner loop of every controller and planner.  ``arity``: the number
+    of arguments the atom has, when the caller knows it (a shown predicate of its own
+    program) and all but the first are usually plain (steps, branches): they are then
+    split off from the right in one call, and only an atom where that does not hold
+    (a string, a compound argument after the first) is read character by character."""
     i = text.find("(")
     if i < 0:
         return text, []
+    if arity > 1 and '"' not in text:
+        args = text[i + 1:-1].rsplit(",", arity - 1)
+        if len(args) == arity and not any("(" in a or ")" in a for a in args[1:]):
+            return text[:i], args
     # commas and parentheses inside a string are not separators; \" does not end one
     args, depth, last, quoted, escaped = [], 0, i + 1, False, False
     for j in range(i + 1, len(text) - 1):

@@ -131,6 +131,10 @@ class Update:
     ms: float = 0.0
 
 
+#: The atoms a state is read from (update.lp's #show), by name: their arity.
+_STATE_ATOMS = {"knows": 4, "app": 4, "knowsInit": 3, "touched": 3, "uBr": 2}
+
+
 def state_from_atoms(atoms: Iterable[clingo.Symbol], step: int) -> KnowledgeState | None:
     """The state at ``step`` of branch 0 in a model (its shown atoms); None when the
     node is not valid."""
@@ -139,7 +143,11 @@ def state_from_atoms(atoms: Iterable[clingo.Symbol], step: int) -> KnowledgeStat
     knows, applied, initial, touched, valid = set(), set(), set(), set(), False
     at = str(step)
     for atom in atoms:
-        name, args = split_atom(str(atom))
+        text = str(atom)
+        arity = _STATE_ATOMS.get(text[:text.find("(")])
+        if arity is None:
+            continue
+        name, args = split_atom(text, arity)
         if name == "knows":
             if args[2] == at and args[3] == "0":
                 knows.add((args[0], int(args[1])))
@@ -280,24 +288,32 @@ def state_externals(state: KnowledgeState, offset: int) -> set[clingo.Symbol]:
     stateApp/2, stateInit/1, stateTouched/1, and initialStep/1 while the initial step
     is in the window.  A still step is the program's step after it
     (KnowledgeState.virtual)."""
-    num, term = clingo.Number, parse_term
     at = _program_steps(state)
     out = {
-        clingo.Function("state", [term(lit), num(at(t) - offset)])
+        external_atom("state", lit, at(t) - offset)
         for lit, t in state.knows
         if at(t) - offset >= 0
     }
     out |= {
-        clingo.Function("stateApp", [term(e), num(at(t) - offset)])
+        external_atom("stateApp", e, at(t) - offset)
         for e, t in state.applied
         if at(t) - offset >= 0
     }
-    out |= {clingo.Function("stateInit", [term(lit)]) for lit in state.initial}
-    out |= {clingo.Function("stateTouched", [term(f)]) for f in state.touched}
+    out |= {external_atom("stateInit", lit) for lit in state.initial}
+    out |= {external_atom("stateTouched", f) for f in state.touched}
     origin = state.initial_step()
     if origin is not None and origin - offset >= 0:  # the initial state lies in the window
-        out.add(clingo.Function("initialStep", [num(origin - offset)]))
+        out.add(clingo.Function("initialStep", [clingo.Number(origin - offset)]))
     return out
+
+
+@functools.lru_cache(maxsize=1 << 16)
+def external_atom(name: str, term: str, step: int | None = None) -> clingo.Symbol:
+    """``name(term,step)`` (``name(term)`` without a step) as a symbol, made once: a
+    state names the same literals at the same few program steps at every decision,
+    and making a symbol costs clingo a call per argument."""
+    args = [parse_term(term)] if step is None else [parse_term(term), clingo.Number(step)]
+    return clingo.Function(name, args)
 
 
 def _program_steps(state: KnowledgeState):

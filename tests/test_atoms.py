@@ -33,3 +33,14 @@ def test_split_atom_reads_what_clingo_prints(name: str, args: list) -> None:
     got_name, got_args = split_atom(str(atom))
     assert got_name == name
     assert got_args == [str(a) for a in args]
+
+
+@settings(max_examples=300, deadline=None, database=None, derandomize=True)
+@given(names, terms, st.lists(st.one_of(terms, st.integers(0, 20).map(clingo.Number)),
+                              min_size=1, max_size=3))
+def test_split_atom_with_its_arity_reads_the_same(name: str, first, rest: list) -> None:
+    # the shortcut for atoms whose arguments after the first are plain (knows(L,T,T1,B)),
+    # also when they are not: then it reads the atom as without the arity
+    args = [first, *rest]
+    atom = clingo.Function(name, args)
+    assert split_atom(str(atom), len(args)) == (name, [str(a) for a in args])
