@@ -59,6 +59,14 @@ Event = dict
 #: 46 ms (median) with 2, 66 ms with 4, 156 ms with 8.
 DEFAULT_WINDOW = 2
 
+#: The past window of a problem without conditional effects and exogenous actions
+#: (``postdiction_window``).  What a wider window W adds there: a sensing result at
+#: steps 1 to W-1 of a run about a fluent that changes at that very step, carried
+#: back to the initial state, and what the oneof/or groups then say of other fluents
+#: (tests/test_narrow_window.py: that case, and on random problems without
+#: conditions the same knowledge about the present in every plan compared).
+NARROW_WINDOW = 1
+
 #: The past window of the rolling path planner when the caller does not choose one
 #: (bench/RESULTS.md, section 0a: the case study re-plans in 46-64 ms with 2, in
 #: 150-260 ms with 6-12).
@@ -97,7 +105,14 @@ def postdiction_window(facts: str, merged: bool = False) -> int:
     postdicting about that action's step: the window must reach back over all of them
     (size + 1 steps).  ``merged``: the steps over which the world stood still are
     merged with the next (KnowledgeState.still), so sensing actions without effects
-    do not count.  A heuristic of the window's size only: every window is sound."""
+    do not count.  A problem without conditional effects (no hasCond/2) and without
+    exogenous actions has nothing to postdict (rules T6b, T6c) and nothing to explain:
+    NARROW_WINDOW, the one step that a sensing result about the step before needs
+    (wumpus05, doors5: the state and the planner a fifth smaller, bench/RESULTS.md).
+    A heuristic of the window's size only: every window is sound."""
+    read = facts_of(facts)
+    if not read.atoms("hasCond", 2) and not read.atoms("ea", 1):
+        return NARROW_WINDOW
     sensed: dict[str, set[str]] = {}  # fluent -> the actions that sense it
     changing: set[str] = set()  # actions with an effect proposition
     effect: dict[str, str] = {}
@@ -160,7 +175,8 @@ class OnlineController:
         # a wider window (the caller's, or the problem's postdiction_window) is used for
         # both: medpks010 needs 12, a path that inspects ten stains after one staining
         # postdicts over ten steps
-        self.plan_window = self.window if self.window > DEFAULT_WINDOW else PLAN_WINDOW
+        self.plan_window = (self.window if self.window > DEFAULT_WINDOW
+                            else min(self.window, PLAN_WINDOW))
         self.consts = {
             "past_window": self.window,
             "max_actions": self.s.max_actions,

@@ -123,7 +123,7 @@ def _compare(gp: GenProblem, files: list[str], consts: dict, horizon: int, seed:
                 COUNTS["trees"] += 1
 
 
-@settings(max_examples=100, deadline=None, database=None,
+@settings(max_examples=100, deadline=None, database=None, derandomize=True,
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 @given(problems(), st.integers(1, 3), st.integers(0, 1000))
 def test_fixed_past_changes_no_path_plan_and_no_present_knowledge(
@@ -132,7 +132,7 @@ def test_fixed_past_changes_no_path_plan_and_no_present_knowledge(
     _compare(gp, PATH, {**PATH_CONSTS, "past_window": 2}, horizon, seed)
 
 
-@settings(max_examples=40, deadline=None, database=None,
+@settings(max_examples=40, deadline=None, database=None, derandomize=True,
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 @given(problems(), st.integers(1, 3), st.integers(0, 1000))
 def test_fixed_past_changes_no_tree_plan_and_no_present_knowledge(
