@@ -11,7 +11,8 @@ Purpose: one ground program for every decision of a long run.  The steps are
          is derived about them that the steps after it do not already know).
          Run with -c initial=-1.
 Input predicates:  state/2, stateApp/2, stateInit/1, stateTouched/1, initialStep/1,
-                   goal/1  (#external: the controller switches them)
+                   goal/1  (#external: the controller switches them);
+                   knowable/1 (facts, optional: the literals a state may know)
 Used predicates:   compl/2, hasEP/2 (hapx_base.lp), state.lp's rules
 Output predicates: (those of hapx_base.lp, path.lp and state.lp)
 Call:              python only (hapx.paths.RollingPlanner): hapx_base.lp path.lp
@@ -35,10 +36,26 @@ Args:
   - T: a step
 *%
 
-#external state(L,T) : compl(L,_), T = 0..start.
+%*! knowable(L)
+A state of this run may know L (the controller gives them: every literal that relaxed
+reachability reaches from the first state, hapx.reach.Reachability.knowable).  Only
+the knowable literals get state externals, so the literals no state can know add no
+atoms to the program (wumpus05: 73 of 276 literals, the first plan a quarter faster).
+When a state knows another one (a lying sensor believed, SPEC §5), the controller
+builds the program again without knowable/1.  Without any knowable/1 fact, every
+literal is knowable.
+Args:
+  - L: a literal, F or neg(F)
+*%
+#defined knowable/1.
+stateLit(L) :- knowable(L).
+stateLit(L) :- compl(L,_), not someKnowable.
+someKnowable :- knowable(_).
+
+#external state(L,T) : stateLit(L), T = 0..start.
 #external stateApp(E,T) : hasEP(_,E), T = 0..start-1.
 #external initialStep(T) : T = 0..start.
-#external stateInit(L) : compl(L,_).
+#external stateInit(L) : stateLit(L).
 #external stateTouched(F) : fl(F).
 %*! goal(L)
 The goal now (weak): a long run sets one goal after the other without grounding anew.

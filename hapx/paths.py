@@ -429,12 +429,43 @@ class RollingPlanner:
             _check_shortest(facts)
         self.shortest = shortest
         self.consts = dict(consts or {})
-        all_consts = {**rolling_consts(consts, window), "show_past": 0, "fixed_past": 0}
-        names = (*ROLLING_ENCODINGS, "goalstep") if shortest else ROLLING_ENCODINGS
-        self.planner = Planner(facts, encoding_files(names), all_consts, options)
+        self._program = (
+            encoding_files((*ROLLING_ENCODINGS, "goalstep") if shortest else ROLLING_ENCODINGS),
+            {**rolling_consts(consts, window), "show_past": 0, "fixed_past": 0},
+            tuple(options),
+        )
+        # rolling.lp's knowable/1, from the first state: not with exogenous actions,
+        # whose effects an explanation may make known (relaxed reachability leaves
+        # them out); None: every literal
+        f = facts_of(facts)
+        self.restrict = not (f.atoms("ea", 1) or f.atoms("requestable", 1))
+        self.knowable: frozenset[str] | None = None
+        self.rebuilt = 0  # programs built again for a state outside knowable/1
+        self._new_program()
+
+    def _new_program(self) -> None:
+        files, consts, options = self._program
+        self.planner = Planner(self.facts, files, consts, options)
         self.planner.idle_beyond = True  # rolling.lp's beyond/1
         self.on: set[clingo.Symbol] = set()  # the state externals now true
         self.literals: dict[clingo.Symbol, int] = {}  # switch_externals' look-ups
+
+    def _fit(self, state: KnowledgeState) -> None:
+        """Before the first plan: the knowable literals of the run, from ``state``.
+        Later: a state that knows a literal outside them (a believed observation that
+        contradicted what was known) gets a program of its own, without knowable/1."""
+        known = {lit for lit, _ in state.knows} | set(state.initial)
+        if self.planner.grounded < self.window:
+            if self.restrict and self.knowable is None:
+                self.knowable = reachability(self.facts).knowable(known)
+                self.planner.solver.add(
+                    "".join(f"knowable({lit}).\n" for lit in sorted(self.knowable)))
+            return
+        if self.knowable is not None and not known <= self.knowable:
+            self.knowable = None
+            self.restrict = False
+            self.rebuilt += 1
+            self._new_program()
 
     def _switch(self, state: KnowledgeState, goal: Sequence[str], exo_used: int = 0) -> int:
         """Make ``state`` the state and ``goal`` the goal of the program, with the
@@ -477,6 +508,7 @@ class RollingPlanner:
         bound = lower_bound(self.facts, state, max_horizon, goal)
         if bound is None:
             return PathResult("no-plan", None, None, None, (time.perf_counter() - began) * 1000)
+        self._fit(state)
         if self.planner.grounded < self.window:
             # the first plan: the window's slices (the externals exist from there on) and
             # those of the first lengths to try, in one call to the grounder

@@ -124,6 +124,53 @@ class Reachability:
                     if all(complement(o) in reached for o in group if o != member):
                         add(member)
 
+    def _never(self, known: set[str]) -> frozenset[str]:
+        """A fluent no action changes keeps the value known of it: its other value can
+        never be known (sound knowledge), even though sensing and postdiction are
+        taken below to give both (the case study after ab_doopen(d1) is known: the
+        broken door is not opened in the relaxation either)."""
+        return frozenset(
+            complement(lit) for lit in known
+            if fluent_of(lit) not in self.changed and complement(lit) not in known
+        )
+
+    def _layer(self, reached: set[str], never: frozenset[str],
+               locked: set[str]) -> tuple[set[str], set[str]]:
+        """One layer: the literals it adds to ``reached`` (not yet closed), and the
+        locked literals an effect proposition of a possible action opens."""
+        new: set[str] = set()
+        possible = [a for a in self.actions if all(p in reached for p in self.pre.get(a, ()))]
+        opened = {e for a in possible for conds, e in self.effects[a]
+                  if e in locked and not any(c in never for c in conds)}
+        # what sensing in this layer tells about this very step is known at the next
+        # one, in time for causation by effects applied at this step (an action that
+        # senses its own condition, or a sensing action beside it, reaches the effect
+        # in one step)
+        sensed = {lit for a in possible for lit in self.senses[a]} - (locked - opened)
+        current = set(reached)
+        self._close(current, sensed, never)
+        for a in possible:
+            new |= self.postdicts[a]
+            new |= {e for conds, e in self.effects[a] if all(c in current for c in conds)}
+        new |= sensed
+        return new, opened
+
+    def knowable(self, known: Iterable[str]) -> frozenset[str]:
+        """Every literal that may ever be known from a state that knows ``known``: the
+        layers below without a goal, until they stop growing (rolling.lp's knowable/1:
+        the literals a later state of a run may know, when the world tells the truth
+        and nothing exogenous happens)."""
+        known = set(known)
+        never = self._never(known)
+        reached: set[str] = set()
+        self._close(reached, known, never)
+        while True:
+            new, _ = self._layer(reached, never, set())
+            size = len(reached)
+            self._close(reached, new, never)
+            if len(reached) == size:
+                return frozenset(reached)
+
     def bound(self, known: Iterable[str], goal: Iterable[str] | None = None,
               most: int = 1000, now: Iterable[str] = ()) -> int | None:
         """The fewest steps after which every goal literal may be known, starting
@@ -131,14 +178,7 @@ class Reachability:
         the present; None when no number of steps (up to ``most``) can do it."""
         goal = list(self.goal if goal is None else goal)
         known = set(known)
-        # a fluent no action changes keeps the value known of it: its other value can
-        # never be known (sound knowledge), even though sensing and postdiction are
-        # taken below to give both (the case study after ab_doopen(d1) is known: the
-        # broken door is not opened in the relaxation either)
-        never = frozenset(
-            complement(lit) for lit in known
-            if fluent_of(lit) not in self.changed and complement(lit) not in known
-        )
+        never = self._never(known)
         # sensing now or later cannot tell a literal whose complement holds now, until
         # an effect proposition that makes it true may have fired (an action with one
         # is possible, and none of its conditions is in never): the case study's door
@@ -150,23 +190,8 @@ class Reachability:
         for k in range(most + 1):
             if all(g in reached for g in goal):
                 return k
-            new: set[str] = set()
-            possible = [a for a in self.actions
-                        if all(p in reached for p in self.pre.get(a, ()))]
-            opened = {e for a in possible for conds, e in self.effects[a]
-                      if e in locked and not any(c in never for c in conds)}
+            new, opened = self._layer(reached, never, locked)
             locked -= opened
-            # what sensing in this layer tells about this very step is known at the next
-            # one, in time for causation by effects applied at this step (an action that
-            # senses its own condition, or a sensing action beside it, reaches the effect
-            # in one step)
-            sensed = {lit for a in possible for lit in self.senses[a]} - locked
-            current = set(reached)
-            self._close(current, sensed, never)
-            for a in possible:
-                new |= self.postdicts[a]
-                new |= {e for conds, e in self.effects[a] if all(c in current for c in conds)}
-            new |= sensed
             size = len(reached)
             self._close(reached, new, never)
             if len(reached) == size and not opened:

@@ -165,7 +165,7 @@ def test_cli_online_bad_goals_file(tmp_path) -> None:
 # -- soundness on random problems and worlds ------------------------------------------
 
 COUNTS = {"runs": 0, "goal": 0, "states": 0, "literals": 0, "postdicted": 0, "explained": 0,
-          "replans": 0, "still": 0, "beyond_window": 0}
+          "replans": 0, "still": 0, "beyond_window": 0, "knowable_runs": 0, "unknowable": 0}
 
 
 def lived_plan(ctl: OnlineController) -> dict:
@@ -244,6 +244,18 @@ def judge_run(facts: str, true: str, window: int, rolling: bool, exogenous: bool
         # merged still steps: knowledge about real steps the window alone would not keep
         COUNTS["still"] += bool(state.still)
         COUNTS["beyond_window"] += sum(1 for _, t in state.knows if t < step - ctl.window)
+    if ctl.rolling is not None and ctl.rolling.knowable is not None:
+        # rolling.lp's knowable/1 (hapx.reach.Reachability.knowable): no state of a
+        # truthful world knows more, so the program never had to be built again
+        knowable = ctl.rolling.knowable
+        for step, state in ctl.states.items():
+            known = {lit for lit, _ in state.knows} | set(state.initial)
+            assert known <= knowable, (step, sorted(known - knowable), facts, true)
+        assert ctl.rolling.rebuilt == 0
+        COUNTS["knowable_runs"] += 1
+        literals = {lit for line in facts.splitlines() if line.startswith("fl(")
+                    for lit in (line[3:-2], f"neg({line[3:-2]})")}
+        COUNTS["unknowable"] += len(literals - knowable)
     if final["event"] == "goal":
         COUNTS["goal"] += 1
         for lit in goal_literals(facts):
@@ -338,6 +350,9 @@ def test_the_random_runs_were_not_vacuous() -> None:
     # (KnowledgeState.still), and what they knew about steps before the window
     assert COUNTS["still"] >= 20, COUNTS
     assert COUNTS["beyond_window"] >= 10, COUNTS
+    # rolling programs with knowable/1, and literals it left out
+    assert COUNTS["knowable_runs"] >= 20, COUNTS
+    assert COUNTS["unknowable"] >= 20, COUNTS
 
 
 # -- contradictions (SPEC §5): a sensor that lies ---------------------------------------
@@ -384,6 +399,47 @@ def test_a_lying_sensor_is_a_contradiction_and_the_chair_goes_on() -> None:
     # the believed observation is knowledge now, the old one is gone from the state
     assert ("neg(open(d1))", 7) in ctl.states[7].knows
     assert not [k for k in ctl.states[7].knows if k[0] == "open(d1)"]
+
+
+class LyingMonitor:
+    """The simulated world, but at step 1 its monitor reports ``lie``."""
+
+    def __init__(self, world: SimulatedWorld, lie: str) -> None:
+        self.world, self.lie = world, lie
+
+    def monitor(self, step: int) -> list[str]:
+        return [*self.world.monitor(step), *([self.lie] if step == 1 else [])]
+
+    def execute(self, step: int, actions: list[str]):
+        return self.world.execute(step, actions)
+
+
+#: lit holds and is known, and no action changes it (look could sense it, so a report
+#: about it is read); next (pre lit) and other (pre neg(lit)) both reach the goal
+#: after prep.
+FIXED = """fl(lit). fl(ready). fl(done). a(look). hasKP(look,lit).
+a(prep). hasEP(prep,ep(prep,0)). hasEff(ep(prep,0),ready).
+a(next). hasPre(next,lit). hasPre(next,ready). hasEP(next,ep(next,0)).
+hasEff(ep(next,0),done).
+a(other). hasPre(other,neg(lit)). hasPre(other,ready). hasEP(other,ep(other,0)).
+hasEff(ep(other,0),done).
+init(lit). init(neg(ready)). init(neg(done)). goal(done).
+"""
+
+
+def test_a_believed_report_outside_knowable_gets_a_program_of_its_own() -> None:
+    """rolling.lp's knowable/1 leaves out neg(lit): lit is known and nothing changes
+    it.  A monitor that reports neg(lit) is a contradiction, the report is believed,
+    and the rolling program is built again without knowable/1: the plan goes on with
+    the action for neg(lit)."""
+    world = LyingMonitor(SimulatedWorld(FIXED, "true(lit)."), "neg(lit)")
+    ctl = OnlineController(FIXED, world, Settings(budget=3600), rolling=True)
+    final = ctl.run()
+    assert {"event": "contradiction", "step": 1, "literal": "neg(lit)", "known": "lit"} in (
+        ctl.events)
+    assert ctl.rolling.rebuilt == 1 and ctl.rolling.knowable is None
+    assert final == {"event": "goal", "step": 2}
+    assert [e["action"] for e in ctl.events if e["event"] == "exec"] == ["prep", "other"]
 
 
 def test_with_exogenous_actions_allowed_the_same_report_is_explained() -> None:
