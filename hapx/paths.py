@@ -434,11 +434,8 @@ class RollingPlanner:
             {**rolling_consts(consts, window), "show_past": 0, "fixed_past": 0},
             tuple(options),
         )
-        # rolling.lp's knowable/1, from the first state: not with exogenous actions,
-        # whose effects an explanation may make known (relaxed reachability leaves
-        # them out); None: every literal
-        f = facts_of(facts)
-        self.restrict = not (f.atoms("ea", 1) or f.atoms("requestable", 1))
+        # rolling.lp's knowable/1, from the first state (None: every literal)
+        self.restrict = True
         self.knowable: frozenset[str] | None = None
         self.rebuilt = 0  # programs built again for a state outside knowable/1
         self._new_program()

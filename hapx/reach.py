@@ -56,6 +56,9 @@ class Reachability:
         # the agent's actions, and the exogenous ones a plan may request (request.lp)
         exogenous = set(singles("ea")) - set(singles("requestable"))
         self.actions = sorted(set(singles("a")) - exogenous)
+        # the others: what an explanation may abduce (knowable, not bound)
+        self.exogenous = sorted(exogenous & set(singles("a")))
+        every = [*self.actions, *self.exogenous]
         self.pre: dict[str, list[str]] = defaultdict(list)
         for a, lit in pairs("hasPre"):
             self.pre[a].append(lit)
@@ -72,14 +75,14 @@ class Reachability:
         # per action: (conditions, effect) of each EP, the sensed fluents' literals,
         # and the literals postdiction may give (both signs of every condition)
         self.effects: dict[str, list[tuple[list[str], str]]] = {
-            a: [(cond[e], eff[e]) for e in eps[a] if e in eff] for a in self.actions
+            a: [(cond[e], eff[e]) for e in eps[a] if e in eff] for a in every
         }
-        self.senses: dict[str, set[str]] = {a: set() for a in self.actions}
-        self.postdicts: dict[str, set[str]] = {a: set() for a in self.actions}
+        self.senses: dict[str, set[str]] = {a: set() for a in every}
+        self.postdicts: dict[str, set[str]] = {a: set() for a in every}
         for a, f in pairs("hasKP"):
             if a in self.senses:
                 self.senses[a] |= set(_both(f))
-        for a in self.actions:
+        for a in every:
             for conds, _ in self.effects[a]:
                 for c in conds:
                     self.postdicts[a] |= set(_both(c))
@@ -134,12 +137,13 @@ class Reachability:
             if fluent_of(lit) not in self.changed and complement(lit) not in known
         )
 
-    def _layer(self, reached: set[str], never: frozenset[str],
-               locked: set[str]) -> tuple[set[str], set[str]]:
-        """One layer: the literals it adds to ``reached`` (not yet closed), and the
-        locked literals an effect proposition of a possible action opens."""
+    def _layer(self, reached: set[str], never: frozenset[str], locked: set[str],
+               actions: list[str]) -> tuple[set[str], set[str]]:
+        """One layer of ``actions``: the literals it adds to ``reached`` (not yet
+        closed), and the locked literals an effect proposition of a possible action
+        opens."""
         new: set[str] = set()
-        possible = [a for a in self.actions if all(p in reached for p in self.pre.get(a, ()))]
+        possible = [a for a in actions if all(p in reached for p in self.pre.get(a, ()))]
         opened = {e for a in possible for conds, e in self.effects[a]
                   if e in locked and not any(c in never for c in conds)}
         # what sensing in this layer tells about this very step is known at the next
@@ -157,15 +161,17 @@ class Reachability:
 
     def knowable(self, known: Iterable[str]) -> frozenset[str]:
         """Every literal that may ever be known from a state that knows ``known``: the
-        layers below without a goal, until they stop growing (rolling.lp's knowable/1:
-        the literals a later state of a run may know, when the world tells the truth
-        and nothing exogenous happens)."""
+        layers below without a goal, with the exogenous actions too (an explanation
+        may abduce them and know their effects), until they stop growing (rolling.lp's
+        knowable/1: the literals a later state of a run may know, when the world tells
+        the truth)."""
         known = set(known)
         never = self._never(known)
         reached: set[str] = set()
         self._close(reached, known, never)
+        actions = [*self.actions, *self.exogenous]
         while True:
-            new, _ = self._layer(reached, never, set())
+            new, _ = self._layer(reached, never, set(), actions)
             size = len(reached)
             self._close(reached, new, never)
             if len(reached) == size:
@@ -190,7 +196,7 @@ class Reachability:
         for k in range(most + 1):
             if all(g in reached for g in goal):
                 return k
-            new, opened = self._layer(reached, never, locked)
+            new, opened = self._layer(reached, never, locked, self.actions)
             locked -= opened
             size = len(reached)
             self._close(reached, new, never)
