@@ -45,7 +45,6 @@ from hapx.paths import (
     shortest_applies,
 )
 from hapx.plan import complement, fluent_of
-from hapx.planner import split_atom
 from hapx.solve import facts_of
 from hapx.state import KnowledgeState, RollingUpdate, Update, still_steps, update
 from hapx.world import Outcome, World, WorldError
@@ -113,23 +112,20 @@ def postdiction_window(facts: str, merged: bool = False) -> int:
     read = facts_of(facts)
     if not read.atoms("hasCond", 2) and not read.atoms("ea", 1):
         return NARROW_WINDOW
+    def pairs(name: str) -> list[tuple[str, str]]:
+        return [(str(x), str(y)) for x, y in read.args(name, 2)]
+
     sensed: dict[str, set[str]] = {}  # fluent -> the actions that sense it
-    changing: set[str] = set()  # actions with an effect proposition
-    effect: dict[str, str] = {}
+    for action, f in pairs("hasKP"):
+        sensed.setdefault(f, set()).add(action)
+    changing = {action for action, _ in pairs("hasEP")}  # actions with an EP
+    effect = {ep: fluent_of(lit) for ep, lit in pairs("hasEff")}
     conditions: dict[str, set[str]] = {}
+    for ep, lit in pairs("hasCond"):
+        conditions.setdefault(ep, set()).add(fluent_of(lit))
     groups: dict[str, set[str]] = {}
-    for line in facts.splitlines():
-        name, args = split_atom(line.strip().rstrip("."))
-        if name == "hasKP" and len(args) == 2:
-            sensed.setdefault(args[1], set()).add(args[0])
-        elif name == "hasEP" and len(args) == 2:
-            changing.add(args[0])
-        elif name == "hasEff" and len(args) == 2:
-            effect[args[0]] = fluent_of(args[1])
-        elif name == "hasCond" and len(args) == 2:
-            conditions.setdefault(args[0], set()).add(fluent_of(args[1]))
-        elif name == "oneof" and len(args) == 2:
-            groups.setdefault(args[0], set()).add(fluent_of(args[1]))
+    for group, lit in pairs("oneof"):
+        groups.setdefault(group, set()).add(fluent_of(lit))
     indirect = set()
     for ep, f in effect.items():
         if f in sensed and not (merged and not sensed[f] & changing):

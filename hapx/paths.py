@@ -25,7 +25,7 @@ from dataclasses import dataclass, field, replace
 
 import clingo
 
-from hapx.planner import Planner, encoding_files, split_atom
+from hapx.planner import Planner, encoding_files, shown_atoms
 from hapx.reach import Reachability
 from hapx.solve import facts_of
 from hapx.state import (
@@ -121,8 +121,8 @@ def lower_bound(
     """hapx.reach: the fewest steps after ``state.step`` at which every goal literal
     (the facts' own, or ``goal``) may be known; None when no number of steps up to
     ``max_layer`` can."""
-    known = {lit for lit, _ in state.knows} | set(state.initial)
-    return reachability(facts).bound(known, goal=goal, most=max_layer, now=state.now())
+    return reachability(facts).bound(state.literals, goal=goal, most=max_layer,
+                                     now=state.now())
 
 
 def horizons(
@@ -377,12 +377,7 @@ def read_path(
     assumed: dict[int, str] = {}
     projected: dict[int, set[tuple[str, int]]] = {}
     goal_at = horizon
-    for atom in atoms:
-        text = str(atom)
-        arity = _PATH_ATOMS.get(text[:text.find("(")])
-        if arity is None:
-            continue
-        name, args = split_atom(text, arity)
+    for name, args in shown_atoms(atoms, _PATH_ATOMS):
         if name == "occ" and args[2] == "0":
             actions.setdefault(int(args[1]) + offset, []).append(args[0])
         elif name == "knows" and args[3] == "0":  # about the present only (show_past = 0)
@@ -434,8 +429,8 @@ class RollingPlanner:
             {**rolling_consts(consts, window), "show_past": 0, "fixed_past": 0},
             tuple(options),
         )
-        # rolling.lp's knowable/1, from the first state (None: every literal)
-        self.restrict = True
+        # rolling.lp's knowable/1, from the first state (None: every literal, also
+        # once the program was built again without it)
         self.knowable: frozenset[str] | None = None
         self.rebuilt = 0  # programs built again for a state outside knowable/1
         self._new_program()
@@ -451,16 +446,14 @@ class RollingPlanner:
         """Before the first plan: the knowable literals of the run, from ``state``.
         Later: a state that knows a literal outside them (a believed observation that
         contradicted what was known) gets a program of its own, without knowable/1."""
-        known = {lit for lit, _ in state.knows} | set(state.initial)
         if self.planner.grounded < self.window:
-            if self.restrict and self.knowable is None:
-                self.knowable = reachability(self.facts).knowable(known)
+            if self.knowable is None and not self.rebuilt:
+                self.knowable = reachability(self.facts).knowable(state.literals)
                 self.planner.solver.add(
                     "".join(f"knowable({lit}).\n" for lit in sorted(self.knowable)))
             return
-        if self.knowable is not None and not known <= self.knowable:
+        if self.knowable is not None and not state.literals <= self.knowable:
             self.knowable = None
-            self.restrict = False
             self.rebuilt += 1
             self._new_program()
 

@@ -17,7 +17,7 @@ import functools
 import sys
 import threading
 import time
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
@@ -90,6 +90,20 @@ def split_atom(text: str, arity: int = 0) -> tuple[str, list[str]]:
             last = j + 1
     args.append(text[last:-1])
     return text[:i], args
+
+
+def shown_atoms(
+    atoms: Iterable[clingo.Symbol], arities: dict[str, int]
+) -> Iterator[tuple[str, list[str]]]:
+    """``(name, arguments)`` of each atom whose name is in ``arities``, read with
+    split_atom and that arity (the shown predicates of one of hapx's own programs,
+    whose arity is known); the others are skipped unread."""
+    for atom in atoms:
+        text = str(atom)
+        cut = text.find("(")
+        arity = arities.get(text if cut < 0 else text[:cut])
+        if arity is not None:
+            yield split_atom(text, arity)
 
 
 #: The atoms a plan object is read from (name, arity).
@@ -318,7 +332,8 @@ class Planner:
         if first == self.start:
             parts.append(("base", []))
             first += 1
-        if horizon > first and self.spans and parts:
+        with_base = bool(parts)  # the first call: its slices may go as one span
+        if horizon > first and self.spans and with_base:
             parts.append(("span", [first, horizon]))  # one instance of each step rule
         else:
             parts += [("step", [t]) for t in range(first, horizon + 1)]

@@ -99,6 +99,11 @@ class KnowledgeState:
         out += [f"stateTouched({f})." for f in sorted(self.touched)]
         return "\n".join(out) + "\n"
 
+    @functools.cached_property
+    def literals(self) -> frozenset[str]:
+        """Every literal it knows, about any step or about the initial state."""
+        return frozenset(lit for lit, _ in self.knows) | self.initial
+
     def now(self) -> set[str]:
         """The literals known to hold at ``step``."""
         return {lit for lit, t in self.knows if t == self.step}
@@ -138,16 +143,11 @@ _STATE_ATOMS = {"knows": 4, "app": 4, "knowsInit": 3, "touched": 3, "uBr": 2}
 def state_from_atoms(atoms: Iterable[clingo.Symbol], step: int) -> KnowledgeState | None:
     """The state at ``step`` of branch 0 in a model (its shown atoms); None when the
     node is not valid."""
-    from hapx.planner import split_atom
+    from hapx.planner import shown_atoms
 
     knows, applied, initial, touched, valid = set(), set(), set(), set(), False
     at = str(step)
-    for atom in atoms:
-        text = str(atom)
-        arity = _STATE_ATOMS.get(text[:text.find("(")])
-        if arity is None:
-            continue
-        name, args = split_atom(text, arity)
+    for name, args in shown_atoms(atoms, _STATE_ATOMS):
         if name == "knows":
             if args[2] == at and args[3] == "0":
                 knows.add((args[0], int(args[1])))

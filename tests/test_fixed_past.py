@@ -21,8 +21,7 @@ from __future__ import annotations
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from hapx.paths import split_atom
-from hapx.planner import encoding_files, solve_raw
+from hapx.planner import encoding_files, solve_raw, split_atom
 from tests.reference import Problem, check_plan, failure_message
 from tests.strategies import GenProblem, problems
 from tests.test_paths import path_as_tree

@@ -13,8 +13,8 @@ from __future__ import annotations
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from hapx.paths import horizons, read_path, split_atom
-from hapx.planner import encoding_files, solve_raw
+from hapx.paths import horizons, read_path
+from hapx.planner import encoding_files, solve_raw, split_atom
 from hapx.reach import Reachability
 from tests.reference import Problem, check_plan, failure_message
 from tests.strategies import GenProblem, problems
