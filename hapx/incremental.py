@@ -30,7 +30,10 @@ plain ``clingo`` runs it too.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
 
 from clingo import ast
 from clingo.symbol import SymbolType
@@ -108,13 +111,52 @@ def _split(
 ) -> tuple[list[str], list[str], list[str], list[str], list[str]]:
     """base, step(t), check(t), the files' own parts (with their #program lines) and
     span(lo,hi)."""
+    parts = [_file_parts(path, _content(path)) for path in files]
+    step_heads = set().union(*(part.step_heads for part in parts))
+    for part in parts:  # a rule of one file may read what a slice of another defines
+        _check_keys(part.base_reads, step_heads)
+
+    def joined(field: str) -> list[str]:
+        return [text for part in parts for text in getattr(part, field)]
+
+    return joined("base"), joined("step"), joined("check"), joined("own"), joined("span")
+
+
+def _content(path: str) -> bytes | None:
+    """The file's bytes; None when it cannot be read (clingo's parser then reports it,
+    as for any program it cannot open)."""
+    try:
+        return Path(path).read_bytes()
+    except OSError:
+        return None
+
+
+@dataclass(frozen=True)
+class _FileParts:
+    """One file's statements by part, the signatures its rules without time/1 read
+    (where they are: file, line) and those its time-indexed rules define."""
+
+    base: tuple[str, ...]
+    step: tuple[str, ...]
+    check: tuple[str, ...]
+    own: tuple[str, ...]
+    span: tuple[str, ...]
+    base_reads: tuple[tuple[str, int, frozenset[tuple[str, int]]], ...]
+    step_heads: frozenset[tuple[str, int]]
+
+
+@functools.lru_cache(maxsize=64)
+def _file_parts(path: str, content: bytes | None) -> _FileParts:
+    """The parts of one file (``content``: its bytes, so that an edited file is read
+    again): each file is parsed once per process, however many programs combine it
+    (hapx_base.lp is in every one)."""
     base: list[str] = []
     own: list[str] = []
     in_own = False
     step: list[str] = []
     span: list[str] = []
     check: list[str] = []
-    base_rules: list[ast.AST] = []
+    base_reads: list[tuple[str, int, frozenset[tuple[str, int]]]] = []
     step_heads: set[tuple[str, int]] = set()
     loc = None
 
@@ -173,7 +215,10 @@ def _split(
             return
         if not times:
             base.append(str(stm))
-            base_rules.append(stm)
+            used: set[tuple[str, int]] = set()
+            for lit in stm.body:
+                _signatures(lit, used)
+            base_reads.append((loc.begin.filename, loc.begin.line, frozenset(used)))
             return
         if head is not None:
             _head_signatures(head, step_heads)
@@ -200,11 +245,9 @@ def _split(
         after = compare(key, ast.ComparisonOperator.GreaterThan, param(START))
         span.append(keyed(ast.Interval(loc, param("lo"), param("hi")), after))
 
-    for path in files:  # one file at a time: a file's own part ends with the file
-        in_own = False
-        ast.parse_files([path], on_statement)
-    _check_keys(base_rules, step_heads)
-    return base, step, check, own, span
+    ast.parse_files([path], on_statement)  # a file's own part ends with the file
+    return _FileParts(tuple(base), tuple(step), tuple(check), tuple(own), tuple(span),
+                      tuple(base_reads), frozenset(step_heads))
 
 
 def _head_signatures(head: ast.AST, out: set[tuple[str, int]]) -> None:
@@ -236,18 +279,17 @@ def _signatures(node: ast.AST, out: set[tuple[str, int]]) -> None:
     Collect()(node)
 
 
-def _check_keys(base_rules: list[ast.AST], step_heads: set[tuple[str, int]]) -> None:
+def _check_keys(
+    base_reads: Sequence[tuple[str, int, frozenset[tuple[str, int]]]],
+    step_heads: set[tuple[str, int]],
+) -> None:
     """A rule without time/1 must not read an atom that a time slice defines."""
-    for stm in base_rules:
-        used: set[tuple[str, int]] = set()
-        for lit in stm.body:
-            _signatures(lit, used)
+    for filename, line, used in base_reads:
         bad = sorted(used & step_heads)
         if bad:
-            loc = stm.location.begin
             names = ", ".join(f"{n}/{a}" for n, a in bad)
             raise EncodingError(
-                f"{loc.filename}:{loc.line}: rule reads the time-indexed {names}"
+                f"{filename}:{line}: rule reads the time-indexed {names}"
                 " but has no time/1 atom"
             )
 
