@@ -458,9 +458,11 @@ def run_child(job: dict, timeout: float) -> dict:
     # this file imported as a module, not run as a script: a script is compiled anew at
     # every start (~20 ms for this one), a module is read from its byte code
     here = str(Path(__file__).resolve().parent)
+    # it ends as the hapx command does (hapx.cli.exit_now: no teardown of the solvers)
     cmd = [sys.executable, "-c",
            f"import sys; sys.path.insert(0, {here!r}); import run; "
-           "sys.exit(run.child_main(sys.argv[1]))", json.dumps(job)]
+           "from hapx.cli import exit_now; exit_now(run.child_main(sys.argv[1]))",
+           json.dumps(job)]
     start = time.perf_counter()
     with tempfile.TemporaryFile("w+") as out, tempfile.TemporaryFile("w+") as err:
         proc = subprocess.Popen(cmd, stdout=out, stderr=err, text=True)

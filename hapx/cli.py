@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import shlex
 import signal
 import sys
@@ -22,7 +23,7 @@ import threading
 import time
 from collections.abc import Callable
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NoReturn
 
 if TYPE_CHECKING:
     from hapx.report import RunReport
@@ -482,5 +483,24 @@ def main(argv: list[str] | None = None) -> int:
     return EXIT_INPUT
 
 
+def exit_now(status: int) -> NoReturn:
+    """End the process with ``status`` once standard output and error are flushed,
+    without Python's teardown: freeing the solvers' memory object by object takes
+    longer than the process's exit does (wumpus05: about 50 ms of a 1 s run).  The
+    console script and bench/run.py's child processes end this way; ``main`` returns
+    as before, for callers in the same process."""
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):  # a closed pipe or stream: nothing left to say
+            pass
+    os._exit(status)
+
+
+def script() -> NoReturn:
+    """The ``hapx`` command (pyproject.toml's console script)."""
+    exit_now(main())
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    script()

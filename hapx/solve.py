@@ -296,9 +296,12 @@ class Facts:
         ctl.add("base", [], text)
         ctl.ground([("base", [])])
         self.by_signature: dict[tuple[str, int], list[clingo.Symbol]] = {}
-        for atom in ctl.symbolic_atoms:
-            sym = atom.symbol
-            self.by_signature.setdefault((sym.name, len(sym.arguments)), []).append(sym)
+        # one look-up per signature, not a name and an arity per atom (each a call
+        # into clingo: a third of the time on wumpus05's 1,324 facts)
+        atoms = ctl.symbolic_atoms
+        for name, arity, positive in atoms.signatures:
+            self.by_signature.setdefault((name, arity), []).extend(
+                atom.symbol for atom in atoms.by_signature(name, arity, positive))
 
     def atoms(self, name: str, arity: int) -> list[clingo.Symbol]:
         return self.by_signature.get((name, arity), [])

@@ -141,29 +141,24 @@ class _Problem:
             "oneof": self.oneof,
             "orClause": self.orclause,
         }
-        atoms = sorted(sym for syms in read.by_signature.values() for sym in syms)
-        for sym in atoms:
-            if sym.type != clingo.SymbolType.Function:
-                continue
-            args = sym.arguments
-            if sym.name == "fl" and len(args) == 1:
-                self.fluents.add(args[0])
-            elif sym.name == "a" and len(args) == 1:
-                self.actions.add(args[0])
-            elif sym.name == "ea" and len(args) == 1:
-                self.exogenous.add(args[0])
-            elif sym.name == "requestable" and len(args) == 1:
-                self.requestable.add(args[0])
-            elif sym.name == "init" and len(args) == 1:
-                self.init.append(args[0])
-            elif (
-                sym.name == "duration"
-                and len(args) == 3
-                and args[2].type == clingo.SymbolType.Number
-            ):
-                self.duration[args[0]] = args[2].number
-            elif sym.name in pairs and len(args) == 2:
-                pairs[sym.name].setdefault(args[0], []).append(args[1])
+        singles = {"fl": self.fluents, "a": self.actions, "ea": self.exogenous,
+                   "requestable": self.requestable}
+        # by signature (a name's atoms sorted), not atom by atom: each name and
+        # arity of a symbol is a call into clingo
+        for (name, arity), syms in read.by_signature.items():
+            if arity == 1 and name in singles:
+                singles[name].update(sym.arguments[0] for sym in syms)
+            elif arity == 1 and name == "init":
+                self.init.extend(sorted(sym.arguments[0] for sym in syms))
+            elif arity == 3 and name == "duration":
+                for sym in sorted(syms):
+                    action, _, seconds = sym.arguments
+                    if seconds.type == clingo.SymbolType.Number:
+                        self.duration[action] = seconds.number
+            elif arity == 2 and name in pairs:
+                for sym in sorted(syms):
+                    first, second = sym.arguments
+                    pairs[name].setdefault(first, []).append(second)
         self.exogenous &= self.actions
         # the monitored fluents: F such that mon_F is a fluent too
         self.monitorable: list[tuple[Symbol, Symbol]] = []
