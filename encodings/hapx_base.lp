@@ -448,22 +448,43 @@ At step T1 in branch B it is known that an EP with effect L was applied at step 
 *%
 appEff(L,T,T1,B) :- app(E,T,T1,B), hasEff(E,L), time(T1).
 
+%*! effectLit(L)
+Some effect proposition (of any action) has effect literal L.
+*%
+effectLit(L) :- hasEff(_,L).
+%*! effectCompl(L,LC)
+LC is the complement of L, and an effect literal (effectLit/1).
+*%
+effectCompl(L,LC) :- compl(L,LC), effectLit(LC).
+
+%*! pastStep(T,T2,T1)
+T2 = T+1, and both steps are in the window at step T1 (recall/2).
+*%
+pastStep(T,T+1,T1) :- recall(T,T1), T < T1, time(T1).
+
 % Inertia (T4, T5) asks that *every* applied EP with an effect on L be known not to
 % fire.  At most one EP with a given effect literal is applied at a node (the
 % concurrency constraint above; on a child's path its ancestors' nodes), so "every"
-% is "none was applied, or the one applied is known not to fire": two plain rules
+% is "none was applied, or the one applied is known not to fire": plain rules
 % instead of one with a conditional literal (the same answer sets; it grounds two to
-% four times faster, bench/RESULTS.md).
+% four times faster, bench/RESULTS.md).  A literal that is no EP's effect needs no
+% look-up of appEff/4 at all (effectLit/1), and the step before comes from
+% pastStep/3, not from T2-1: appEff/4 is recursive with knows/4 (through occ/3), and
+% gringo makes an atom of every appEff/4 it looks up before the rest of the body
+% holds (wumpus05, path planner: 4,690 atoms without a rule, 14% of all).
 % - forward inertia (T4): L persists from T to T+1 when every applied EP with the
 %   complementary effect is known not to fire ----
-knows(L,T+1,T1,B) :- knows(L,T,T1,B), T < T1, time(T1), compl(L,LC),
+knows(L,T+1,T1,B) :- knows(L,T,T1,B), T < T1, time(T1), compl(L,LC), not effectLit(LC).
+knows(L,T+1,T1,B) :- knows(L,T,T1,B), T < T1, time(T1), effectCompl(L,LC),
                      not appEff(LC,T,T1,B).
 knows(L,T+1,T1,B) :- knows(L,T,T1,B), T < T1, time(T1), compl(L,LC),
                      hasEff(E,LC), app(E,T,T1,B), kNotFire(E,T,T1,B).
 
 % - backward inertia (T5): L held at T if it holds at T+1 and every applied EP with
 %   effect L is known not to fire at T ----
-knows(L,T,T1,B) :- knows(L,T2,T1,B), T = T2-1, recall(T,T1), not fixedLit(L), time(T1),
+knows(L,T,T1,B) :- knows(L,T2,T1,B), pastStep(T,T2,T1), not effectLit(L), not fixedLit(L),
+                   time(T1).
+knows(L,T,T1,B) :- knows(L,T2,T1,B), pastStep(T,T2,T1), effectLit(L), time(T1),
                    not appEff(L,T,T1,B).
 knows(L,T,T1,B) :- knows(L,T2,T1,B), T = T2-1, recall(T,T1), time(T1),
                    hasEff(E,L), app(E,T,T1,B), kNotFire(E,T,T1,B).
