@@ -5,9 +5,7 @@ Needs hapx importable: ``make venv`` installs the checkout into .venv (editable)
 run it as ``PYTHONPATH=. python tools/run.py ...`` in a checkout.
 """
 
-import sys
-
-from hapx.cli import main
+from hapx.cli import script
 
 if __name__ == "__main__":
-    sys.exit(main())
+    script()  # main(), then hapx.cli.exit_now: flushed output, no teardown
