@@ -1032,6 +1032,7 @@ UNMERGED = {"medpks010"}
 
 
 CASE_REPEATS = 5  # runs of the case study's default row
+LIFE_REPEATS = 3  # runs of the 1,000-step lifelong run
 
 
 def _median_run(runs: list[dict]) -> dict:
@@ -1218,30 +1219,43 @@ def section_paths(args: argparse.Namespace) -> str:
     flat = families.flat(n, GENERATED / f"lifelong-{n}")
     goals = [f"goal(at(r{n})).\n" if i % 2 == 0 else "goal(at(r0)).\n" for i in range(2000)]
     world = "true(at(r0)).\n"  # every door works
-    life = {}
-    for steps in (100, 1000):
+    runs: list[tuple[int, dict]] = []
+    for steps in (100, *([1000] * LIFE_REPEATS)):
         job = {"job": "path_online", "domain": flat["domain"], "problem": flat["problem"],
                "world": world, "max_horizon": 20, "budget": 3000.0, "goals": goals,
                "max_steps": steps, "max_actions": 1}
-        life[steps] = run_child(job, 3600)
-    rows = []
-    for steps, r in life.items():
+        runs.append((steps, run_child(job, 3600)))
+    rows, ratios = [], []
+    for steps, r in runs:
         ms = r.get("step_ms", [])
         early = ms[10:110]
         late = ms[-100:]
+        ratio = statistics.median(late) / statistics.median(early) if early and late else None
+        if steps == 1000 and ratio is not None:
+            ratios.append(ratio)
         rows.append([steps, len(ms), r.get("goals_reached"), r.get("time_s"),
                      statistics.median(early) if early else None,
                      statistics.median(late) if late else None,
-                     f"{statistics.median(late) / statistics.median(early):.2f}x"
-                     if early and late else None, max(ms) if ms else None, r.get("rss_mb")])
-    ratio = (life[1000].get("rss_mb") or 0) / (life[100].get("rss_mb") or 1)
+                     f"{ratio:.2f}x" if ratio is not None else None,
+                     " ".join(f"{statistics.median(ms[i:i + 100]):.1f}"
+                              for i in range(0, len(ms), 100)),
+                     max(ms) if ms else None, r.get("rss_mb")])
+    rss_long = statistics.median(r.get("rss_mb") or 0 for steps, r in runs if steps == 1000)
+    memory = rss_long / (runs[0][1].get("rss_mb") or 1)
     head = ["steps", "decisions", "goals reached", "run (s)", "median decision, steps 10-110 (ms)",
-            "median decision, last 100 (ms)", "last / early", "worst (ms)", "peak RSS (MB)"]
+            "median decision, last 100 (ms)", "last / early", "median decision per 100 steps (ms)",
+            "worst (ms)", "peak RSS (MB)"]
+    spread = ", ".join(f"{x:.2f}x" for x in ratios)
     parts.append(
         f"### 0c. A lifelong run: flat-{n} (bench/families.py), goals alternating between "
         f"r{n} and r0 (`--goals`), every door working, `Settings(max_actions=1)`, "
         "stopped by `max_steps`\n\n*decision* = `step_ms`: from the world's answer to the "
-        f"next action, every step. Peak memory, 1000 steps / 100 steps: {ratio:.2f}x.\n\n"
+        f"next action, every step. The 1,000-step run {LIFE_REPEATS} times: a decision takes "
+        "2-3 ms, and this VM's speed drifts by half within seconds (the medians per 100 "
+        "steps show it), so one run's last / early says more about the VM than about the "
+        f"controller; last / early of the {LIFE_REPEATS} runs: {spread}, median "
+        f"{statistics.median(ratios) if ratios else float('nan'):.2f}x. Peak memory, "
+        f"1000 steps (median of the runs) / 100 steps: {memory:.2f}x.\n\n"
         + table(head, rows)
     )
     return "\n\n".join(parts)
