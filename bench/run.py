@@ -1251,7 +1251,7 @@ def section_paths(args: argparse.Namespace) -> str:
         f"r{n} and r0 (`--goals`), every door working, `Settings(max_actions=1)`, "
         "stopped by `max_steps`\n\n*decision* = `step_ms`: from the world's answer to the "
         f"next action, every step. The 1,000-step run {LIFE_REPEATS} times: a decision takes "
-        "2-3 ms, and this VM's speed drifts by half within seconds (the medians per 100 "
+        "2-4 ms, and this VM's speed drifts by half within seconds (the medians per 100 "
         "steps show it), so one run's last / early says more about the VM than about the "
         f"controller; last / early of the {LIFE_REPEATS} runs: {spread}, median "
         f"{statistics.median(ratios) if ratios else float('nan'):.2f}x. Peak memory, "

@@ -486,7 +486,7 @@ knows(L,T,T1,B) :- knows(L,T2,T1,B), pastStep(T,T2,T1), not effectLit(L), not fi
                    time(T1).
 knows(L,T,T1,B) :- knows(L,T2,T1,B), pastStep(T,T2,T1), effectLit(L), time(T1),
                    not appEff(L,T,T1,B).
-knows(L,T,T1,B) :- knows(L,T2,T1,B), T = T2-1, recall(T,T1), time(T1),
+knows(L,T,T1,B) :- knows(L,T2,T1,B), pastStep(T,T2,T1), time(T1),
                    hasEff(E,L), app(E,T,T1,B), kNotFire(E,T,T1,B).
 
 % - causation (T6a): an applied EP whose conditions are all known makes its effect
