@@ -288,12 +288,18 @@ app(E,T,T1,B1) :- apply(E,T,B), T1 = T+1, nextBr(T,B,B1), uBr(T1,B1), time(T1).
 :- occ(A,T,B), hasPre(A,L), not knows(L,T,T,B), time(T).
 % No two EPs with the same effect literal, and no two EPs with complementary effect
 % literals, are applied at the same node: postdiction would be unsound (SPEC §4).
-% (Counted per literal, not compared pairwise: linear in the number of EPs.)
+% (Counted per literal, not compared pairwise: linear in the number of EPs; and only
+% for the literals that two EPs have, multiEffect/1: the count is the costliest rule
+% of a step to ground, wumpus05 a seventh less without it where it cannot fail.)
 %*! effectAt(L,T,B)
 Some EP with effect literal L is applied at node (T,B).
 *%
 effectAt(L,T,B) :- apply(E,T,B), hasEff(E,L), time(T).
-:- effectAt(L,T,B), #count{ E : apply(E,T,B), hasEff(E,L) } > 1, time(T).
+%*! multiEffect(L)
+At least two EPs (of any actions) have effect literal L.
+*%
+multiEffect(L) :- hasEff(E1,L), hasEff(E2,L), E1 < E2.
+:- effectAt(L,T,B), multiEffect(L), #count{ E : apply(E,T,B), hasEff(E,L) } > 1, time(T).
 :- effectAt(L,T,B), effectAt(LC,T,B), compl(L,LC), time(T).
 
 % At most max_actions actions of the agent per node (when max_actions > 0).
@@ -437,11 +443,24 @@ knows(L,T,T1,B1) :- knows(L,T,T1-1,B), nextBr(T1-1,B,B1), uBr(T1,B1), recall(T,T
 % - sensing results are known one step after sensing (T8) ----
 knows(L,T,T1,B) :- sRes(L,T,B), T1 = T+1, uBr(T1,B), time(T1).
 
+%*! appCond(E,T,T1,B)
+app/4 of an EP with conditions (hasCond/2): the rules about conditions below read
+it, not app/4.  gringo joins their bodies before it looks at hasCond/2, so over
+app/4 they cost the grounding of every applied EP, also one without conditions
+(wumpus05, whose EPs have none: a third of the path planner's grounding time).
+*%
+appCond(E,T,T1,B) :- app(E,T,T1,B), hasCond(E,_), time(T1).
+%*! condEP(E)
+EP E has conditions.
+*%
+condEP(E) :- hasCond(E,_).
+
 %*! kNotFire(E,T,T1,B)
 At step T1 in branch B it is known that EP E, applied at step T, did not fire: one
 of its conditions is known to have been false at T.
 *%
-kNotFire(E,T,T1,B) :- app(E,T,T1,B), hasCond(E,C), compl(C,CC), knows(CC,T,T1,B), time(T1).
+kNotFire(E,T,T1,B) :- appCond(E,T,T1,B), hasCond(E,C), compl(C,CC), knows(CC,T,T1,B),
+                      time(T1).
 
 %*! appEff(L,T,T1,B)
 At step T1 in branch B it is known that an EP with effect L was applied at step T.
@@ -478,7 +497,7 @@ knows(L,T+1,T1,B) :- knows(L,T,T1,B), T < T1, time(T1), compl(L,LC), not effectL
 knows(L,T+1,T1,B) :- knows(L,T,T1,B), T < T1, time(T1), effectCompl(L,LC),
                      not appEff(LC,T,T1,B).
 knows(L,T+1,T1,B) :- knows(L,T,T1,B), T < T1, time(T1), compl(L,LC),
-                     hasEff(E,LC), app(E,T,T1,B), kNotFire(E,T,T1,B).
+                     hasEff(E,LC), appCond(E,T,T1,B), kNotFire(E,T,T1,B).
 
 % - backward inertia (T5): L held at T if it holds at T+1 and every applied EP with
 %   effect L is known not to fire at T ----
@@ -487,28 +506,29 @@ knows(L,T,T1,B) :- knows(L,T2,T1,B), pastStep(T,T2,T1), not effectLit(L), not fi
 knows(L,T,T1,B) :- knows(L,T2,T1,B), pastStep(T,T2,T1), effectLit(L), time(T1),
                    not appEff(L,T,T1,B).
 knows(L,T,T1,B) :- knows(L,T2,T1,B), pastStep(T,T2,T1), time(T1),
-                   hasEff(E,L), app(E,T,T1,B), kNotFire(E,T,T1,B).
+                   hasEff(E,L), appCond(E,T,T1,B), kNotFire(E,T,T1,B).
 
 % - causation (T6a): an applied EP whose conditions are all known makes its effect
-%   known after the step ----
-knows(L,T+1,T1,B) :- app(E,T,T1,B), hasEff(E,L), time(T1),
+%   known after the step (an EP without conditions: no conditional literal to ground) ----
+knows(L,T+1,T1,B) :- app(E,T,T1,B), hasEff(E,L), not condEP(E), time(T1).
+knows(L,T+1,T1,B) :- appCond(E,T,T1,B), hasEff(E,L), time(T1),
                      knows(C,T,T1,B) : hasCond(E,C).
 
 % - positive postdiction (T6b): the effect changed from false to true, so the (only)
 %   EP with that effect fired and all its conditions held ----
-knows(C,T,T1,B) :- app(E,T,T1,B), hasEff(E,L), compl(L,LC), hasCond(E,C),
+knows(C,T,T1,B) :- appCond(E,T,T1,B), hasEff(E,L), compl(L,LC), hasCond(E,C),
                    knows(LC,T,T1,B), knows(L,T+1,T1,B), time(T1).
 
 % - negative postdiction (T6c): the effect is false after the step and all conditions
 %   but one held, so the remaining condition was false ----
-knows(CC,T,T1,B) :- app(E,T,T1,B), hasEff(E,L), compl(L,LC), knows(LC,T+1,T1,B),
+knows(CC,T,T1,B) :- appCond(E,T,T1,B), hasEff(E,L), compl(L,LC), knows(LC,T+1,T1,B),
                     hasCond(E,C), compl(C,CC), time(T1),
                     knows(C2,T,T1,B) : hasCond(E,C2), C2 != C.
 
 % - with fixed_past = 0: what is known now of a fixed condition of an EP applied in the
 %   window held at the EP's step (backward inertia, T5, over steps that cannot change
 %   it), for causation, postdiction and kNotFire above ----
-knows(C,T,T1,B) :- app(E,T,T1,B), hasCond(E,C0), fluentOf(C0,F), fluentOf(C,F), fixedLit(C),
+knows(C,T,T1,B) :- appCond(E,T,T1,B), hasCond(E,C0), fluentOf(C0,F), fluentOf(C,F), fixedLit(C),
                    knows(C,T1,T1,B), time(T1).
 
 %*! kw(F,T,T1,B)
