@@ -17,6 +17,7 @@ import clingo
 from clingo import ast
 
 from hapx.planner import encoding_files, solve_raw
+from hapx.solve import derive_facts
 from hapx.world import parse_statements
 from translator import InputError
 
@@ -108,7 +109,10 @@ def without_goals(facts: str) -> str:
             continue
         lines.append(line)
     else:
-        return "\n".join(lines) + "\n"
+        goalless = "\n".join(lines) + "\n"
+        # every line a fact: the same facts but goal/1 and sGoal/1 (no rule reads them)
+        derive_facts(goalless, facts, (("goal", 1), ("sGoal", 1)))
+        return goalless
     return _without_goals_ast(facts)
 
 

@@ -314,8 +314,35 @@ class Facts:
         return sorted(str(s.arguments[0]) for s in self.atoms(name, arity))
 
 
+    def without(self, signatures: Iterable[tuple[str, int]]) -> Facts:
+        """These facts less the atoms of ``signatures`` (no grounding)."""
+        out = Facts.__new__(Facts)
+        drop = set(signatures)
+        out.by_signature = {k: v for k, v in self.by_signature.items() if k not in drop}
+        return out
+
+
+#: text -> (source text, signatures): ``text`` holds exactly the facts of the source
+#: but those (derive_facts)
+_DERIVED: dict[str, tuple[str, frozenset[tuple[str, int]]]] = {}
+
+
+def derive_facts(text: str, source: str, dropped: Iterable[tuple[str, int]]) -> None:
+    """Say that ``text`` is the facts of ``source`` without the atoms of ``dropped``
+    (hapx.explain.without_goals, when it filtered facts line by line): facts_of(text)
+    is then read from facts_of(source) instead of being ground again (wumpus05: 20 ms
+    of every controller's start)."""
+    if len(_DERIVED) > 64:
+        _DERIVED.clear()
+    _DERIVED[text] = (source, frozenset(dropped))
+
+
 @functools.lru_cache(maxsize=16)
 def facts_of(text: str) -> Facts:
     """The facts of ``text``, ground once per process (the translator's output is read
     by the controller, the world, the reachability bound and the window)."""
+    derived = _DERIVED.get(text)
+    if derived is not None:
+        source, dropped = derived
+        return facts_of(source).without(dropped)
     return Facts(text)
