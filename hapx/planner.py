@@ -95,23 +95,25 @@ def split_atom(text: str, arity: int = 0) -> tuple[str, list[str]]:
 def shown_atoms(
     atoms: Iterable[clingo.Symbol], arities: dict[str, int]
 ) -> Iterator[tuple[str, list[str]]]:
-    """``(name, arguments)`` of each atom whose name is in ``arities``, read with
-    split_atom and that arity (the shown predicates of one of hapx's own programs,
-    whose arity is known); the others are skipped unread."""
+    """``(name, arguments)`` of each atom whose name is in ``arities`` with that
+    number of arguments, read with split_atom (the shown predicates of one of hapx's
+    own programs, whose arity is known); the others are skipped, unread when their
+    name is not there."""
     for atom in atoms:
-        text = str(atom)
+        text = str(atom)  # one C call: cheaper than asking for the name first
         cut = text.find("(")
         arity = arities.get(text if cut < 0 else text[:cut])
         if arity is not None:
-            yield split_atom(text, arity)
+            name, args = split_atom(text, arity)
+            if len(args) == arity:
+                yield name, args
 
 
-#: The atoms a plan object is read from (name, arity).
+#: The atoms a plan object is read from, by name: their arity.
 _PLAN_ATOMS = {
-    ("occ", 3), ("nextBr", 3), ("split", 3), ("uBr", 2), ("wGoal", 2), ("knows", 4),
-    ("ea", 1), ("strength", 2), ("mVal", 2), ("mGoal", 1),
+    "occ": 3, "nextBr": 3, "split": 3, "uBr": 2, "wGoal": 2, "knows": 4,
+    "ea": 1, "strength": 2, "mVal": 2, "mGoal": 1,
 }
-_PLAN_NAMES = {name for name, _ in _PLAN_ATOMS}
 
 
 def plan_from_atoms(atoms: Iterable[clingo.Symbol], horizon: int, status: str = "plan") -> dict:
@@ -122,14 +124,7 @@ def plan_from_atoms(atoms: Iterable[clingo.Symbol], horizon: int, status: str = 
     mgoals: set[str] = set()
     measured: dict[str, int] = {}
     at = str(horizon)
-    for atom in atoms:
-        text = str(atom)  # one C call: cheaper than asking for the name first
-        cut = text.find("(")
-        if (text if cut < 0 else text[:cut]) not in _PLAN_NAMES:
-            continue
-        name, args = split_atom(text)
-        if (name, len(args)) not in _PLAN_ATOMS:
-            continue
+    for name, args in shown_atoms(atoms, _PLAN_ATOMS):
         if name == "knows":
             knowledge.append((int(args[3]), int(args[2]), int(args[1]), args[0]))
         elif name == "occ":

@@ -313,7 +313,6 @@ class Facts:
         """The printed first arguments of ``name/arity``, sorted."""
         return sorted(str(s.arguments[0]) for s in self.atoms(name, arity))
 
-
     def without(self, signatures: Iterable[tuple[str, int]]) -> Facts:
         """These facts less the atoms of ``signatures`` (no grounding)."""
         out = Facts.__new__(Facts)
