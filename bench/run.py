@@ -298,10 +298,12 @@ def job_path_online(
     spans: bool = True,
     ahead: int | None = None,
     merge_still: bool = True,
+    hints: bool = True,
 ) -> None:
     """One run of the path controller (hapx.online) against a simulated world
     (``act_seconds``: each step takes that long; the controller plans while acting;
-    ``ahead``: hapx.paths.AHEAD; ``merge_still``: Settings.merge_still)."""
+    ``ahead``: hapx.paths.AHEAD; ``merge_still``: Settings.merge_still; ``hints``:
+    hapx.paths.HINTS)."""
     from hapx import api, paths, planner
     from hapx.controller import Settings
     from hapx.online import OnlineController
@@ -309,6 +311,7 @@ def job_path_online(
     from hapx.world import SimulatedWorld
 
     planner.SPANS = spans
+    paths.HINTS = hints
     if ahead is not None:
         paths.AHEAD = ahead
     facts = api.translate(domain, problem)
@@ -1084,6 +1087,9 @@ def section_paths(args: argparse.Namespace) -> str:
         "paths, geometric horizons": run_child(
             {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
              "schedule": "geometric"}, 420),
+        "paths, no relaxed-plan hint (HINTS = False)": run_child(
+            {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
+             "hints": False}, 420),
         "paths, no domain heuristic": run_child(
             {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
              "options": ["--heuristic=Vsids"]}, 420),
@@ -1163,6 +1169,9 @@ def section_paths(args: argparse.Namespace) -> str:
             if d.name in KREPLANNER:  # the same states, a solve per length (the schedule before)
                 jobs.append(({**job, "schedule": "hinted"}, budget + 60))
                 keys.append((f"{d.name}, hinted", i + 1))
+                # the same states without encodings/hint.lp's relaxed plan
+                jobs.append(({**job, "hints": False}, budget + 60))
+                keys.append((f"{d.name}, no relaxed-plan hint", i + 1))
     results: dict[str, list[dict]] = {}
     for (name, _), r in zip(keys, parallel(jobs, args.jobs), strict=True):
         results.setdefault(name, []).append(r)
@@ -1205,7 +1214,9 @@ def section_paths(args: argparse.Namespace) -> str:
         "the row *still steps not merged* counts every step, and medpks010 needs 12 then, "
         "as before merging); the rows *hinted* have the schedule "
         "before `shortest`: a solve per length from the bound, a re-plan first trying the "
-        "length the last path had left). *wall* is the child process from "
+        "length the last path had left); the rows *no relaxed-plan hint* have "
+        "`hapx.paths.HINTS = False` (encodings/hint.lp's actions not hinted). *wall* is "
+        "the child process from "
         "start to exit (Python start, imports and translation included; it exits as the "
         "`hapx` command does, hapx.cli.exit_now, without tearing the solvers down), "
         f"{args.jobs} at a time. *CPU*: the child's user + system time. *outside run()*: "

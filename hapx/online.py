@@ -207,6 +207,9 @@ class OnlineController:
         self.keep_history = keep_history
         self.states: dict[int, KnowledgeState] = {}
         self.narrative: list[clingo.Symbol] = []  # exec/idle/sensed of the lived path
+        # the actions executed for the present goal: not hinted to the planner again
+        # (hint.lp; the relaxation does not see what doing one again cannot tell)
+        self.done: set[str] = set()
         self.plan: PathPlan | None = None
         self.replan_ms: list[float] = []  # planning time of every re-plan
         self.decision_ms: list[float] = []  # from the world's answer to the next action
@@ -271,6 +274,7 @@ class OnlineController:
             actions = plan.actions_at(step)
             for action in actions:
                 self.narrative.append(clingo.Function("exec", [_term(action), _num(step), _num(0)]))
+                self.done.add(action)
                 kind = "request" if action in self.requestable else "exec"
                 self.emit({"event": kind, "action": action, "step": step, "branch": 0})
             if not actions:
@@ -518,6 +522,7 @@ class OnlineController:
         goal = self.goal_queue.pop(0)
         self.facts = _with_goal(self.base_facts, goal)
         self.goal_lits = _goal_literals(self.facts)
+        self.done = set()
         # the same ground programs: the state update has no goal, and the rolling
         # planner switches its goal/1 externals
         return None
@@ -693,6 +698,7 @@ class OnlineController:
                 hint=self._hint(state),
                 stop=stop,
                 exo_used=self._exo_used(),
+                done=self.done,
             )
         return plan_path(
             self.facts,

@@ -20,12 +20,12 @@ from __future__ import annotations
 import functools
 import threading
 import time
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field, replace
 
 import clingo
 
-from hapx.planner import Planner, encoding_files, shown_atoms
+from hapx.planner import Planner, SolveResult, encoding_files, shown_atoms
 from hapx.reach import Reachability
 from hapx.solve import facts_of
 from hapx.state import (
@@ -38,7 +38,15 @@ from hapx.state import (
 )
 
 PATH_ENCODINGS = ("hapx_base", "path", "state", "request", "pathexo")
-ROLLING_ENCODINGS = (*PATH_ENCODINGS, "rolling")
+ROLLING_ENCODINGS = (*PATH_ENCODINGS, "rolling", "hint")
+#: Whether the rolling planner hints the actions of a relaxed plan to the solver
+#: (encodings/hint.lp); False: hapx_base.lp's heuristic alone (bench/run.py compares).
+HINTS = True
+#: A solve that follows the hints for this many conflicts without ending goes on
+#: without them (hint.lp's hinting/0 off; what it learnt is kept): a relaxed plan can
+#: mislead a long search, above all the proof that a length has no path (wumpus10's
+#: re-plans: 16-42 s with hints throughout, 0.4-16 s without).
+HINT_CONFLICTS = 1000
 #: The schedule that minimises the goal step in one solve (encodings/goalstep.lp).
 SHORTEST = "shortest"
 
@@ -263,7 +271,11 @@ def search(
             break
         tried.append(length)
         found: list[list[clingo.Symbol]] = []
-        res = planner.solve(horizon, timeout=remaining, on_model=_keeper(found), stop=stop)
+        # goalstep.lp's cost is the goal step less start: a path at the lower bound is
+        # the shortest, and the solve ends there without proving it (its second
+        # level, the maintenance goals not known, is at best 0)
+        enough = (bound, 0) if schedule == SHORTEST else ()
+        res = _solve(planner, horizon, remaining, found, stop, enough)
         if found:
             ms = (time.perf_counter() - began) * 1000
             path = read_path(found[0], start, horizon, ms, offset)
@@ -275,6 +287,54 @@ def search(
             break
     ms = (time.perf_counter() - began) * 1000
     return PathResult(status, None, tried[-1] if tried else None, bound, ms, tried)
+
+
+def _solve(planner: Planner, horizon: int, timeout: float | None,
+           found: list[list[clingo.Symbol]], stop: threading.Event | None,
+           enough: Sequence[int]) -> SolveResult:
+    """One solve at ``horizon``, its last (best) model's shown atoms in ``found``.  With
+    hints (``planner.hinted``: hint.lp's externals are on), first for at most
+    HINT_CONFLICTS conflicts; when that ends the search neither with the answer nor
+    with a model good enough, the rest of the search goes without them: for a model
+    better than the best so far (clasp's initial bound), or for any."""
+    if not planner.hinted:
+        return planner.solve(horizon, timeout=timeout, on_model=_keeper(found), stop=stop,
+                             good_enough=enough)
+    began = time.perf_counter()
+    conf = planner.ctl.configuration.solve
+    hinting = clingo.Function("hinting")
+    planner.ctl.assign_external(hinting, True)
+    conf.solve_limit = str(HINT_CONFLICTS)
+    try:
+        res = planner.solve(horizon, timeout=timeout, on_model=_keeper(found), stop=stop,
+                            good_enough=enough)
+    finally:
+        conf.solve_limit = "umax"
+    summary = planner.last.result if planner.last is not None else None
+    if (summary is None or summary.exhausted or summary.interrupted
+            or res.status == "timeout" or (stop is not None and stop.is_set())):
+        return res
+    cost = planner.last.cost
+    if found and (not cost or cost[: len(enough)] <= list(enough)[: len(cost)]):
+        return res  # the first model of a search without optimisation, or good enough
+    planner.ctl.assign_external(hinting, False)
+    planner.unhinted += 1
+    if timeout is not None:
+        timeout = max(timeout - (time.perf_counter() - began), 0.0)
+    before = list(found)
+    if found and cost:
+        # models no worse than the best so far on the highest level, strictly better
+        # when it is the only one (clasp's initial bound is one per level)
+        conf.opt_mode = f"opt,{cost[0] - 1 if len(cost) == 1 else cost[0]}"
+    try:
+        res = planner.solve(horizon, timeout=timeout, on_model=_keeper(found), stop=stop,
+                            good_enough=enough)
+    finally:
+        conf.opt_mode = "opt"
+    if not found and before:  # nothing better: the best model of the hinted search
+        found[:] = before
+        return SolveResult("plan", horizon, {}, res.ms)
+    return res
 
 
 def _ending_at_goal(path: PathPlan) -> PathPlan:
@@ -457,13 +517,16 @@ class RollingPlanner:
             self.rebuilt += 1
             self._new_program()
 
-    def _switch(self, state: KnowledgeState, goal: Sequence[str], exo_used: int = 0) -> int:
+    def _switch(self, state: KnowledgeState, goal: Sequence[str], exo_used: int = 0,
+                hint: frozenset[str] = frozenset()) -> int:
         """Make ``state`` the state and ``goal`` the goal of the program, with the
         allowance of exogenous actions (pathexo.lp: ``exo_used`` of the lived path, and
-        the phase of the shifted steps); the offset of the state's steps."""
+        the phase of the shifted steps) and the actions ``hint`` tries first
+        (hint.lp); the offset of the state's steps."""
         offset = state.step - self.window
         new = state_externals(state, offset)
         new |= {clingo.Function("goal", [_lit(lit)]) for lit in goal}
+        new |= {clingo.Function("hint", [_lit(action)]) for action in hint}
         exo_mod = int(self.consts.get("exo_mod", 10))
         new.add(exo_used_atom(self.consts, exo_used))
         new.add(clingo.Function("exoPhase", [clingo.Number(offset % exo_mod)]))
@@ -482,6 +545,7 @@ class RollingPlanner:
         stop: threading.Event | None = None,
         exo_used: int = 0,
         ahead: int | None = None,
+        done: Iterable[str] = (),
     ) -> PathResult:
         """A path from ``state`` to ``goal`` (literals, weak: the goal/1 externals of
         rolling.lp; the facts' own goals when empty); ``stop``, ``exo_used``: as
@@ -495,7 +559,12 @@ class RollingPlanner:
                              "minimise the goal step")
         began = time.perf_counter()
         goal = list(goal) or reachability(self.facts).goal
-        bound = lower_bound(self.facts, state, max_horizon, goal)
+        relaxed: frozenset[str] = frozenset()
+        if HINTS:
+            bound, relaxed = reachability(self.facts).relaxed_plan(
+                state.literals, goal, max_horizon, state.now())
+        else:
+            bound = lower_bound(self.facts, state, max_horizon, goal)
         if bound is None:
             return PathResult("no-plan", None, None, None, (time.perf_counter() - began) * 1000)
         self._fit(state)
@@ -505,7 +574,9 @@ class RollingPlanner:
             first = next(horizons(bound, max_horizon, schedule, hint), bound)
             more = AHEAD if ahead is None else ahead
             self.planner.extend(_extent(self.planner, self.window, first, max_horizon, more))
-        offset = self._switch(state, goal, exo_used)
+        hinted = relaxed.difference(done)
+        self.planner.hinted = bool(hinted)  # search follows them first (_solve)
+        offset = self._switch(state, goal, exo_used, hinted)
         return search(
             self.planner, self.window, offset, bound, max_horizon, schedule, began, timeout,
             hint, stop, ahead,

@@ -25,6 +25,7 @@ from pathlib import Path
 import clingo
 
 from hapx.solve import DEFAULT_OPTIONS, PLAN, Solver  # noqa: F401 (DEFAULT_OPTIONS: re-exported)
+from hapx.solve import Result as SolverResult
 
 
 def encodings_dir() -> Path:
@@ -296,9 +297,14 @@ class Planner:
         self.slice_ms = 0.0  # grounding time per slice, of the last extend
         self.query: int | None = None
         self.values: dict[str, int] = {}
+        self.last: SolverResult | None = None  # of the last solve
         # encodings/rolling.lp's beyond/1: the steps after the horizon of a solve are
         # made idle (the planner switches them; hapx.paths.RollingPlanner sets this)
         self.idle_beyond = False
+        # hapx.paths: the program has encodings/hint.lp and hints switched on; the
+        # solves that went on without them (hapx.paths.HINT_CONFLICTS)
+        self.hinted = False
+        self.unhinted = 0
         self._beyond: set[int] = set()  # the steps whose beyond/1 is now true
         # several slices in one instance of each step rule (incremental.py's span(lo,hi));
         # False: one step(t) instance per slice, as before (for comparison)
@@ -357,16 +363,20 @@ class Planner:
         assumptions: Sequence[tuple[clingo.Symbol, bool]] = (),
         stop: threading.Event | None = None,
         settle: float | None = None,
+        good_enough: Sequence[int] = (),
     ) -> SolveResult:
         """Solve at ``horizon``; the last (for optimisation: best) model is the plan.
         ``stop``: the search is cancelled as soon as it is set (hapx.acting: the world
         answered while the controller planned ahead), a time-out as far as the result
         goes.  ``settle``: at most this many seconds after the first model (an
-        optimisation with a budget: the best model so far is the plan)."""
+        optimisation with a budget: the best model so far is the plan).  ``good_enough``:
+        an optimisation ends at a model of at most this cost (hapx.solve.Solver.solve)."""
         self.set_horizon(horizon)
         res = self.solver.solve(timeout, on_model, assumptions,
-                                read=None if on_model else "atoms", stop=stop, settle=settle)
+                                read=None if on_model else "atoms", stop=stop, settle=settle,
+                                good_enough=good_enough)
         self.values = res.values
+        self.last = res  # hapx.solve.Result: the cost, clingo's summary
         if res.found:
             plan = {} if on_model else plan_from_atoms(res.atoms, horizon)
             return SolveResult(PLAN, horizon, plan, res.ms)

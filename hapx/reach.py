@@ -31,9 +31,24 @@ from __future__ import annotations
 
 from collections import defaultdict
 from collections.abc import Iterable
+from dataclasses import dataclass, field
 
 from hapx.plan import complement, fluent_of
 from hapx.solve import facts_of
+
+#: How relaxed_plan's layers reached a literal: the actions that gave it (none: a
+#: oneof/or group gave it) and the literals they needed for it.
+Support = tuple[tuple[str, ...], list[str]]
+
+
+@dataclass
+class _Trace:
+    """What relaxed_plan records while the layers grow: each literal's Support, and
+    for a locked literal the action whose effect proposition opened it (with that
+    action's executability conditions)."""
+
+    support: dict[str, Support] = field(default_factory=dict)
+    opener: dict[str, Support] = field(default_factory=dict)
 
 
 def _both(lit: str) -> tuple[str, str]:
@@ -104,16 +119,20 @@ class Reachability:
         self.goal = sorted(set(singles("goal")) | set(singles("sGoal")))
 
     def _close(self, reached: set[str], new: Iterable[str],
-               never: frozenset[str] = frozenset()) -> None:
+               never: frozenset[str] = frozenset(),
+               support: dict[str, Support] | None = None) -> None:
         """Add ``new`` to ``reached`` and what the oneof/or groups give with it, but
-        none of ``never``."""
+        none of ``never``; ``support``: where given, each literal the groups give is
+        recorded with the literals it was given from (relaxed_plan)."""
         todo = [lit for lit in new if lit not in reached and lit not in never]
         reached.update(todo)
 
-        def add(lit: str) -> None:
+        def add(lit: str, given: list[str]) -> None:
             if lit not in reached and lit not in never:
                 reached.add(lit)
                 todo.append(lit)
+                if support is not None:
+                    support.setdefault(lit, ((), given))
 
         while todo:
             lit = todo.pop()
@@ -121,11 +140,12 @@ class Reachability:
                 if oneof:  # the others are false
                     for other in group:
                         if other != lit:
-                            add(complement(other))
+                            add(complement(other), [lit])
             for group in self.negated_in.get(lit, ()):  # a member may be the last one left
                 for member in group:
-                    if all(complement(o) in reached for o in group if o != member):
-                        add(member)
+                    others = [complement(o) for o in group if o != member]
+                    if all(o in reached for o in others):
+                        add(member, others)
 
     def _never(self, known: set[str]) -> frozenset[str]:
         """A fluent no action changes keeps the value known of it: its other value can
@@ -138,10 +158,13 @@ class Reachability:
         )
 
     def _layer(self, reached: set[str], never: frozenset[str], locked: set[str],
-               actions: list[str]) -> tuple[set[str], set[str]]:
+               actions: list[str], trace: _Trace | None = None
+               ) -> tuple[set[str], set[str]]:
         """One layer of ``actions``: the literals it adds to ``reached`` (not yet
         closed), and the locked literals an effect proposition of a possible action
-        opens."""
+        opens.  ``trace``: where given, each literal the layer adds is recorded with
+        the first action (in name order) that gives it and the literals that action
+        needs for it (relaxed_plan)."""
         new: set[str] = set()
         possible = [a for a in actions if all(p in reached for p in self.pre.get(a, ()))]
         opened = {e for a in possible for conds, e in self.effects[a]
@@ -154,10 +177,34 @@ class Reachability:
         current = set(reached)
         self._close(current, sensed, never)
         for a in possible:
-            new |= self.postdicts[a]
-            new |= {e for conds, e in self.effects[a] if all(c in current for c in conds)}
+            gives = set(self.postdicts[a])
+            effects = {e: conds for conds, e in self.effects[a]
+                       if all(c in current for c in conds)}
+            gives |= set(effects)
+            if trace is not None:
+                self._record(trace, a, gives, effects, sensed & self.senses[a], reached,
+                             opened)
+            new |= gives
         new |= sensed
         return new, opened
+
+    def _record(self, trace: _Trace, action: str, gives: set[str],
+                effects: dict[str, list[str]], sensed: set[str], reached: set[str],
+                opened: set[str]) -> None:
+        """Record in ``trace`` how ``action`` reaches literals in this layer (the first
+        action to reach one, in name order, is its support)."""
+        pre = self.pre.get(action, [])
+        for conds, e in self.effects[action]:
+            if e in opened:
+                trace.opener.setdefault(e, ((action,), [*pre, *conds]))
+        for lit in sorted(gives | sensed):
+            if lit in reached or lit in trace.support:
+                continue
+            actions, needed = (action,), [*pre, *effects.get(lit, ())]
+            if lit in sensed and lit in trace.opener:  # sensed once an effect opened it
+                by, before = trace.opener[lit]
+                actions, needed = (action, *by), [*needed, *before]
+            trace.support[lit] = (actions, needed)
 
     def knowable(self, known: Iterable[str]) -> frozenset[str]:
         """Every literal that may ever be known from a state that knows ``known``: the
@@ -182,6 +229,37 @@ class Reachability:
         """The fewest steps after which every goal literal may be known, starting
         from the literals ``known`` (about any step), of which ``now`` are known about
         the present; None when no number of steps (up to ``most``) can do it."""
+        return self._layers(known, goal, most, now, None)
+
+    def relaxed_plan(self, known: Iterable[str], goal: Iterable[str] | None = None,
+                     most: int = 1000, now: Iterable[str] = ()
+                     ) -> tuple[int | None, frozenset[str]]:
+        """``bound``'s number of steps, and the actions of a relaxed plan within it
+        (none when there is no bound): from each goal literal back to what the state
+        knows, through the first action (or oneof/or group) that reached each literal
+        and what that needed, as FF extracts a relaxed plan.  The layers of these
+        actions alone reach the goal too.  The planner's search heuristic tries them
+        first (encodings/hint.lp)."""
+        trace = _Trace()
+        goal = list(self.goal if goal is None else goal)
+        k = self._layers(known, goal, most, now, trace)
+        if k is None:
+            return None, frozenset()
+        plan: set[str] = set()
+        seen: set[str] = set()
+        todo = list(goal)
+        while todo:
+            lit = todo.pop()
+            if lit in seen:
+                continue
+            seen.add(lit)
+            actions, needed = trace.support.get(lit, ((), []))
+            plan.update(actions)
+            todo.extend(needed)
+        return k, frozenset(plan)
+
+    def _layers(self, known: Iterable[str], goal: Iterable[str] | None, most: int,
+                now: Iterable[str], trace: _Trace | None) -> int | None:
         goal = list(self.goal if goal is None else goal)
         known = set(known)
         never = self._never(known)
@@ -193,13 +271,14 @@ class Reachability:
         locked = {complement(lit) for lit in present if complement(lit) not in present} - never
         reached: set[str] = set()
         self._close(reached, known, never)
+        support = None if trace is None else trace.support
         for k in range(most + 1):
             if all(g in reached for g in goal):
                 return k
-            new, opened = self._layer(reached, never, locked, self.actions)
+            new, opened = self._layer(reached, never, locked, self.actions, trace)
             locked -= opened
             size = len(reached)
-            self._close(reached, new, never)
+            self._close(reached, new, never, support)
             if len(reached) == size and not opened:
                 return None  # a fixpoint without the goal
         return None

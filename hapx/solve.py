@@ -198,6 +198,7 @@ class Solver:
         keep: str = "last",
         settle: float | None = None,
         stop: threading.Event | None = None,
+        good_enough: Sequence[int] = (),
     ) -> Result:
         """Solve asynchronously for at most ``timeout`` seconds (None: no limit).
 
@@ -208,7 +209,10 @@ class Solver:
         a model is found, search at most this many seconds more for a better one
         (optimisation with a budget: the best model so far is the plan).  ``stop``: the
         search is cancelled as soon as it is set (hapx.acting: the world answered while
-        the controller planned ahead), a time-out unless a model was found."""
+        the controller planned ahead), a time-out unless a model was found.
+        ``good_enough``: an optimisation ends at a model whose cost is at most this
+        (clasp's --opt-stop, compared level by level from the highest): a lower bound
+        known beforehand spares the proof that nothing is cheaper."""
         began = time.perf_counter()
         if self.theory is not None:
             self.theory.prepare(self.ctl)
@@ -237,6 +241,8 @@ class Solver:
                 return False
             return True
 
+        self.ctl.configuration.solve.opt_stop = (
+            ",".join(str(c) for c in good_enough) if good_enough else "no")
         with self.ctl.solve(on_model=model_seen, async_=True,
                             assumptions=list(assumptions)) as handle:
             with self._lock:

@@ -280,3 +280,101 @@ def test_the_case_study_bound_knows_the_broken_door() -> None:
     assert Reachability(facts).bound(known, most=20) == 5  # without what is known now
     assert lower_bound(facts, state, 20) == 7
     assert not _path_at(facts, state, 6, {"past_window": 2})
+    # the relaxed plan the planner is hinted (encodings/hint.lp) goes through d2 then,
+    # and no longer drives through d1
+    bound, plan = Reachability(facts).relaxed_plan(state.literals, most=20,
+                                                   now=state.now())
+    assert bound == 7
+    assert any("d2" in a for a in plan) and not any(a.startswith("drive(d1") for a in plan)
+
+
+HINTED = {"compared": 0, "models": 0}
+
+
+@settings(max_examples=60, deadline=None, database=None,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@given(problems(), st.integers(0, 1 << 10))
+def test_hints_change_no_answer_set(gp: GenProblem, pick: int) -> None:
+    """encodings/hint.lp only orders the search: with any actions hinted, the path
+    program has exactly the answer sets it has without a hint (all of them
+    enumerated, with --heuristic=Domain)."""
+    hinted = [a for i, a in enumerate(gp.actions) if pick >> i & 1]
+    files = encoding_files(["hapx_base", "path", "hint"])
+    for h in (1, 2):
+        plain = solve_raw(gp.facts, h, files, PATH_CONSTS)
+        facts = gp.facts + "hinting.\n" + "".join(f"hint({a}).\n" for a in hinted)
+        with_hints = solve_raw(facts, h, files, PATH_CONSTS)
+
+        def drop_hints(atoms: list) -> frozenset[str]:  # hint.lp's own atoms
+            return frozenset(str(a) for a in atoms
+                             if a.name not in ("hint", "hinting", "usedHint", "hintSenses"))
+
+        assert {drop_hints(a) for a, _ in plain} == {drop_hints(a) for a, _ in with_hints}
+        HINTED["compared"] += bool(hinted and plain)
+        HINTED["models"] += len(plain)
+
+
+def test_hints_compared_were_not_vacuous() -> None:
+    """Runs after the property above: it compared programs with answer sets and hints."""
+    assert HINTED["compared"] >= 20, HINTED
+    assert HINTED["models"] >= 100, HINTED
+
+
+def test_the_rolling_planner_hints_a_relaxed_plan_but_not_what_was_done() -> None:
+    """RollingPlanner.plan switches on hint/1 for the actions of the relaxed plan
+    from the state (hapx.reach), less the ``done`` ones (the controller's actions
+    executed for this goal: the relaxation cannot see that doing one again tells
+    nothing new, medpks010's second stain)."""
+    from hapx.api import translate
+    from hapx.paths import RollingPlanner, reachability
+    from hapx.state import update
+
+    facts = translate("domains/baall/domain.pddl", "domains/baall/problem.pddl")
+    state = update(facts, None, [], 0, {}).state
+    _, relaxed = reachability(facts).relaxed_plan(state.literals, now=state.now())
+    done = {sorted(relaxed)[0]}
+    planner = RollingPlanner(facts, 2)
+    res = planner.plan(state, max_horizon=12, done=done)
+    assert res.plan is not None
+    hinted = {str(a.arguments[0]) for a in planner.on if a.match("hint", 1)}
+    assert hinted == relaxed - done and len(hinted) >= 3
+
+
+UNHINTED = {"plans": 0, "unhinted": 0}
+
+
+@settings(max_examples=60, deadline=None, database=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@given(problems())
+def test_a_search_that_drops_its_hints_finds_the_same_shortest_path(gp: GenProblem) -> None:
+    """hapx.paths._solve: a hinted solve that has not ended within HINT_CONFLICTS
+    conflicts goes on without the hints, for a better model than its best (or any);
+    with a budget of 1 conflict (nearly every solve goes on), the schedule
+    ``shortest`` still finds a path exactly as short as the ladder of lengths."""
+    import hapx.paths as paths
+    from hapx.paths import RollingPlanner
+    from hapx.state import update
+
+    consts = {"past_window": 2}
+    state = update(gp.facts, None, [], 0, consts).state
+    if state is None:
+        return
+    ladder = RollingPlanner(gp.facts, 2, consts, shortest=False).plan(state, max_horizon=5)
+    saved = paths.HINT_CONFLICTS
+    paths.HINT_CONFLICTS = 1
+    try:
+        rolling = RollingPlanner(gp.facts, 2, consts, shortest=True)
+        shortest = rolling.plan(state, max_horizon=5)
+    finally:
+        paths.HINT_CONFLICTS = saved
+    assert shortest.status == ladder.status, (shortest, ladder, gp.facts)
+    if ladder.plan is not None:
+        assert shortest.plan.goal_at == ladder.plan.goal_at, (shortest, ladder, gp.facts)
+        UNHINTED["plans"] += 1
+    UNHINTED["unhinted"] += rolling.planner.unhinted
+
+
+def test_the_searches_without_hints_were_not_vacuous() -> None:
+    """Runs after the property above: solves did go on without their hints."""
+    assert UNHINTED["plans"] >= 10, UNHINTED
+    assert UNHINTED["unhinted"] >= 5, UNHINTED

@@ -3,11 +3,14 @@
 
 from __future__ import annotations
 
+import clingo
 import pytest
+from hypothesis import HealthCheck, given, settings
 
 from hapx.paths import read_path
 from hapx.planner import encoding_files, solve_raw
 from hapx.reach import Reachability
+from tests.strategies import GenProblem, problems
 
 #: Found by test_the_bound_is_a_lower_bound: act0 senses open(d1) and has an effect
 #: conditional on it; the sensing result about step 0 is known at 1, so causation
@@ -26,3 +29,41 @@ def test_sensing_a_condition_and_applying_the_effect_in_one_step(facts: str) -> 
     found = solve_raw(facts, 1, path, {"max_branch": 0, "strong_goals": 0}, limit=1)
     assert found and read_path(found[0][0], 0, 1, 0.0).goal_at == 1
     assert Reachability(facts).bound(["lit"]) == 1
+
+
+RELAXED = {"plans": 0, "actions": 0}
+
+
+@settings(max_examples=150, deadline=None, database=None,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+@given(problems())
+def test_a_relaxed_plan_reaches_the_goal_by_itself(gp: GenProblem) -> None:
+    """relaxed_plan: the same bound as ``bound``, and its actions alone (the others
+    taken out of the relaxation) still reach the goal: a relaxed plan, as FF's, not
+    just some of the actions that were possible."""
+    reach = Reachability(gp.facts)
+    init = [str(a.arguments[0]) for a in _atoms(gp.facts) if a.match("init", 1)]
+    bound, plan = reach.relaxed_plan(init, most=8)
+    assert bound == reach.bound(init, most=8)
+    if bound is None:
+        assert not plan
+        return
+    assert plan <= set(reach.actions)
+    alone = Reachability(gp.facts)
+    alone.actions = sorted(plan)
+    assert alone.bound(init, most=8) is not None, (sorted(plan), gp.facts)
+    RELAXED["plans"] += bound > 0
+    RELAXED["actions"] += len(plan)
+
+
+def test_the_relaxed_plans_were_not_vacuous() -> None:
+    """Runs after the property above: it checked relaxed plans that needed actions."""
+    assert RELAXED["plans"] >= 30, RELAXED
+    assert RELAXED["actions"] >= 40, RELAXED
+
+
+def _atoms(facts: str) -> list[clingo.Symbol]:
+    ctl = clingo.Control(logger=lambda c, m: None)
+    ctl.add("base", [], facts)
+    ctl.ground([("base", [])])
+    return [a.symbol for a in ctl.symbolic_atoms]

@@ -64,6 +64,24 @@ def test_settle_keeps_the_best_model_so_far() -> None:
     assert res.status == PLAN and res.cost
 
 
+def test_good_enough_ends_the_optimisation_at_that_cost() -> None:
+    """``good_enough`` (clasp's --opt-stop): the search ends at the first model whose
+    cost is at most the bound, without looking for cheaper ones; the next solve of the
+    same Control, without it, optimises to the end."""
+    # the domain heuristic makes the first model the dearest: a, b and c all true
+    program = """{a; b; c}. :- not a, not b, not c.
+    #minimize { 1,X : chosen(X) }. chosen(a) :- a. chosen(b) :- b. chosen(c) :- c.
+    #heuristic a. [1,true] #heuristic b. [1,true] #heuristic c. [1,true]"""
+    costs: list[list[int]] = []
+    solver = solver_for(program)
+    res = solver.solve(on_model=lambda m: costs.append(list(m.cost)), read=None,
+                       good_enough=(2,))
+    assert res.status == PLAN and costs == [[3], [2]]
+    costs.clear()
+    assert solver.solve(on_model=lambda m: costs.append(list(m.cost)), read=None).found
+    assert costs[-1] == [1]
+
+
 def test_options_the_callers_win() -> None:
     assert options(()) == ["--heuristic=Domain"]
     assert options(["--heuristic=Vsids", "-t", "2"]) == ["--heuristic=Vsids", "-t", "2"]
