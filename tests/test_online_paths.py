@@ -109,18 +109,55 @@ def test_the_door() -> None:
     assert {"event": "postdicted", "literal": "ab_doopen(d1)", "step": 0} in broken.events
 
 
-def test_goals_that_arrive_while_running() -> None:
+def test_goals_that_arrive_while_running(monkeypatch) -> None:
+    from hapx.paths import RollingPlanner
+
     facts = translate(*BAALL)
     world = SimulatedWorld.from_file(facts, "domains/baall/world_ok.lp")
     goals = ["goal(at(bedroom)).\n", "goal(at(bathroom)).\n"]
     ctl = OnlineController(facts, world, Settings(max_actions=1, budget=3600), goals=goals)
+    # the actions not hinted again (encodings/hint.lp) are those executed for the
+    # present goal: none when a goal is set
+    plan = RollingPlanner.plan
+    asked: list[tuple[tuple[str, ...], frozenset[str]]] = []
+
+    def spy(self, state, **kw):
+        asked.append((tuple(kw["goal"]), frozenset(kw["done"])))
+        return plan(self, state, **kw)
+
+    monkeypatch.setattr(RollingPlanner, "plan", spy)
     final = ctl.run()
+    firsts = [done for i, (goal, done) in enumerate(asked) if i == 0 or asked[i - 1][0] != goal]
+    assert len(firsts) == 3 and not any(firsts), asked
     reached = [e for e in ctl.events if e["event"] == "goal"]
     assert [e["index"] for e in reached] == [0, 1, 2]
     assert final == reached[-1]
     for e, lit in zip(reached, ["at(bathroom)", "at(bedroom)", "at(bathroom)"], strict=True):
         assert world.holds(lit, e["step"]), e
     assert reached[0]["step"] < reached[1]["step"] < reached[2]["step"]
+
+
+def test_a_re_plan_is_not_hinted_what_was_executed(monkeypatch) -> None:
+    """The case study's re-plans (d1 broken, d3 closed by Mary): each is told the
+    actions executed so far for the goal, which hint.lp then does not hint."""
+    from hapx.paths import RollingPlanner
+
+    facts = translate(*BAALL)
+    world = SimulatedWorld.from_file(facts, "domains/baall/world.lp")
+    ctl = OnlineController(facts, world, Settings(max_actions=1, budget=3600))
+    plan = RollingPlanner.plan
+    asked: list[tuple[int, frozenset[str]]] = []
+
+    def spy(self, state, **kw):
+        asked.append((state.step, frozenset(kw["done"])))
+        return plan(self, state, **kw)
+
+    monkeypatch.setattr(RollingPlanner, "plan", spy)
+    assert ctl.run()["event"] == "goal"
+    executed = [(e["step"], e["action"]) for e in ctl.events if e["event"] == "exec"]
+    assert len(asked) >= 3
+    for step, done in asked:
+        assert done == {a for t, a in executed if t < step}, (step, done, executed)
 
 
 def test_make_controller_chooses() -> None:
