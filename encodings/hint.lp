@@ -3,9 +3,11 @@ Purpose: a search heuristic toward the goal (clingo's domain heuristics, Gebser 
          "Domain-specific heuristics in answer set programming", AAAI 2013).  The
          actions of a relaxed plan from the state (hapx.reach.Reachability.relaxed_plan:
          from the goal back through the first action that reached each literal when
-         nothing is deleted and sensing gives both results) are tried first, at any
-         step where they are possible; every other action is left out first, as
-         hapx_base.lp's heuristic says.  A heuristic changes which answer set the
+         nothing is deleted and sensing gives both results) are tried first where
+         they are possible, each until the path has done it once (a sensing action
+         only where what it senses is not known); every other action is left out
+         first, as hapx_base.lp's heuristic says.  The planner turns the hints off
+         (hinting/0) in a search that has followed them too long.  A heuristic changes which answer set the
          solver meets first, never which ones exist: the knowledge of a plan is that
          of hapx_base.lp with or without it.  Without --heuristic=Domain it changes
          nothing.
