@@ -7,10 +7,10 @@ Purpose: a search heuristic toward the goal (clingo's domain heuristics, Gebser 
          they are possible, each until the path has done it once (a sensing action
          only where what it senses is not known); every other action is left out
          first, as hapx_base.lp's heuristic says.  The planner turns the hints off
-         (hinting/0) in a search that has followed them too long.  A heuristic changes which answer set the
-         solver meets first, never which ones exist: the knowledge of a plan is that
-         of hapx_base.lp with or without it.  Without --heuristic=Domain it changes
-         nothing.
+         (hinting/0) in a search that has followed them too long.  A heuristic
+         changes which answer set the solver meets first, never which ones exist:
+         the knowledge of a plan is that of hapx_base.lp with or without it.
+         Without --heuristic=Domain it changes nothing.
 Input predicates:  hint/1, hinting/0   (#external: the controller switches them for each
                    decision; as facts in a program of its own)
 Used predicates:   a/1, hasKP/2, possible/3, occ/3, kw/4, time/1 (hapx_base.lp)

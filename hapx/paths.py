@@ -310,8 +310,8 @@ def _solve(planner: Planner, horizon: int, timeout: float | None,
                             good_enough=enough)
     finally:
         conf.solve_limit = "umax"
-    summary = planner.last.result if planner.last is not None else None
-    if (summary is None or summary.exhausted or summary.interrupted
+    summary = planner.last.result  # set by the solve just made
+    if (summary.exhausted or summary.interrupted
             or res.status == "timeout" or (stop is not None and stop.is_set())):
         return res
     cost = planner.last.cost
