@@ -93,21 +93,46 @@ def split_atom(text: str, arity: int = 0) -> tuple[str, list[str]]:
     return text[:i], args
 
 
+#: Each atom read from a model, as split_atom reads it (name, arguments), by symbol:
+#: clingo keeps a symbol for the whole process, and the models of one program repeat
+#: the same atoms at every decision (a rolling program's steps are shifted), so an atom
+#: is printed and split once, not once per model: a look-up by symbol costs two C calls
+#: (hash, equality) against the four and the splitting of a print (wumpus05: ~15,000
+#: atoms read in a run, 2,000-3,000 of them distinct).  Cleared when it holds READ_CACHE
+#: atoms, so that a run of ever new atoms (programs ground anew) does not keep them all.
+_READ: dict[clingo.Symbol, tuple[str, list[str]]] = {}
+READ_CACHE = 200_000
+
+
+def read_atom(atom: clingo.Symbol, arity: int = 0) -> tuple[str, list[str]]:
+    """split_atom of the print of ``atom`` (``arity``: as split_atom's), read once per
+    process (_READ).  The argument list is shared between readers: do not change it."""
+    read = _READ.get(atom)
+    if read is None:
+        if len(_READ) >= READ_CACHE:
+            _READ.clear()
+        read = _READ[atom] = split_atom(str(atom), arity)
+    return read
+
+
 def shown_atoms(
     atoms: Iterable[clingo.Symbol], arities: dict[str, int]
 ) -> Iterator[tuple[str, list[str]]]:
     """``(name, arguments)`` of each atom whose name is in ``arities`` with that
-    number of arguments, read with split_atom (the shown predicates of one of hapx's
-    own programs, whose arity is known); the others are skipped, unread when their
-    name is not there."""
+    number of arguments, read with read_atom (the shown predicates of one of hapx's
+    own programs, whose arity is known); the others are skipped."""
     for atom in atoms:
-        text = str(atom)  # one C call: cheaper than asking for the name first
-        cut = text.find("(")
-        arity = arities.get(text if cut < 0 else text[:cut])
-        if arity is not None:
-            name, args = split_atom(text, arity)
-            if len(args) == arity:
-                yield name, args
+        read = _READ.get(atom)
+        if read is None:
+            text = str(atom)
+            cut = text.find("(")
+            read = split_atom(text, arities.get(text if cut < 0 else text[:cut], 0))
+            if len(_READ) >= READ_CACHE:
+                _READ.clear()
+            _READ[atom] = read
+        arity = arities.get(read[0])
+        if arity is not None and len(read[1]) == arity:
+            yield read
 
 
 #: The atoms a plan object is read from, by name: their arity.
