@@ -97,30 +97,20 @@ def split_atom(text: str, arity: int = 0) -> tuple[str, list[str]]:
 #: clingo keeps a symbol for the whole process, and the models of one program repeat
 #: the same atoms at every decision (a rolling program's steps are shifted), so an atom
 #: is printed and split once, not once per model: a look-up by symbol costs two C calls
-#: (hash, equality) against the four and the splitting of a print (wumpus05: ~15,000
-#: atoms read in a run, 2,000-3,000 of them distinct).  Cleared when it holds READ_CACHE
+#: (hash, equality) against the four and the splitting of a print (wumpus05: ~19,000
+#: atoms read in a run, ~2,300 of them distinct).  Cleared when it holds READ_CACHE
 #: atoms, so that a run of ever new atoms (programs ground anew) does not keep them all.
 _READ: dict[clingo.Symbol, tuple[str, list[str]]] = {}
 READ_CACHE = 200_000
-
-
-def read_atom(atom: clingo.Symbol, arity: int = 0) -> tuple[str, list[str]]:
-    """split_atom of the print of ``atom`` (``arity``: as split_atom's), read once per
-    process (_READ).  The argument list is shared between readers: do not change it."""
-    read = _READ.get(atom)
-    if read is None:
-        if len(_READ) >= READ_CACHE:
-            _READ.clear()
-        read = _READ[atom] = split_atom(str(atom), arity)
-    return read
 
 
 def shown_atoms(
     atoms: Iterable[clingo.Symbol], arities: dict[str, int]
 ) -> Iterator[tuple[str, list[str]]]:
     """``(name, arguments)`` of each atom whose name is in ``arities`` with that
-    number of arguments, read with read_atom (the shown predicates of one of hapx's
-    own programs, whose arity is known); the others are skipped."""
+    number of arguments, read with split_atom once per atom (_READ; the shown
+    predicates of one of hapx's own programs, whose arity is known); the others are
+    skipped.  The argument lists are shared between readers: do not change them."""
     for atom in atoms:
         read = _READ.get(atom)
         if read is None:
