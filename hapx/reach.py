@@ -124,7 +124,11 @@ class Reachability:
         """Add ``new`` to ``reached`` and what the oneof/or groups give with it, but
         none of ``never``; ``support``: where given, each literal the groups give is
         recorded with the literals it was given from (relaxed_plan)."""
-        todo = [lit for lit in new if lit not in reached and lit not in never]
+        # in name order where the supports are recorded: the first group to give a
+        # literal is its support, so that a relaxed plan does not depend on the order
+        # of a set (Python's string hashes differ from one process to the next)
+        todo = [lit for lit in (new if support is None else sorted(new))
+                if lit not in reached and lit not in never]
         reached.update(todo)
 
         def add(lit: str, given: list[str]) -> None:

@@ -67,3 +67,38 @@ def _atoms(facts: str) -> list[clingo.Symbol]:
     ctl.add("base", [], facts)
     ctl.ground([("base", [])])
     return [a.symbol for a in ctl.symbolic_atoms]
+
+
+_RELAXED = """
+import sys
+from hapx import api, paths
+from hapx.explain import without_goals
+from hapx.state import update
+d = sys.argv[1]
+facts = api.translate(d + "/domain.pddl", d + "/problem.pddl")
+state = update(without_goals(facts), None, [], 0, {}).state
+bound, plan = paths.reachability(facts).relaxed_plan(state.literals, None, 60, state.now())
+print(bound, sorted(plan))
+"""
+
+
+def test_a_relaxed_plan_does_not_depend_on_string_hashes() -> None:
+    """The relaxed plan (the hints of a search) is the same in every process: Python
+    hashes strings with a seed of its own in each one (PYTHONHASHSEED), so a plan
+    read off the iteration order of a set of literals would differ from run to run
+    (wumpus05's runs took 11-34 steps depending on the seed before)."""
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    bench = Path(__file__).resolve().parents[2] / "shared" / "benchmarks" / "contingent"
+    seen = set()
+    for seed in ("1", "2", "3", "4"):
+        out = subprocess.run(
+            [sys.executable, "-c", _RELAXED, str(bench / "wumpus05")],
+            env={**os.environ, "PYTHONHASHSEED": seed}, capture_output=True, text=True,
+            check=True,
+        ).stdout
+        seen.add(out)
+    assert len(seen) == 1, seen
