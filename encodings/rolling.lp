@@ -59,8 +59,12 @@ someKnowable :- knowable(_).
 #external stateTouched(F) : fl(F).
 %*! goal(L)
 The goal now (weak): a long run sets one goal after the other without grounding anew.
+Only for the knowable literals (stateLit/1): a goal no state of the run can know gets
+no atoms (wumpus05: 73 of 276 literals; each goal external costs hapx_base.lp's wGoal/2
+a condition at every node).  For a goal outside them the controller builds the program
+again without knowable/1, as for a state outside them.
 *%
-#external goal(L) : compl(L,_).
+#external goal(L) : stateLit(L).
 
 % initialStep/1 comes from the controller, not from the constant.
 :- initial >= 0.

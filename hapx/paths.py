@@ -502,17 +502,24 @@ class RollingPlanner:
         self.on: set[clingo.Symbol] = set()  # the state externals now true
         self.literals: dict[clingo.Symbol, int] = {}  # switch_externals' look-ups
 
-    def _fit(self, state: KnowledgeState) -> None:
+    def _fit(self, state: KnowledgeState, goal: Sequence[str]) -> None:
         """Before the first plan: the knowable literals of the run, from ``state``.
         Later: a state that knows a literal outside them (a believed observation that
-        contradicted what was known) gets a program of its own, without knowable/1."""
+        contradicted what was known), or a goal outside them (rolling.lp has goal/1
+        externals for the knowable literals only), gets a program of its own, without
+        knowable/1."""
         if self.planner.grounded < self.window:
             if self.knowable is None and not self.rebuilt:
                 self.knowable = reachability(self.facts).knowable(state.literals)
+                if not set(goal) <= self.knowable:  # no plan then; an external for it
+                    self.knowable = None
+                    return
                 self.planner.solver.add(
                     "".join(f"knowable({lit}).\n" for lit in sorted(self.knowable)))
             return
-        if self.knowable is not None and not state.literals <= self.knowable:
+        if self.knowable is not None and not (
+            state.literals <= self.knowable and set(goal) <= self.knowable
+        ):
             self.knowable = None
             self.rebuilt += 1
             self._new_program()
@@ -567,7 +574,7 @@ class RollingPlanner:
             bound = lower_bound(self.facts, state, max_horizon, goal)
         if bound is None:
             return PathResult("no-plan", None, None, None, (time.perf_counter() - began) * 1000)
-        self._fit(state)
+        self._fit(state, goal)
         if self.planner.grounded < self.window:
             # the first plan: the window's slices (the externals exist from there on) and
             # those of the first lengths to try, in one call to the grounder

@@ -378,3 +378,33 @@ def test_the_searches_without_hints_were_not_vacuous() -> None:
     """Runs after the property above: solves did go on without their hints."""
     assert UNHINTED["plans"] >= 10, UNHINTED
     assert UNHINTED["unhinted"] >= 5, UNHINTED
+
+
+def test_a_goal_outside_knowable_gets_a_program_without_it(monkeypatch) -> None:
+    """rolling.lp has goal/1 externals for the knowable literals only.  A goal outside
+    them (here knowable/1 is made to leave out the goal literal) must not drop out of
+    the program, where a path would then reach the goal without it: the planner builds
+    the program without knowable/1 and plans for the whole goal, as without the
+    restriction."""
+    from hapx.api import translate
+    from hapx.paths import RollingPlanner, reachability
+    from hapx.state import update
+
+    facts = translate("domains/baall/domain.pddl", "domains/baall/problem.pddl")
+    state = update(facts, None, [], 0, {}).state
+    goal = reachability(facts).goal
+    full = RollingPlanner(facts, 2).plan(state, max_horizon=12)
+    real = type(reachability(facts)).knowable
+    monkeypatch.setattr(type(reachability(facts)), "knowable",
+                        lambda self, known: real(self, known) - set(goal))
+    planner = RollingPlanner(facts, 2)
+    res = planner.plan(state, max_horizon=12)
+    assert planner.knowable is None
+    assert full.plan is not None and res.plan is not None
+    assert res.plan.goal_at == full.plan.goal_at
+    # and a program with knowable/1 switches every goal literal's external
+    monkeypatch.undo()
+    planner = RollingPlanner(facts, 2)
+    planner.plan(state, max_horizon=12)
+    assert planner.knowable is not None and set(goal) <= planner.knowable
+    assert {str(a.arguments[0]) for a in planner.on if a.match("goal", 1)} == set(goal)
