@@ -291,7 +291,7 @@ def test_the_case_study_bound_knows_the_broken_door() -> None:
 HINTED = {"compared": 0, "models": 0}
 
 
-@settings(max_examples=60, deadline=None, database=None,
+@settings(max_examples=60, deadline=None, database=None, derandomize=True,
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 @given(problems(), st.integers(0, 1 << 10))
 def test_hints_change_no_answer_set(gp: GenProblem, pick: int) -> None:
