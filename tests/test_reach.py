@@ -86,7 +86,7 @@ def test_a_relaxed_plan_does_not_depend_on_string_hashes() -> None:
     """The relaxed plan (the hints of a search) is the same in every process: Python
     hashes strings with a seed of its own in each one (PYTHONHASHSEED), so a plan
     read off the iteration order of a set of literals would differ from run to run
-    (wumpus05's runs took 11-34 steps depending on the seed before)."""
+    (one wumpus05 state took 27, 28 or 34 steps, depending on the seed, before)."""
     import os
     import subprocess
     import sys
