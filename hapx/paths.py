@@ -511,7 +511,8 @@ class RollingPlanner:
         if self.planner.grounded < self.window:
             if self.knowable is None and not self.rebuilt:
                 self.knowable = reachability(self.facts).knowable(state.literals)
-                if not set(goal) <= self.knowable:  # no plan then; an external for it
+                if not set(goal) <= self.knowable:
+                    # a goal no state can know: every literal keeps its externals
                     self.knowable = None
                     return
                 self.planner.solver.add(

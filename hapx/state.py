@@ -36,7 +36,7 @@ ROLLING_UPDATE = (*UPDATE_ENCODINGS, "rolling")
 #: The encodings of the initial state's update (step 0, nothing before it): no earlier
 #: step to abduce an exogenous action at (explain.lp), to sense at (path.lp) or to
 #: request one at (request.lp), and no state to start from (state.lp).  The same state
-#: as UPDATE_ENCODINGS give (tests/test_state.py), in less time (wumpus05: 39 ms
+#: as UPDATE_ENCODINGS give (tests/test_initial_update.py), in less time (wumpus05: 39 ms
 #: against 66 ms).
 INITIAL_ENCODINGS = ("hapx_base", "online", "update")
 
