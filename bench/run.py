@@ -24,23 +24,24 @@ writes RESULTS-partial.md instead, so it never overwrites the full results.
 
 from __future__ import annotations
 
-import argparse
 import json
 import os
-import platform
 import resource
-import statistics
-import subprocess
 import sys
-import tempfile
-import threading
 import time
 from collections.abc import Callable, Iterator
-from concurrent.futures import ThreadPoolExecutor
 from contextlib import contextmanager
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import families
+
+if TYPE_CHECKING:
+    import argparse
+
+# The parent's modules (argparse, statistics, subprocess, threading, ...) are imported
+# where they are used: a child process (``--one``) imports this file, and what it
+# imports counts in the wall time of every measurement (about 25 ms of a process).
 
 BENCH = Path(__file__).resolve().parent
 ROOT = BENCH.parent
@@ -458,6 +459,9 @@ def child_main(spec: str) -> int:
 
 def run_child(job: dict, timeout: float) -> dict:
     """Run one job in a child process; its JSON lines merged, plus peak RSS and wall time."""
+    import subprocess
+    import tempfile
+    import threading
     # this file imported as a module, not run as a script: a script is compiled anew at
     # every start (~20 ms for this one), a module is read from its byte code
     here = str(Path(__file__).resolve().parent)
@@ -526,6 +530,7 @@ def sample_states(facts: str, count: int) -> list[list[str]]:
 
 
 def parallel(jobs: list[tuple[dict, float]], workers: int) -> list[dict]:
+    from concurrent.futures import ThreadPoolExecutor
     with ThreadPoolExecutor(max_workers=workers) as pool:
         return list(pool.map(lambda jt: run_child(*jt), jobs))
 
@@ -834,6 +839,7 @@ def section_families(args: argparse.Namespace, suffix: str) -> str:
 
 
 def latency(ms: list[float]) -> tuple[float | None, float | None]:
+    import statistics
     return (statistics.median(ms), max(ms)) if ms else (None, None)
 
 
@@ -994,6 +1000,8 @@ def load_average() -> str:
 
 
 def machine() -> str:
+    import platform
+    import subprocess
     def sh(*cmd: str) -> str:
         try:
             return subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT).stdout.strip()
@@ -1042,6 +1050,7 @@ def _median_run(runs: list[dict]) -> dict:
     """One row's figures from repeated runs of one job: the first run's events and
     plans, the median of each latency (the re-plan and decision lists: the median run's
     by median re-plan)."""
+    import statistics
     out = dict(runs[0])
     for key in ("first_plan_ms", "time_s", "wall_s", "rss_mb", "cpu_s"):
         values = [r[key] for r in runs if r.get(key) is not None]
@@ -1057,6 +1066,8 @@ def _median_run(runs: list[dict]) -> dict:
 def section_paths(args: argparse.Namespace) -> str:
     """The path controller: the case study beside the tree controller, the contingent
     instances with 10 sampled states, and a lifelong run."""
+    import statistics
+
     from hapx import api
 
     parts = ["## 0. Path plans from the knowledge state (hapx.online, the default controller)"]
@@ -1357,6 +1368,7 @@ SECTIONS = ("paths", "offline", "online", "families", "case", "time", "configs",
 
 
 def main(argv: list[str] | None = None) -> int:
+    import argparse
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--quick", action="store_true", help="a small subset (smoke test)")
     p.add_argument("--only", action="append", choices=SECTIONS, help="run only this section")

@@ -21,7 +21,16 @@ look at a later step than K.  That makes the incremental form mechanical:
 * the fact ``time(0..horizon)`` and ``#const horizon`` are dropped;
 * a part of the file's own (``#program took(t,b,d).``, for the controller to ground
   on demand) is kept as it is, after the three parts;
-* everything else stays in ``#program base.``.
+* everything else stays in ``#program base.``;
+* a rule that can never fire in the combined files is left out (``dead_rules``): one
+  that needs an atom that is a fact of the files to be false (``not assumeResults``
+  once path.lp is loaded), or one that needs an atom of a predicate whose every rule
+  is left out so (with path.lp: the branching rules of hapx_base.lp, ``split/3``,
+  ``nextBr/3`` and what reads them).  The ground program is the same (gringo drops
+  such rules too, but only after instantiating them at every step: wumpus05's path
+  program, 12 steps, grounds 6% fewer instructions without them).  A predicate
+  declared ``#defined`` may come from outside (facts, a narrative) and is never
+  taken for empty, nor is one that no rule of the files defines.
 
 The result is ordinary ASP text: ``incremental_program(files)`` feeds the runner,
 and ``tools/run.py incremental`` prints it with ``#include <incmode>.`` so that
@@ -107,17 +116,22 @@ def split_parts(files: Sequence[str]) -> tuple[list[str], list[str], list[str]]:
 
 
 def _split(
-    files: Sequence[str],
+    files: Sequence[str], eliminate: bool | None = None,
 ) -> tuple[list[str], list[str], list[str], list[str], list[str]]:
     """base, step(t), check(t), the files' own parts (with their #program lines) and
-    span(lo,hi)."""
+    span(lo,hi); without the dead rules (dead_rules) when ``eliminate`` (None:
+    ELIMINATE) says so."""
     parts = [_file_parts(path, _content(path)) for path in files]
     step_heads = set().union(*(part.step_heads for part in parts))
     for part in parts:  # a rule of one file may read what a slice of another defines
         _check_keys(part.base_reads, step_heads)
+    if eliminate is None:
+        eliminate = ELIMINATE
+    dead = dead_rules([part.rules for part in parts]) if eliminate else set()
 
     def joined(field: str) -> list[str]:
-        return [text for part in parts for text in getattr(part, field)]
+        return [text for k, part in enumerate(parts) for i, text in getattr(part, field)
+                if (k, i) not in dead]
 
     return joined("base"), joined("step"), joined("check"), joined("own"), joined("span")
 
@@ -136,13 +150,115 @@ class _FileParts:
     """One file's statements by part, the signatures its rules without time/1 read
     (where they are: file, line) and those its time-indexed rules define."""
 
-    base: tuple[str, ...]
-    step: tuple[str, ...]
-    check: tuple[str, ...]
-    own: tuple[str, ...]
-    span: tuple[str, ...]
+    base: tuple[tuple[int, str], ...]  # (statement number, text)
+    step: tuple[tuple[int, str], ...]
+    check: tuple[tuple[int, str], ...]
+    own: tuple[tuple[int, str], ...]
+    span: tuple[tuple[int, str], ...]
     base_reads: tuple[tuple[str, int, frozenset[tuple[str, int]]], ...]
     step_heads: frozenset[tuple[str, int]]
+    rules: RuleFacts  # what dead_rules needs to know of the file's statements
+
+
+Signature = tuple[str, int]
+
+
+@dataclass(frozen=True)
+class RuleFacts:
+    """Of the statements of one file (by number): the predicates each defines and
+    reads (plain positive body literals), the ground atoms it needs false (``not a``),
+    the ground facts, and the predicates declared ``#defined``."""
+
+    heads: dict[int, frozenset[Signature]]
+    reads: dict[int, frozenset[Signature]]
+    needs_false: dict[int, frozenset[str]]
+    facts: frozenset[str]
+    declared: frozenset[Signature]
+
+
+#: Leave out the rules that can never fire (dead_rules); False: keep every rule (the
+#: ground program is the same; tests/test_incremental.py compares the answer sets).
+ELIMINATE = True
+
+
+def dead_rules(files: Sequence[RuleFacts]) -> set[tuple[int, int]]:
+    """The statements (file number, statement number) of the combined files that can
+    never fire: one that needs a fact of the files false, or that reads a predicate
+    whose every defining statement is such a one (to a fixpoint).  A predicate that no
+    statement defines, or that a file declares ``#defined``, may come from outside
+    and is never empty."""
+    facts = frozenset().union(*(f.facts for f in files))
+    declared = frozenset().union(*(f.declared for f in files))
+    defining: dict[Signature, set[tuple[int, int]]] = {}
+    for k, f in enumerate(files):
+        for i, heads in f.heads.items():
+            for sig in heads:
+                defining.setdefault(sig, set()).add((k, i))
+    dead: set[tuple[int, int]] = set()
+    empty: set[Signature] = set()
+    while True:
+        for k, f in enumerate(files):
+            for i in f.reads.keys() | f.needs_false.keys():
+                if (k, i) not in dead and (
+                    f.needs_false.get(i, frozenset()) & facts
+                    or f.reads.get(i, frozenset()) & empty
+                ):
+                    dead.add((k, i))
+        now = {sig for sig, where in defining.items()
+               if sig not in declared and where <= dead}
+        if now == empty:
+            return dead
+        empty = now
+
+
+def _rule_facts(stm: ast.AST, i: int, heads: dict, reads: dict, needs_false: dict,
+                facts: set[str]) -> None:
+    """Record what dead_rules needs of statement ``i``."""
+    kind = stm.ast_type
+    head = getattr(stm, "head", None)
+    defined: set[Signature] = set()
+    if kind == ast.ASTType.Rule and head is not None:
+        _head_signatures(head, defined)
+    elif kind == ast.ASTType.External:
+        _signatures(stm.atom, defined)
+    heads[i] = frozenset(defined)
+    pos: set[Signature] = set()
+    neg: set[str] = set()
+    for lit in getattr(stm, "body", ()):
+        if lit.ast_type != ast.ASTType.Literal or lit.atom.ast_type != ast.ASTType.SymbolicAtom:
+            continue  # conditional literals, aggregates, comparisons: no requirement here
+        if lit.sign == ast.Sign.NoSign and not _is_time_atom(lit):
+            _signatures(lit, pos)
+        elif lit.sign == ast.Sign.Negation and _ground(lit.atom):
+            neg.add(str(lit.atom))
+    reads[i], needs_false[i] = frozenset(pos), frozenset(neg)
+    if (kind == ast.ASTType.Rule and not stm.body and head.ast_type == ast.ASTType.Literal
+            and head.sign == ast.Sign.NoSign and head.atom.ast_type == ast.ASTType.SymbolicAtom
+            and _ground(head.atom)):
+        facts.add(str(head.atom))
+
+
+def _ground(node: ast.AST) -> bool:
+    """No variables, pools or intervals in ``node``."""
+
+    class Find(ast.Transformer):
+        found = False
+
+        def visit_Variable(self, v: ast.AST) -> ast.AST:  # noqa: N802
+            self.found = True
+            return v
+
+        def visit_Pool(self, v: ast.AST) -> ast.AST:  # noqa: N802
+            self.found = True
+            return v
+
+        def visit_Interval(self, v: ast.AST) -> ast.AST:  # noqa: N802
+            self.found = True
+            return v
+
+    finder = Find()
+    finder(node)
+    return not finder.found
 
 
 @functools.lru_cache(maxsize=64)
@@ -150,23 +266,34 @@ def _file_parts(path: str, content: bytes | None) -> _FileParts:
     """The parts of one file (``content``: its bytes, so that an edited file is read
     again): each file is parsed once per process, however many programs combine it
     (hapx_base.lp is in every one)."""
-    base: list[str] = []
-    own: list[str] = []
+    base: list[tuple[int, str]] = []
+    own: list[tuple[int, str]] = []
     in_own = False
-    step: list[str] = []
-    span: list[str] = []
-    check: list[str] = []
+    step: list[tuple[int, str]] = []
+    span: list[tuple[int, str]] = []
+    check: list[tuple[int, str]] = []
     base_reads: list[tuple[str, int, frozenset[tuple[str, int]]]] = []
     step_heads: set[tuple[str, int]] = set()
     loc = None
+    number = -1  # of the statement
+    heads: dict[int, frozenset[Signature]] = {}
+    reads: dict[int, frozenset[Signature]] = {}
+    needs_false: dict[int, frozenset[str]] = {}
+    facts: set[str] = set()
+    declared: set[Signature] = set()
 
     def param(name: str) -> ast.AST:
         return ast.Function(loc, name, [], False)
 
     def on_statement(stm: ast.AST) -> None:
-        nonlocal loc, in_own
+        nonlocal loc, in_own, number
         loc = stm.location
         kind = stm.ast_type
+        number += 1
+        if kind == ast.ASTType.Defined:
+            declared.add((stm.name, stm.arity))
+        elif not in_own and kind in BODY_STATEMENTS:
+            _rule_facts(stm, number, heads, reads, needs_false, facts)
         if kind == ast.ASTType.Program:
             if stm.name in ("step", "check", "span"):
                 raise EncodingError(
@@ -175,17 +302,17 @@ def _file_parts(path: str, content: bytes | None) -> _FileParts:
                 )
             in_own = stm.name != "base"
             if in_own:
-                own.append(str(stm))
+                own.append((number, str(stm)))
             return
         if in_own:
-            own.append(str(stm))
+            own.append((number, str(stm)))
             return
         if kind == ast.ASTType.Definition and stm.name == HORIZON:
             return
         if kind == ast.ASTType.Comment:
             return
         if kind not in BODY_STATEMENTS:
-            base.append(str(stm))
+            base.append((number, str(stm)))
             return
         head = getattr(stm, "head", None)
         if (
@@ -211,10 +338,10 @@ def _file_parts(path: str, content: bytes | None) -> _FileParts:
                 ast.Sign.NoSign,
                 ast.SymbolicAtom(ast.Function(loc, QUERY, [param("t")], False)),
             )
-            check.append(str(new.update(body=list(new.body) + [query])))
+            check.append((number, str(new.update(body=list(new.body) + [query]))))
             return
         if not times:
-            base.append(str(stm))
+            base.append((number, str(stm)))
             used: set[tuple[str, int]] = set()
             for lit in stm.body:
                 _signatures(lit, used)
@@ -236,18 +363,19 @@ def _file_parts(path: str, content: bytes | None) -> _FileParts:
             new_body = [cmp, *extra] + body[: times[0]] + body[times[0] + 1 :]
             return str(stm.update(body=new_body))
 
-        base.append(keyed(param(START)))
+        base.append((number, keyed(param(START))))
         # a slice after the first one (clingo's incmode grounds step(1), step(2), ...
         # also when the program starts at a later step)
         later = compare(param("t"), ast.ComparisonOperator.GreaterThan, param(START))
-        step.append(keyed(param("t"), later))
+        step.append((number, keyed(param("t"), later)))
         # the slices lo..hi at once (each of them after the first slice)
         after = compare(key, ast.ComparisonOperator.GreaterThan, param(START))
-        span.append(keyed(ast.Interval(loc, param("lo"), param("hi")), after))
+        span.append((number, keyed(ast.Interval(loc, param("lo"), param("hi")), after)))
 
     ast.parse_files([path], on_statement)  # a file's own part ends with the file
+    rules = RuleFacts(heads, reads, needs_false, frozenset(facts), frozenset(declared))
     return _FileParts(tuple(base), tuple(step), tuple(check), tuple(own), tuple(span),
-                      tuple(base_reads), frozenset(step_heads))
+                      tuple(base_reads), frozenset(step_heads), rules)
 
 
 def _head_signatures(head: ast.AST, out: set[tuple[str, int]]) -> None:
@@ -294,10 +422,12 @@ def _check_keys(
             )
 
 
-def incremental_program(files: Sequence[str], incmode: bool = False) -> str:
+def incremental_program(files: Sequence[str], incmode: bool = False,
+                        eliminate: bool | None = None) -> str:
     """The multi-shot program: parts base, step(t) (t >= 1), span(lo,hi) (the slices
-    lo..hi at once) and check(t)."""
-    base, step, check, own, span = _split(files)
+    lo..hi at once) and check(t); ``eliminate``: leave out the dead rules (None:
+    ELIMINATE)."""
+    base, step, check, own, span = _split(files, eliminate)
     out = []
     if incmode:
         out.append("#include <incmode>.")

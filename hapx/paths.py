@@ -25,7 +25,7 @@ from dataclasses import dataclass, field, replace
 
 import clingo
 
-from hapx.planner import Planner, SolveResult, encoding_files, shown_atoms
+from hapx.planner import NO_CLEANUP, Planner, SolveResult, encoding_files, shown_atoms
 from hapx.reach import Reachability
 from hapx.solve import facts_of
 from hapx.state import (
@@ -499,6 +499,10 @@ class RollingPlanner:
         files, consts, options = self._program
         self.planner = Planner(self.facts, files, consts, options)
         self.planner.idle_beyond = True  # rolling.lp's beyond/1
+        # no clean-up of the grounder's atoms after each solve (clingo's default): it
+        # visits every atom of the program at each decision, for a program that is
+        # ground again seldom (hapx.planner.NO_CLEANUP)
+        self.planner.ctl.enable_cleanup = not NO_CLEANUP
         self.on: set[clingo.Symbol] = set()  # the state externals now true
         self.literals: dict[clingo.Symbol, int] = {}  # switch_externals' look-ups
 

@@ -237,8 +237,16 @@ def solve_models(
     return [plan_from_atoms(atoms, horizon) for atoms, _ in found]
 
 
-@functools.lru_cache(maxsize=32)
 def _incremental(files: tuple[str, ...]) -> str:
+    """The multi-shot form of the encodings (hapx/incremental.py), with or without its
+    dead rules as ``hapx.incremental.ELIMINATE`` says."""
+    from hapx import incremental
+
+    return _incremental_text(files, incremental.ELIMINATE)
+
+
+@functools.lru_cache(maxsize=32)
+def _incremental_text(files: tuple[str, ...], eliminate: bool) -> str:
     """The multi-shot form of the encodings: derived once per process, and kept on
     disk (keyed by the files' contents and the transform's source) so that a new
     process does not parse the encodings again before its first plan."""
@@ -249,6 +257,7 @@ def _incremental(files: tuple[str, ...]) -> str:
     from hapx import incremental
 
     digest = hashlib.sha256(Path(incremental.__file__).read_bytes())
+    digest.update(b"eliminate" if eliminate else b"keep")
     for name in files:
         digest.update(name.encode() + b"\0" + Path(name).read_bytes())
     cache = Path(os.environ.get("HAPX_CACHE", Path(tempfile.gettempdir()) / "hapx-cache"))
@@ -257,7 +266,7 @@ def _incremental(files: tuple[str, ...]) -> str:
         return path.read_text()
     except OSError:
         pass
-    text = incremental.incremental_program(list(files))
+    text = incremental.incremental_program(list(files), eliminate=eliminate)
     try:
         cache.mkdir(parents=True, exist_ok=True)
         tmp = path.with_suffix(f".{os.getpid()}.tmp")
@@ -279,6 +288,15 @@ class SolveResult:
     horizon: int | None
     plan: dict = field(default_factory=dict)
     ms: float = 0.0
+
+
+#: The rolling programs (hapx.paths.RollingPlanner, hapx.state.RollingUpdate) turn
+#: off clingo's clean-up (``Control.enable_cleanup``): after every solve, at the next
+#: change of an external, it goes over every atom of the grounder to drop those the
+#: solver fixed, which serves a later grounding; these programs are ground once and
+#: solved at every decision (wumpus05, one state: 2% fewer instructions in all, half
+#: of those of switching the externals).  False: clingo's default (for comparison).
+NO_CLEANUP = True
 
 
 class Planner:

@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 
 import clingo
 
-from hapx.planner import Planner, encoding_files, shown_atoms
+from hapx.planner import NO_CLEANUP, Planner, encoding_files, shown_atoms
 from hapx.solve import TOTALS
 
 #: The encodings of a state update.
@@ -382,6 +382,7 @@ class RollingUpdate:
         self.window, self.steps = window, steps
         all_consts = {**rolling_consts(consts, window), "show_past": -1}
         self.planner = Planner(facts, encoding_files(ROLLING_UPDATE), all_consts, ())
+        self.planner.ctl.enable_cleanup = not NO_CLEANUP  # as hapx.paths.RollingPlanner
         self.planner.extend(window + steps)
         self.on: set[clingo.Symbol] = set()
         self.literals: dict[clingo.Symbol, int] = {}  # switch_externals' look-ups

@@ -1,0 +1,141 @@
+"""The multi-shot form leaves out the rules that can never fire (hapx.incremental's
+dead_rules) and so grounds the same program: the same atoms and the same answer sets
+(their brave and cautious consequences) with and without them, for the path and
+update programs where it leaves out hapx_base.lp's branching rules; the tree
+programs keep every rule.  And the analysis itself: a rule that needs a fact false,
+or an atom of a predicate whose every rule is left out, goes; a predicate that a file
+declares #defined, or that no rule defines, may come from outside and stays."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import clingo
+import pytest
+from hypothesis import HealthCheck, given, settings
+
+from hapx import api, incremental
+from hapx.explain import without_goals
+from hapx.paths import PATH_ENCODINGS, ROLLING_ENCODINGS
+from hapx.planner import Planner, _incremental, encoding_files
+from hapx.state import ROLLING_UPDATE, rolling_consts, update
+from tests.strategies import GenProblem, problems
+
+ROOT = Path(__file__).resolve().parents[1]
+COMPARED = {"programs": 0, "with_models": 0}
+# the predicates of the branching rules that a path program leaves out
+DEAD = {"split", "splitAt", "nextBr", "sRes", "brInvalid"}
+
+
+def _program(facts: str, files: list[str], consts: dict, horizon: int, eliminate: bool,
+             monkeypatch: pytest.MonkeyPatch, extra: str = ""):
+    """The atoms and the brave and cautious consequences at ``horizon``."""
+    monkeypatch.setattr(incremental, "ELIMINATE", eliminate)
+    planner = Planner(facts, files, dict(consts), ["--heuristic=Domain"], extra)
+    planner.extend(horizon)
+    atoms = {str(a.symbol) for a in planner.ctl.symbolic_atoms}
+    consequences: list[frozenset[str]] = []
+    conf = planner.ctl.configuration.solve
+    for mode in ("brave", "cautious"):
+        conf.enum_mode = mode
+        conf.models = 0
+        last: list[frozenset[str] | None] = [None]
+
+        def keep(m: clingo.Model, last: list = last) -> None:
+            last[0] = frozenset(str(s) for s in m.symbols(atoms=True))
+
+        planner.solve(horizon, on_model=keep)
+        consequences.append(last[0])
+    return atoms, consequences
+
+
+def _same(facts: str, files: list[str], consts: dict, horizon: int,
+          monkeypatch: pytest.MonkeyPatch, extra: str = ""):
+    kept = _program(facts, files, consts, horizon, False, monkeypatch, extra)
+    left_out = _program(facts, files, consts, horizon, True, monkeypatch, extra)
+    assert left_out[1] == kept[1]  # the same union and intersection of the answer sets
+    # no atom more; fewer where the grounder kept atoms of the rules left out that can
+    # never be true (splitAt/2, read by idsUsed/3 under "not")
+    assert left_out[0] <= kept[0]
+    assert all(a.split("(")[0] in DEAD for a in kept[0] - left_out[0])
+    COMPARED["programs"] += 1
+    COMPARED["with_models"] += kept[1][0] is not None
+    return kept
+
+
+def test_path_programs_leave_out_the_branching_rules() -> None:
+    path = _incremental(tuple(encoding_files(ROLLING_ENCODINGS)))
+    update_program = _incremental(tuple(encoding_files(ROLLING_UPDATE)))
+    tree = _incremental(tuple(encoding_files(["hapx_base", "online", "explain"])))
+    for text in (path, update_program):
+        assert "split(T,B,F) :-" not in text and "nextBr(T,B,(N+1)) :-" not in text
+        assert "assumed(" in text and "knows(L,T,T1,B) :-" in text
+    assert "split(T,B,F) :-" in tree and "nextBr(T,B,(N+1)) :-" in tree
+
+
+def test_the_analysis(tmp_path: Path) -> None:
+    a = tmp_path / "a.lp"
+    a.write_text("#defined q/1.\nf.\np(X) :- q(X), not f.\nkept(X) :- q(X).\n"
+                 "g(X) :- w(X).\ne(X) :- d(X).\nd(X) :- q(X), not f.\n"
+                 "d(X) :- q(X), not nothere.\n")
+    b = tmp_path / "b.lp"
+    b.write_text("r(X) :- p(X).\ns(X) :- r(X), q(X).\n#defined p2/1.\np2(X) :- q(X), not f.\n"
+                 "t(X) :- p2(X).\n")
+    text = incremental.incremental_program([str(a), str(b)], eliminate=True)
+    gone = ["p(X) :- q(X); not f.", "r(X) :- p(X).", "s(X) :- r(X); q(X).",
+            "d(X) :- q(X); not f.", "p2(X) :- q(X); not f."]
+    stays = ["kept(X) :- q(X).", "g(X) :- w(X).", "e(X) :- d(X).",
+             "d(X) :- q(X); not nothere.", "t(X) :- p2(X)."]
+    for rule in gone:
+        assert rule not in text, rule
+    for rule in stays:
+        assert rule in text, rule
+    every = incremental.incremental_program([str(a), str(b)], eliminate=False)
+    for rule in gone + stays:
+        assert rule in every, rule
+
+
+def test_the_case_study_rolling_programs(monkeypatch: pytest.MonkeyPatch) -> None:
+    facts = without_goals(api.translate(str(ROOT / "domains/baall/domain.pddl"),
+                                        str(ROOT / "domains/baall/problem.pddl")))
+    consts = {**rolling_consts({"past_window": 2, "max_actions": 1}, 2), "show_past": 0}
+    atoms, _ = _same(facts, encoding_files(ROLLING_ENCODINGS), consts, 9, monkeypatch)
+    assert any(a.startswith("occ(") for a in atoms)
+    _same(facts, encoding_files(ROLLING_UPDATE), {**consts, "show_past": -1}, 4, monkeypatch)
+
+
+def test_the_case_study_first_path(monkeypatch: pytest.MonkeyPatch) -> None:
+    """From the initial state: a plan of 7 steps, the same with and without."""
+    facts = api.translate(str(ROOT / "domains/baall/domain.pddl"),
+                          str(ROOT / "domains/baall/problem.pddl"))
+    consts = {"past_window": 2, "max_actions": 1, "exo_mod": 10, "max_exo": -1}
+    state = update(without_goals(facts), None, [], 0, consts).state
+    path = {**consts, "start": 0, "max_branch": 0, "strong_goals": 0, "weak_path": 0,
+            "show_past": 0}
+    _, (brave, _) = _same(facts, encoding_files(PATH_ENCODINGS), path, 7, monkeypatch,
+                          state.facts())
+    assert brave is not None and any(a.startswith("occ(") for a in brave)
+
+
+@settings(max_examples=30, deadline=None, database=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much,
+                                 HealthCheck.function_scoped_fixture])
+@given(problems())
+def test_random_problems_path_programs(monkeypatch: pytest.MonkeyPatch, gp: GenProblem) -> None:
+    """The path program from the initial state (path.lp, state.lp, ...) at horizon 3,
+    and the rolling update program (online.lp, explain.lp, update.lp, ...)."""
+    consts = {"past_window": 2, "exo_mod": 10, "max_exo": -1, "max_actions": 0}
+    goalless = without_goals(gp.facts)
+    state = update(goalless, None, [], 0, consts).state
+    if state is not None:
+        path = {**consts, "start": 0, "max_branch": 0, "strong_goals": 0, "weak_path": 0,
+                "show_past": 0}
+        _same(gp.facts, encoding_files(PATH_ENCODINGS), path, 3, monkeypatch, state.facts())
+    rolling = {**rolling_consts(consts, 2), "show_past": -1}
+    _same(goalless, encoding_files(ROLLING_UPDATE), rolling, 4, monkeypatch)
+
+
+def test_programs_compared_were_not_vacuous() -> None:
+    """Runs after the properties above (one worker runs a file in order)."""
+    assert COMPARED["programs"] >= 40, COMPARED
+    assert COMPARED["with_models"] >= 20, COMPARED
