@@ -29,8 +29,12 @@ look at a later step than K.  That makes the incremental form mechanical:
   ``nextBr/3`` and what reads them).  The ground program is the same (gringo drops
   such rules too, but only after instantiating them at every step: wumpus05's path
   program, 12 steps, grounds 6% fewer instructions without them).  A predicate
-  declared ``#defined`` may come from outside (facts, a narrative) and is never
-  taken for empty, nor is one that no rule of the files defines.
+  declared ``#defined`` may come from outside (facts, a narrative) and is not taken
+  for empty, nor is one that no rule of the files defines, unless the caller says
+  that nothing from outside names it (``absent``: hapx.planner reads the names in
+  the facts of the program, so that a problem without conditional effects loses the
+  rules about conditions, one without exogenous actions those of explanation:
+  wumpus05's first path program 9% fewer instructions again).
 
 The result is ordinary ASP text: ``incremental_program(files)`` feeds the runner,
 and ``tools/run.py incremental`` prints it with ``#include <incmode>.`` so that
@@ -116,7 +120,7 @@ def split_parts(files: Sequence[str]) -> tuple[list[str], list[str], list[str]]:
 
 
 def _split(
-    files: Sequence[str], eliminate: bool | None = None,
+    files: Sequence[str], eliminate: bool | None = None, absent: frozenset[str] = frozenset(),
 ) -> tuple[list[str], list[str], list[str], list[str], list[str]]:
     """base, step(t), check(t), the files' own parts (with their #program lines) and
     span(lo,hi); without the dead rules (dead_rules) when ``eliminate`` (None:
@@ -127,7 +131,7 @@ def _split(
         _check_keys(part.base_reads, step_heads)
     if eliminate is None:
         eliminate = ELIMINATE
-    dead = dead_rules([part.rules for part in parts]) if eliminate else set()
+    dead = dead_rules([part.rules for part in parts], absent) if eliminate else set()
 
     def joined(field: str) -> list[str]:
         return [text for k, part in enumerate(parts) for i, text in getattr(part, field)
@@ -181,21 +185,26 @@ class RuleFacts:
 ELIMINATE = True
 
 
-def dead_rules(files: Sequence[RuleFacts]) -> set[tuple[int, int]]:
+def dead_rules(files: Sequence[RuleFacts], absent: frozenset[str] = frozenset()
+               ) -> set[tuple[int, int]]:
     """The statements (file number, statement number) of the combined files that can
     never fire: one that needs a fact of the files false, or that reads a predicate
     whose every defining statement is such a one (to a fixpoint).  A predicate that no
     statement defines, or that a file declares ``#defined``, may come from outside
-    and is never empty."""
+    and is never empty, unless its name is in ``absent``: the caller knows that
+    nothing from outside names it (hapx.planner: the facts of the program do not)."""
     facts = frozenset().union(*(f.facts for f in files))
-    declared = frozenset().union(*(f.declared for f in files))
+    declared = frozenset(sig for f in files for sig in f.declared if sig[0] not in absent)
     defining: dict[Signature, set[tuple[int, int]]] = {}
     for k, f in enumerate(files):
         for i, heads in f.heads.items():
             for sig in heads:
                 defining.setdefault(sig, set()).add((k, i))
+    # read by some statement, defined by none: from outside, or from nowhere
+    reads = {sig for f in files for r in f.reads.values() for sig in r}
+    outside = {sig for sig in reads if sig not in defining and sig[0] in absent}
     dead: set[tuple[int, int]] = set()
-    empty: set[Signature] = set()
+    empty: set[Signature] = set(outside)
     while True:
         for k, f in enumerate(files):
             for i in f.reads.keys() | f.needs_false.keys():
@@ -204,11 +213,19 @@ def dead_rules(files: Sequence[RuleFacts]) -> set[tuple[int, int]]:
                     or f.reads.get(i, frozenset()) & empty
                 ):
                     dead.add((k, i))
-        now = {sig for sig, where in defining.items()
-               if sig not in declared and where <= dead}
+        now = outside | {sig for sig, where in defining.items()
+                         if sig not in declared and where <= dead}
         if now == empty:
             return dead
         empty = now
+
+
+def read_names(files: Sequence[str]) -> frozenset[str]:
+    """The names of the predicates that the statements of ``files`` read (plain positive
+    body literals): those a caller may find absent from its facts (dead_rules)."""
+    parts = [_file_parts(path, _content(path)) for path in files]
+    return frozenset(name for part in parts for r in part.rules.reads.values()
+                     for name, _ in r)
 
 
 def _rule_facts(stm: ast.AST, i: int, heads: dict, reads: dict, needs_false: dict,
@@ -423,11 +440,12 @@ def _check_keys(
 
 
 def incremental_program(files: Sequence[str], incmode: bool = False,
-                        eliminate: bool | None = None) -> str:
+                        eliminate: bool | None = None,
+                        absent: frozenset[str] = frozenset()) -> str:
     """The multi-shot program: parts base, step(t) (t >= 1), span(lo,hi) (the slices
     lo..hi at once) and check(t); ``eliminate``: leave out the dead rules (None:
     ELIMINATE)."""
-    base, step, check, own, span = _split(files, eliminate)
+    base, step, check, own, span = _split(files, eliminate, absent)
     out = []
     if incmode:
         out.append("#include <incmode>.")

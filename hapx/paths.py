@@ -497,7 +497,7 @@ class RollingPlanner:
 
     def _new_program(self) -> None:
         files, consts, options = self._program
-        self.planner = Planner(self.facts, files, consts, options)
+        self.planner = Planner(self.facts, files, consts, options, late=("knowable",))
         self.planner.idle_beyond = True  # rolling.lp's beyond/1
         # no clean-up of the grounder's atoms after each solve (clingo's default): it
         # visits every atom of the program at each decision, for a program that is

@@ -14,6 +14,7 @@ A plan is returned as the dictionary of SPEC §3 (``plan --json``).
 from __future__ import annotations
 
 import functools
+import re
 import sys
 import threading
 import time
@@ -237,16 +238,28 @@ def solve_models(
     return [plan_from_atoms(atoms, horizon) for atoms, _ in found]
 
 
-def _incremental(files: tuple[str, ...]) -> str:
+def _incremental(files: tuple[str, ...], texts: Sequence[str] = (),
+                 late: Iterable[str] = ()) -> str:
     """The multi-shot form of the encodings (hapx/incremental.py), with or without its
-    dead rules as ``hapx.incremental.ELIMINATE`` says."""
+    dead rules as ``hapx.incremental.ELIMINATE`` says.  ``texts``: the rest of the
+    program (facts, a state); a predicate the encodings read that no identifier of
+    them names, and that is not in ``late`` (added after the program is made), has no
+    atoms from outside (hapx.incremental.dead_rules' ``absent``)."""
     from hapx import incremental
 
-    return _incremental_text(files, incremental.ELIMINATE)
+    absent: frozenset[str] = frozenset()
+    if incremental.ELIMINATE and texts and not any("#include" in t for t in texts):
+        named = set().union(*(_IDENTIFIER.findall(t) for t in texts))
+        absent = incremental.read_names(files) - named - set(late)
+    return _incremental_text(files, incremental.ELIMINATE, absent)
 
 
-@functools.lru_cache(maxsize=32)
-def _incremental_text(files: tuple[str, ...], eliminate: bool) -> str:
+_IDENTIFIER = re.compile(r"[A-Za-z_'][A-Za-z0-9_']*")
+
+
+@functools.lru_cache(maxsize=64)
+def _incremental_text(files: tuple[str, ...], eliminate: bool,
+                      absent: frozenset[str] = frozenset()) -> str:
     """The multi-shot form of the encodings: derived once per process, and kept on
     disk (keyed by the files' contents and the transform's source) so that a new
     process does not parse the encodings again before its first plan."""
@@ -258,6 +271,7 @@ def _incremental_text(files: tuple[str, ...], eliminate: bool) -> str:
 
     digest = hashlib.sha256(Path(incremental.__file__).read_bytes())
     digest.update(b"eliminate" if eliminate else b"keep")
+    digest.update(" ".join(sorted(absent)).encode())
     for name in files:
         digest.update(name.encode() + b"\0" + Path(name).read_bytes())
     cache = Path(os.environ.get("HAPX_CACHE", Path(tempfile.gettempdir()) / "hapx-cache"))
@@ -266,7 +280,7 @@ def _incremental_text(files: tuple[str, ...], eliminate: bool) -> str:
         return path.read_text()
     except OSError:
         pass
-    text = incremental.incremental_program(list(files), eliminate=eliminate)
+    text = incremental.incremental_program(list(files), eliminate=eliminate, absent=absent)
     try:
         cache.mkdir(parents=True, exist_ok=True)
         tmp = path.with_suffix(f".{os.getpid()}.tmp")
@@ -316,13 +330,19 @@ class Planner:
         options: Sequence[str] = (),
         extra_program: str = "",
         theory: bool = False,
+        late: Iterable[str] = (),
     ) -> None:
+        """``late``: the names of the predicates whose facts may be added after this
+        (hapx.paths.RollingPlanner: knowable/1); the rules that read a predicate that
+        neither the facts, nor ``extra_program``, nor ``late`` name are left out
+        (``_incremental``)."""
         consts = dict(consts or {})
         self.start = int(consts.get("start", 0))  # the first step (state.lp: a later one)
         self.solver = Solver(consts, options, theory=theory)
         self.ctl = self.solver.ctl
         self.theory = self.solver.theory
-        self.solver.add(_incremental(tuple(encodings or encoding_files())))
+        self.solver.add(_incremental(tuple(encodings or encoding_files()),
+                                     (facts, extra_program), late))
         self.solver.add(facts)
         if extra_program:
             self.solver.add(extra_program)

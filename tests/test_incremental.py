@@ -23,8 +23,6 @@ from tests.strategies import GenProblem, problems
 
 ROOT = Path(__file__).resolve().parents[1]
 COMPARED = {"programs": 0, "with_models": 0}
-# the predicates of the branching rules that a path program leaves out
-DEAD = {"split", "splitAt", "nextBr", "sRes", "brInvalid"}
 
 
 def _program(facts: str, files: list[str], consts: dict, horizon: int, eliminate: bool,
@@ -54,10 +52,11 @@ def _same(facts: str, files: list[str], consts: dict, horizon: int,
     kept = _program(facts, files, consts, horizon, False, monkeypatch, extra)
     left_out = _program(facts, files, consts, horizon, True, monkeypatch, extra)
     assert left_out[1] == kept[1]  # the same union and intersection of the answer sets
-    # no atom more; fewer where the grounder kept atoms of the rules left out that can
-    # never be true (splitAt/2, read by idsUsed/3 under "not")
+    # no atom more; fewer where the grounder kept atoms that the rules left out could
+    # have derived (splitAt/2, read by idsUsed/3 under "not"): none of them is true in
+    # any answer set (brave consequences: the union of them all)
     assert left_out[0] <= kept[0]
-    assert all(a.split("(")[0] in DEAD for a in kept[0] - left_out[0])
+    assert not (kept[0] - left_out[0]) & (kept[1][0] or frozenset())
     COMPARED["programs"] += 1
     COMPARED["with_models"] += kept[1][0] is not None
     return kept
@@ -93,6 +92,28 @@ def test_the_analysis(tmp_path: Path) -> None:
     every = incremental.incremental_program([str(a), str(b)], eliminate=False)
     for rule in gone + stays:
         assert rule in every, rule
+    # what the caller knows its facts do not name: q/1 (declared #defined) and w/1
+    # (defined nowhere) are empty then; p2/1, declared but also defined, has no live rule
+    known = incremental.incremental_program([str(a), str(b)], eliminate=True,
+                                            absent=frozenset({"q", "w", "p2"}))
+    for rule in [*gone, "kept(X) :- q(X).", "g(X) :- w(X).", "t(X) :- p2(X)."]:
+        assert rule not in known, rule
+    assert "d(X) :- q(X); not nothere." not in known and "e(X) :- d(X)." not in known
+
+
+def test_the_facts_decide_what_is_absent() -> None:
+    """A Planner leaves out the rules of conditional effects for a problem without
+    hasCond/2, keeps them for one with it, and keeps them when its facts include a
+    file (their names cannot be read then); a late predicate is never absent."""
+    files = tuple(encoding_files(PATH_ENCODINGS))
+    rule = "kNotFire(E,T,T1,B) :-"
+    without = "fl(f). a(x). hasEP(x,ep(x,0)). hasEff(ep(x,0),f). goal(f).\n"
+    assert rule not in _incremental(files, (without,))
+    assert rule in _incremental(files, (without + "hasCond(ep(x,0),neg(f)).\n",))
+    assert rule in _incremental(files, (without + '#include "more.lp".\n',))
+    rolling = tuple(encoding_files(ROLLING_ENCODINGS))
+    assert "stateLit(L) :- knowable(L)." not in _incremental(rolling, (without,))
+    assert "stateLit(L) :- knowable(L)." in _incremental(rolling, (without,), ("knowable",))
 
 
 def test_the_case_study_rolling_programs(monkeypatch: pytest.MonkeyPatch) -> None:
