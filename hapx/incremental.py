@@ -220,12 +220,16 @@ def dead_rules(files: Sequence[RuleFacts], absent: frozenset[str] = frozenset()
         empty = now
 
 
-def read_names(files: Sequence[str]) -> frozenset[str]:
-    """The names of the predicates that the statements of ``files`` read (plain positive
-    body literals): those a caller may find absent from its facts (dead_rules)."""
+def input_names(files: Sequence[str]) -> frozenset[str]:
+    """The names of the predicates that may come from outside the combined files: those
+    a file declares ``#defined``, and those a statement reads that none defines.  Only
+    these can be ``absent`` in dead_rules (hapx.planner keeps them on disk with the
+    multi-shot form, so that a new process does not parse the encodings for them)."""
     parts = [_file_parts(path, _content(path)) for path in files]
-    return frozenset(name for part in parts for r in part.rules.reads.values()
-                     for name, _ in r)
+    defined = {sig for part in parts for heads in part.rules.heads.values() for sig in heads}
+    read = {sig for part in parts for r in part.rules.reads.values() for sig in r}
+    declared = {sig for part in parts for sig in part.rules.declared}
+    return frozenset(name for name, _ in declared | (read - defined))
 
 
 def _rule_facts(stm: ast.AST, i: int, heads: dict, reads: dict, needs_false: dict,

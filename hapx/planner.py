@@ -14,6 +14,7 @@ A plan is returned as the dictionary of SPEC §3 (``plan --json``).
 from __future__ import annotations
 
 import functools
+import os
 import re
 import sys
 import threading
@@ -250,11 +251,55 @@ def _incremental(files: tuple[str, ...], texts: Sequence[str] = (),
     absent: frozenset[str] = frozenset()
     if incremental.ELIMINATE and texts and not any("#include" in t for t in texts):
         named = set().union(*(_IDENTIFIER.findall(t) for t in texts))
-        absent = incremental.read_names(files) - named - set(late)
+        absent = _input_names(files) - named - set(late)
     return _incremental_text(files, incremental.ELIMINATE, absent)
 
 
 _IDENTIFIER = re.compile(r"[A-Za-z_'][A-Za-z0-9_']*")
+
+
+def _cache_path(kind: str, files: tuple[str, ...], *extra: str) -> Path:
+    """Where the on-disk cache keeps ``kind`` for ``files`` (keyed by the files'
+    contents, the transform's source and ``extra``)."""
+    import hashlib
+    import os
+    import tempfile
+
+    from hapx import incremental
+
+    digest = hashlib.sha256(Path(incremental.__file__).read_bytes())
+    for part in extra:
+        digest.update(part.encode() + b"\0")
+    for name in files:
+        digest.update(name.encode() + b"\0" + Path(name).read_bytes())
+    cache = Path(os.environ.get("HAPX_CACHE", Path(tempfile.gettempdir()) / "hapx-cache"))
+    return cache / f"{kind}-{digest.hexdigest()[:24]}.lp"
+
+
+def _cached(path: Path, make: Callable[[], str]) -> str:
+    try:
+        return path.read_text()
+    except OSError:
+        pass
+    text = make()
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_text(text)
+        tmp.replace(path)  # atomic: parallel processes never read half a file
+    except OSError:
+        pass  # no cache, no harm
+    return text
+
+
+@functools.lru_cache(maxsize=32)
+def _input_names(files: tuple[str, ...]) -> frozenset[str]:
+    """hapx.incremental.input_names, kept on disk beside the multi-shot form."""
+    from hapx import incremental
+
+    path = _cache_path("inputs", files)
+    return frozenset(_cached(path, lambda: " ".join(sorted(incremental.input_names(files))))
+                     .split())
 
 
 @functools.lru_cache(maxsize=64)
@@ -263,32 +308,12 @@ def _incremental_text(files: tuple[str, ...], eliminate: bool,
     """The multi-shot form of the encodings: derived once per process, and kept on
     disk (keyed by the files' contents and the transform's source) so that a new
     process does not parse the encodings again before its first plan."""
-    import hashlib
-    import os
-    import tempfile
-
     from hapx import incremental
 
-    digest = hashlib.sha256(Path(incremental.__file__).read_bytes())
-    digest.update(b"eliminate" if eliminate else b"keep")
-    digest.update(" ".join(sorted(absent)).encode())
-    for name in files:
-        digest.update(name.encode() + b"\0" + Path(name).read_bytes())
-    cache = Path(os.environ.get("HAPX_CACHE", Path(tempfile.gettempdir()) / "hapx-cache"))
-    path = cache / f"incremental-{digest.hexdigest()[:24]}.lp"
-    try:
-        return path.read_text()
-    except OSError:
-        pass
-    text = incremental.incremental_program(list(files), eliminate=eliminate, absent=absent)
-    try:
-        cache.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_suffix(f".{os.getpid()}.tmp")
-        tmp.write_text(text)
-        tmp.replace(path)  # atomic: parallel processes never read half a file
-    except OSError:
-        pass  # no cache, no harm
-    return text
+    path = _cache_path("incremental", files, "eliminate" if eliminate else "keep",
+                       " ".join(sorted(absent)))
+    return _cached(path, lambda: incremental.incremental_program(
+        list(files), eliminate=eliminate, absent=absent))
 
 
 #: Planner.extend grounds several slices as one span(lo,hi) instance (see extend);
