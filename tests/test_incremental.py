@@ -10,7 +10,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import clingo
 import pytest
 from hypothesis import HealthCheck, given, settings
 
@@ -19,6 +18,7 @@ from hapx.explain import without_goals
 from hapx.paths import PATH_ENCODINGS, ROLLING_ENCODINGS
 from hapx.planner import Planner, _incremental, encoding_files
 from hapx.state import ROLLING_UPDATE, rolling_consts, update
+from tests.answers import consequences
 from tests.strategies import GenProblem, problems
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -32,19 +32,7 @@ def _program(facts: str, files: list[str], consts: dict, horizon: int, eliminate
     planner = Planner(facts, files, dict(consts), ["--heuristic=Domain"], extra)
     planner.extend(horizon)
     atoms = {str(a.symbol) for a in planner.ctl.symbolic_atoms}
-    consequences: list[frozenset[str]] = []
-    conf = planner.ctl.configuration.solve
-    for mode in ("brave", "cautious"):
-        conf.enum_mode = mode
-        conf.models = 0
-        last: list[frozenset[str] | None] = [None]
-
-        def keep(m: clingo.Model, last: list = last) -> None:
-            last[0] = frozenset(str(s) for s in m.symbols(atoms=True))
-
-        planner.solve(horizon, on_model=keep)
-        consequences.append(last[0])
-    return atoms, consequences
+    return atoms, consequences(planner, horizon)
 
 
 def _same(facts: str, files: list[str], consts: dict, horizon: int,

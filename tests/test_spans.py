@@ -15,6 +15,7 @@ from hapx.explain import without_goals
 from hapx.paths import PATH_ENCODINGS, ROLLING_ENCODINGS
 from hapx.planner import Planner, encoding_files
 from hapx.state import rolling_consts, update
+from tests.answers import consequences
 from tests.strategies import GenProblem, problems
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -22,7 +23,8 @@ BASE = encoding_files(["hapx_base", "online", "explain", "request"])
 
 
 def _program(facts: str, encodings: list[str], consts: dict, horizon: int, spans: bool,
-             steps: list[int], extra: str = "") -> tuple[set[str], int, list[frozenset[str]]]:
+             steps: list[int], extra: str = ""
+             ) -> tuple[set[str], int, list[frozenset[str] | None]]:
     """Ground to ``horizon`` in the calls ``steps`` (each grounds up to that step): the
     atoms, the number of rules, and the brave and cautious consequences at
     ``horizon``."""
@@ -32,23 +34,9 @@ def _program(facts: str, encodings: list[str], consts: dict, horizon: int, spans
         planner.extend(upto)
     planner.extend(horizon)
     atoms = {str(a.symbol) for a in planner.ctl.symbolic_atoms}
-    # the union and the intersection of all answer sets (clingo's brave and cautious
-    # consequences: each one final model, whatever order the search takes), and
-    # whether there is one at all
-    consequences: list[frozenset[str]] = []
-    conf = planner.ctl.configuration.solve
-    for mode in ("brave", "cautious"):
-        conf.enum_mode = mode
-        conf.models = 0
-        last: list[frozenset[str]] = [frozenset()]
-
-        def keep(m: clingo.Model, last: list[frozenset[str]] = last) -> None:
-            last[0] = frozenset(str(s) for s in m.symbols(atoms=True))
-
-        planner.solve(horizon, on_model=keep)
-        consequences.append(last[0])
+    answers = consequences(planner, horizon)  # None when there is no answer set
     rules = int(planner.ctl.statistics["problem"]["lp"]["rules"])
-    return atoms, rules, consequences
+    return atoms, rules, answers
 
 
 def _same(facts: str, encodings: list[str], consts: dict, horizon: int, steps: list[int],
@@ -83,7 +71,7 @@ def test_the_case_study_first_path() -> None:
             "show_past": 0}
     _, _, (brave, _) = _same(facts, encoding_files(PATH_ENCODINGS), path, 7, [0],
                              state.facts())
-    assert any(a.startswith("occ(") for a in brave)  # a plan of 7 steps exists
+    assert brave is not None and any(a.startswith("occ(") for a in brave)  # a plan of 7 steps
 
 
 @settings(max_examples=25, deadline=None, database=None,
