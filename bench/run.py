@@ -41,7 +41,7 @@ if TYPE_CHECKING:
 
 # The parent's modules (argparse, statistics, subprocess, threading, ...) are imported
 # where they are used: a child process (``--one``) imports this file, and what it
-# imports counts in the wall time of every measurement (about 25 ms of a process).
+# imports counts in the wall time of every measurement (about 10 ms of a child's start).
 
 BENCH = Path(__file__).resolve().parent
 ROOT = BENCH.parent

@@ -207,11 +207,8 @@ def dead_rules(files: Sequence[RuleFacts], absent: frozenset[str] = frozenset()
     empty: set[Signature] = set(outside)
     while True:
         for k, f in enumerate(files):
-            for i in f.reads.keys() | f.needs_false.keys():
-                if (k, i) not in dead and (
-                    f.needs_false.get(i, frozenset()) & facts
-                    or f.reads.get(i, frozenset()) & empty
-                ):
+            for i, read in f.reads.items():  # every statement has reads and needs_false
+                if (k, i) not in dead and (f.needs_false[i] & facts or read & empty):
                     dead.add((k, i))
         now = outside | {sig for sig, where in defining.items()
                          if sig not in declared and where <= dead}

@@ -250,7 +250,7 @@ def _incremental(files: tuple[str, ...], texts: Sequence[str] = (),
 
     absent: frozenset[str] = frozenset()
     if incremental.ELIMINATE and texts and not any("#include" in t for t in texts):
-        named = set().union(*(_IDENTIFIER.findall(t) for t in texts))
+        named = set().union(*(_names(t) for t in texts))
         absent = _input_names(files) - named - set(late)
     return _incremental_text(files, incremental.ELIMINATE, absent)
 
@@ -258,11 +258,17 @@ def _incremental(files: tuple[str, ...], texts: Sequence[str] = (),
 _IDENTIFIER = re.compile(r"[A-Za-z_'][A-Za-z0-9_']*")
 
 
+@functools.lru_cache(maxsize=8)
+def _names(text: str) -> frozenset[str]:
+    """The identifiers of a program text, once per text: the programs of a run share
+    their facts (wumpus05: 43 kB, three programs)."""
+    return frozenset(_IDENTIFIER.findall(text))
+
+
 def _cache_path(kind: str, files: tuple[str, ...], *extra: str) -> Path:
     """Where the on-disk cache keeps ``kind`` for ``files`` (keyed by the files'
     contents, the transform's source and ``extra``)."""
     import hashlib
-    import os
     import tempfile
 
     from hapx import incremental
@@ -333,8 +339,8 @@ class SolveResult:
 #: off clingo's clean-up (``Control.enable_cleanup``): after every solve, at the next
 #: change of an external, it goes over every atom of the grounder to drop those the
 #: solver fixed, which serves a later grounding; these programs are ground once and
-#: solved at every decision (wumpus05, one state: 2% fewer instructions in all, half
-#: of those of switching the externals).  False: clingo's default (for comparison).
+#: solved at every decision (wumpus05, one state: switching the externals 59 M
+#: instructions instead of 112 M, 1% of the run).  False: clingo's default.
 NO_CLEANUP = True
 
 
