@@ -39,6 +39,11 @@ ROLLING_UPDATE = (*UPDATE_ENCODINGS, "rolling")
 #: as UPDATE_ENCODINGS give (tests/test_initial_update.py), in less time (wumpus05: 39 ms
 #: against 66 ms).
 INITIAL_ENCODINGS = ("hapx_base", "online", "update")
+#: Whether the initial state is read off the facts when they decide it without any
+#: reasoning (``initial_state``), instead of by the update program: the same state
+#: (tests/test_initial_update.py), without a program of its own (the case study's
+#: first plan: 25-55 ms less; doors15: 0.25 s).  False: always the program.
+DIRECT_INITIAL = True
 
 
 @dataclass(frozen=True)
@@ -193,6 +198,10 @@ def update(
     too many, no explanation within the bound exists.  ``still``: the steps from the
     state's step on over which the world stood still (KnowledgeState.still)."""
     began = time.perf_counter()
+    if state is None and upto == 0 and not narrative and DIRECT_INITIAL:
+        direct = initial_state(facts)
+        if direct is not None:
+            return Update(direct, [], (time.perf_counter() - began) * 1000)
     start = 0 if state is None else state.step
     consts = {**consts, "start": start, "max_branch": 0, "strong_goals": 0, "show_past": -1}
     if state is not None:
@@ -208,6 +217,49 @@ def update(
     planner.ctl.assign_external(idle, True)
     planner.ctl.assign_external(_read_at(upto), True)
     return _solve_update(planner.ctl, upto, 0, exo_allowed, began, state, still)
+
+
+def initial_state(facts: str) -> KnowledgeState | None:
+    """The initial state (step 0, nothing sensed yet) read off the facts, when they
+    decide it without reasoning; None when the update program has to (``update``).
+    At step 0 nothing has happened, so hapx_base.lp's knowledge there is the least
+    fixpoint of rule T1 (the init/1 literals) and the T2 rules on knowsInit/3, which
+    derive a literal of a oneof/2 or orClause/2 group only from known literals of the
+    group or from the complements of its other members (or from nothing, for a group
+    of one).  So when no init/1 literal is a literal of a group, nor the complement of
+    one, and every group has two members or more, the state is the init/1 literals,
+    known about step 0 and about the initial state (knowsInit/3); when two of them
+    are complementary the program reports the contradiction."""
+    from hapx.solve import facts_of
+
+    read = facts_of(facts)
+    if any(read.atoms(name, arity) for name, arity in _PROGRAM_ATOMS):
+        return None  # facts that say more than a problem: the program reads them
+    init = {str(a[0]) for a in read.args("init", 1)}
+    members: dict[str, set[str]] = {}
+    for name in ("oneof", "orClause"):
+        for group, lit in read.args(name, 2):
+            members.setdefault(f"{name}/{group}", set()).add(str(lit))
+    grouped = set().union(*members.values()) if members else set()
+    if any(len(m) < 2 for m in members.values()):
+        return None
+    if any(_complement(lit) in init or lit in grouped or _complement(lit) in grouped
+           for lit in init):
+        return None
+    return KnowledgeState(0, frozenset((lit, 0) for lit in init), initial=frozenset(init))
+
+
+#: Atoms that a problem's facts do not hold, but that would change the knowledge at
+#: step 0 if some facts did: the narrative, and the predicates the encodings derive it
+#: from.  Facts with any of them go to the update program.
+_PROGRAM_ATOMS = (("exec", 3), ("sensed", 2), ("occ", 3), ("knows", 4), ("knowsInit", 3),
+                  ("app", 4), ("apply", 3), ("touched", 3), ("uBr", 2), ("brInvalid", 2),
+                  ("state", 2), ("stateInit", 1))
+
+
+def _complement(lit: str) -> str:
+    """The complement of a literal's text: F for neg(F), neg(F) for F."""
+    return lit[4:-1] if lit.startswith("neg(") and lit.endswith(")") else f"neg({lit})"
 
 
 def initial_const(state: KnowledgeState) -> int:

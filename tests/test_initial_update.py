@@ -22,12 +22,21 @@ BAALL = Path(__file__).resolve().parents[1] / "domains" / "baall"
 
 
 def _both(facts: str, narrative: list[clingo.Symbol], monkeypatch) -> tuple:
-    """(the update with INITIAL_ENCODINGS, the update with UPDATE_ENCODINGS)."""
-    small = state.update(facts, None, narrative, 0, {})
+    """(the update with INITIAL_ENCODINGS, the update with UPDATE_ENCODINGS), both by
+    the program (not read off the facts: hapx.state.DIRECT_INITIAL off)."""
     with monkeypatch.context() as m:
+        m.setattr(state, "DIRECT_INITIAL", False)
+        small = state.update(facts, None, narrative, 0, {})
         m.setattr(state, "INITIAL_ENCODINGS", state.UPDATE_ENCODINGS)
         full = state.update(facts, None, narrative, 0, {})
     return small, full
+
+
+def _program(facts: str, monkeypatch) -> state.Update:
+    """The initial state's update by the program."""
+    with monkeypatch.context() as m:
+        m.setattr(state, "DIRECT_INITIAL", False)
+        return state.update(facts, None, [], 0, {})
 
 
 def _sensed(lit: str) -> clingo.Symbol:
@@ -67,3 +76,94 @@ def test_initial_update_same_state_case_study(monkeypatch) -> None:
     small, full = _both(facts, [], monkeypatch)
     assert small.state is not None and small.state.knows
     assert small.state == full.state
+
+
+# -- the initial state read off the facts (hapx.state.initial_state) -------------------
+
+#: random problems whose initial state was read off the facts / left to the program
+DIRECT = {"direct": 0, "program": 0}
+
+
+@settings(max_examples=80, deadline=None, database=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(problems())
+def test_direct_initial_state_is_the_programs(monkeypatch, gp: GenProblem) -> None:
+    """When the facts decide the initial state, it is the state the program derives,
+    and update() returns it."""
+    facts = without_goals(gp.facts)
+    direct = state.initial_state(facts)
+    if direct is None:
+        DIRECT["program"] += 1
+        return
+    DIRECT["direct"] += 1
+    assert direct == _program(facts, monkeypatch).state
+    assert state.update(facts, None, [], 0, {}).state == direct
+
+
+def test_direct_initial_state_not_vacuous() -> None:
+    """Most random problems' initial states are read off the facts (the generator puts
+    no init/1 literal in a group); the cases the program must decide are below."""
+    assert DIRECT["direct"] >= 40, DIRECT
+
+
+_BASE = "fl(p). fl(q). fl(r). a(x). hasEP(x,ep(x,0)). hasEff(ep(x,0),p).\n"
+
+
+@pytest.mark.parametrize("extra, derived", [
+    # a known member of a oneof group: the others are known false
+    ("oneof(0,p). oneof(0,q). init(p).", "neg(q)"),
+    # all members but one known false: the last one held
+    ("oneof(0,p). oneof(0,q). init(neg(p)).", "q"),
+    # an or-clause with the complement of one member known
+    ("orClause(0,p). orClause(0,neg(q)). init(q).", "p"),
+    # a group of one: its member held
+    ("oneof(0,r).", "r"),
+])
+def test_initial_state_left_to_the_program_when_groups_tell_more(
+        monkeypatch, extra: str, derived: str) -> None:
+    facts = _BASE + extra + "\n"
+    assert state.initial_state(facts) is None
+    program = _program(facts, monkeypatch).state
+    assert program is not None and (derived, 0) in program.knows
+    assert state.update(facts, None, [], 0, {}).state == program
+
+
+def test_initial_state_left_to_the_program_for_a_contradiction(monkeypatch) -> None:
+    facts = _BASE + "init(p). init(neg(p)).\n"
+    assert state.initial_state(facts) is None
+    assert _program(facts, monkeypatch).state is None
+    assert state.update(facts, None, [], 0, {}).state is None
+
+
+def test_initial_state_read_off_facts_beside_groups(monkeypatch) -> None:
+    """Groups that no init/1 literal touches: the state is read off the facts."""
+    facts = _BASE + "oneof(0,p). oneof(0,q). init(neg(r)).\n"
+    direct = state.initial_state(facts)
+    assert direct is not None and direct.knows == {("neg(r)", 0)}
+    assert direct == _program(facts, monkeypatch).state
+
+
+def test_initial_state_left_to_the_program_with_a_report() -> None:
+    """A sensing report at step 0 goes through the program (it may contradict)."""
+    facts = _BASE + "a(s). hasKP(s,q). init(q).\n"
+    report = state.update(facts, None, [_sensed("neg(q)")], 0, {})
+    assert report.state is None  # the report contradicts what is known
+
+
+@pytest.mark.parametrize("name", ["wumpus05", "doors5", "medpks010", "unix1", "colorballs2-2",
+                                  "blocks2", "localize5", "doors15", "wumpus10"])
+def test_direct_initial_state_on_benchmarks(name: str, monkeypatch) -> None:
+    d = BENCH / name
+    if not d.is_dir():
+        pytest.fail(f"benchmark {d} missing")
+    facts = without_goals(api.translate(str(d / "domain.pddl"), str(d / "problem.pddl")))
+    direct = state.initial_state(facts)
+    assert direct is not None
+    assert direct == _program(facts, monkeypatch).state
+
+
+def test_direct_initial_state_case_study(monkeypatch) -> None:
+    facts = without_goals(api.translate(str(BAALL / "domain.pddl"), str(BAALL / "problem.pddl")))
+    direct = state.initial_state(facts)
+    assert direct is not None and direct.knows
+    assert direct == _program(facts, monkeypatch).state
