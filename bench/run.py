@@ -384,7 +384,8 @@ def job_expand(domain: str, problem: str, max_horizon: int) -> None:
 
 def job_ground(domain: str, problem: str, max_actions: int) -> None:
     """The first path plan's program (rolling.lp, window 2) at the plan's horizon: its
-    slices ground one call each, all in one call, and the same encodings ground
+    slices ground one call each, all in one call (a step(t) instance each, and one
+    upto(hi) instance: Planner.extend's first call), and the same encodings ground
     one-shot (``-c horizon``); CPU milliseconds of the grounder, and the slice times."""
     from hapx import api
     from hapx.explain import without_goals
@@ -408,20 +409,18 @@ def job_ground(domain: str, problem: str, max_actions: int) -> None:
     one_by_one = Planner(goalless, encoding_files(ROLLING_ENCODINGS), all_consts, ())
     one_by_one.spans = False
     slices = []
-    for t in range(0, horizon + 1):
+    for t in range(2, horizon + 1):  # the first slice is the present, step 2
         began = cpu()
         one_by_one.extend(t)
         slices.append(cpu() - began)
     together = Planner(goalless, encoding_files(ROLLING_ENCODINGS), all_consts, ())
-    together.spans = False  # a step(t) instance per slice, all in one call
-    together.extend(2)
+    together.spans = False  # start and a step(t) instance per slice, all in one call
     began = cpu()
     together.extend(horizon)
     one_call = cpu() - began
     spanned = Planner(goalless, encoding_files(ROLLING_ENCODINGS), all_consts, ())
-    spanned.extend(2)  # the window: rolling.lp's base
     began = cpu()
-    spanned.extend(horizon)  # one span(3,horizon) instance (the default)
+    spanned.extend(horizon)  # one upto(horizon) instance (the default)
     span = cpu() - began
     oneshot = Solver({**all_consts, "horizon": horizon})
     oneshot.load(encoding_files(ROLLING_ENCODINGS))
@@ -1338,27 +1337,27 @@ def section_ground(args: argparse.Namespace) -> str:
     for name, domain, problem, max_actions in cases:
         r = run_child({"job": "ground", "domain": str(domain), "problem": str(problem),
                        "max_actions": max_actions}, 600)
-        sl = r.get("slices") or []
-        steps = sl[2:]  # the window's slices (0..2) are the base of rolling.lp
+        steps = r.get("slices") or []  # the first (step 2, with the base) to the last
         rows.append([name, r.get("error") or r.get("horizon"),
                      sum(steps) if steps else None, r.get("one_call"), r.get("span"),
                      r.get("oneshot"),
                      f"{r['one_call'] / r['span']:.1f}x" if r.get("span") else None,
                      f"{steps[0]:.0f} / {steps[-1]:.0f}" if steps else None])
-    head = ["problem", "horizon (rolling steps)", "slices 3.. one call each (ms)",
-            "slices 3.. in one call (ms)", "slices 3.. as one span (ms)",
-            "one-shot, all (ms)", "one call / span", "first / last slice (ms)"]
+    head = ["problem", "horizon (rolling steps)", "one call each (ms)",
+            "one call, a step(t) each (ms)", "one call, one upto(H) (ms)",
+            "one-shot (ms)", "step(t) each / upto(H)", "first / last call (ms)"]
     return (
         "## 7. Where a first path plan goes: grounding rolling.lp in slices and one-shot\n\n"
         "CPU time of the grounder (`time.process_time`) for the program of the first path "
-        "plan (encodings/rolling.lp, window 2) up to that plan's horizon, after the "
-        "window's slices 0-2: slice by slice (a `step(t)` instance and a `ground` call "
-        "each), all `step(t)` instances in one call, as one `span(3,H)` instance "
-        "(hapx/incremental.py, what `Planner.extend` does now), and the same encodings "
-        "one-shot with `-c horizon=H` (all slices). Each instance of a step rule indexes "
-        "the whole domain of the predicates it reads (every step so far), so a slice "
-        "costs more the later it is; a span builds its indices once, as the one-shot "
-        "grounder does.\n\n"
+        "plan (encodings/rolling.lp, window 2: the present is step 2, the base part "
+        "holds the window's steps 0-2) up to that plan's horizon: slice by slice (the "
+        "base and `start` in the first call, then a `step(t)` instance and a `ground` "
+        "call each), the same instances in one call, the base and one `upto(H)` "
+        "instance in one call (hapx/incremental.py, what `Planner.extend` does now), and "
+        "the same encodings one-shot with `-c horizon=H`. Each instance of a step rule "
+        "indexes the whole domain of the predicates it reads (every step so far), so a "
+        "slice costs more the later it is; one `upto(H)` instance builds its indices "
+        "once, as the one-shot grounder does.\n\n"
         + table(head, rows)
     )
 

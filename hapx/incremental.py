@@ -6,18 +6,21 @@ has exactly one body atom ``time(K)``, K being the step of its head; rules never
 look at a later step than K.  That makes the incremental form mechanical:
 
 * ``time(K)`` in a rule body  ->  the rule goes to ``#program step(t).`` with
-  ``K = t`` in place of the atom, and once more to ``#program base.`` with
+  ``K = t`` in place of the atom, and once more to ``#program start.`` with
   ``K = start`` (the first slice, step 0 unless the program starts from a
   knowledge state; clingo's ``incmode`` grounds ``step(t)`` for ``t >= 1``, so a
-  slice of ``step(t)`` also requires ``t > start``);
+  slice of ``step(t)`` also requires ``t > start``; for ``incmode`` the first slice's
+  rules are in ``#program base.``);
 * a rule that mentions the constant ``horizon``  ->  ``#program check(t).``,
   with ``horizon`` replaced by ``t`` and the body extended by the external
   ``query(t)``, exactly like clingo's ``examples/clingo/multishot/tohE.lp``;
-* the same rules once more in ``#program span(lo,hi).`` with ``K = lo..hi``: the
-  slices lo..hi in one instance of each rule, as the one-shot grounder grounds them
-  (``Planner.extend`` grounds several slices at once so: each instance of a step
-  rule indexes the whole domains of the atoms it reads, so one instance for ten
-  slices costs far less than ten; the ground program is the same);
+* the same rules once more in ``#program upto(hi).`` with ``K = start..hi``: the
+  slices from the first one to hi in one instance of each rule, as the one-shot
+  grounder grounds them (``Planner.extend`` grounds the first slices so, with the
+  base part: each instance of a rule indexes the whole domains of the atoms it
+  reads, so one instance for ten slices costs far less than ten, and the rules of
+  the first slice are not there twice, once at ``K = start`` and once for the
+  slices after it; the ground program is the same);
 * the fact ``time(0..horizon)`` and ``#const horizon`` are dropped;
 * a part of the file's own (``#program took(t,b,d).``, for the controller to ground
   on demand) is kept as it is, after the three parts;
@@ -52,6 +55,8 @@ from clingo import ast
 from clingo.symbol import SymbolType
 
 TIME = "time"
+#: The parts of the incremental form (an encoding may not name its own so).
+PARTS = ("start", "step", "upto", "check")
 HORIZON = "horizon"
 START = "start"
 QUERY = "query"
@@ -114,16 +119,17 @@ def _mentions_horizon(stm: ast.AST) -> bool:
 
 
 def split_parts(files: Sequence[str]) -> tuple[list[str], list[str], list[str]]:
-    """Return the statements of base, step(t) and check(t), as ASP text."""
-    base, step, check, _, _ = _split(files)
-    return base, step, check
+    """Return the statements of base (with those of the first slice, as for incmode),
+    step(t) and check(t), as ASP text."""
+    base, step, check, _, start, _ = _split(files)
+    return base + start, step, check
 
 
 def _split(
     files: Sequence[str], eliminate: bool | None = None, absent: frozenset[str] = frozenset(),
 ) -> tuple[list[str], list[str], list[str], list[str], list[str]]:
-    """base, step(t), check(t), the files' own parts (with their #program lines) and
-    span(lo,hi); without the dead rules (dead_rules) when ``eliminate`` (None:
+    """base, step(t), check(t), the files' own parts (with their #program lines),
+    start and upto(hi); without the dead rules (dead_rules) when ``eliminate`` (None:
     ELIMINATE) says so."""
     parts = [_file_parts(path, _content(path)) for path in files]
     step_heads = set().union(*(part.step_heads for part in parts))
@@ -137,7 +143,8 @@ def _split(
         return [text for k, part in enumerate(parts) for i, text in getattr(part, field)
                 if (k, i) not in dead]
 
-    return joined("base"), joined("step"), joined("check"), joined("own"), joined("span")
+    return (joined("base"), joined("step"), joined("check"), joined("own"), joined("start"),
+            joined("upto"))
 
 
 def _content(path: str) -> bytes | None:
@@ -158,7 +165,8 @@ class _FileParts:
     step: tuple[tuple[int, str], ...]
     check: tuple[tuple[int, str], ...]
     own: tuple[tuple[int, str], ...]
-    span: tuple[tuple[int, str], ...]
+    start: tuple[tuple[int, str], ...]  # the time-indexed statements at K = start
+    upto: tuple[tuple[int, str], ...]  # ... at K = start..hi
     base_reads: tuple[tuple[str, int, frozenset[tuple[str, int]]], ...]
     step_heads: frozenset[tuple[str, int]]
     rules: RuleFacts  # what dead_rules needs to know of the file's statements
@@ -288,7 +296,8 @@ def _file_parts(path: str, content: bytes | None) -> _FileParts:
     own: list[tuple[int, str]] = []
     in_own = False
     step: list[tuple[int, str]] = []
-    span: list[tuple[int, str]] = []
+    start: list[tuple[int, str]] = []
+    upto: list[tuple[int, str]] = []
     check: list[tuple[int, str]] = []
     base_reads: list[tuple[str, int, frozenset[tuple[str, int]]]] = []
     step_heads: set[tuple[str, int]] = set()
@@ -313,7 +322,7 @@ def _file_parts(path: str, content: bytes | None) -> _FileParts:
         elif not in_own and kind in BODY_STATEMENTS:
             _rule_facts(stm, number, heads, reads, needs_false, facts)
         if kind == ast.ASTType.Program:
-            if stm.name in ("step", "check", "span"):
+            if stm.name in PARTS:
                 raise EncodingError(
                     f"{loc.begin.filename}:{loc.begin.line}: #program {stm.name} is reserved"
                     " for the incremental form"
@@ -381,18 +390,18 @@ def _file_parts(path: str, content: bytes | None) -> _FileParts:
             new_body = [cmp, *extra] + body[: times[0]] + body[times[0] + 1 :]
             return str(stm.update(body=new_body))
 
-        base.append((number, keyed(param(START))))
+        start.append((number, keyed(param(START))))
         # a slice after the first one (clingo's incmode grounds step(1), step(2), ...
         # also when the program starts at a later step)
         later = compare(param("t"), ast.ComparisonOperator.GreaterThan, param(START))
         step.append((number, keyed(param("t"), later)))
-        # the slices lo..hi at once (each of them after the first slice)
-        after = compare(key, ast.ComparisonOperator.GreaterThan, param(START))
-        span.append((number, keyed(ast.Interval(loc, param("lo"), param("hi")), after)))
+        # the slices start..hi at once
+        upto.append((number, keyed(ast.Interval(loc, param(START), param("hi")))))
 
     ast.parse_files([path], on_statement)  # a file's own part ends with the file
     rules = RuleFacts(heads, reads, needs_false, frozenset(facts), frozenset(declared))
-    return _FileParts(tuple(base), tuple(step), tuple(check), tuple(own), tuple(span),
+    return _FileParts(tuple(base), tuple(step), tuple(check), tuple(own), tuple(start),
+                      tuple(upto),
                       tuple(base_reads), frozenset(step_heads), rules)
 
 
@@ -443,19 +452,26 @@ def _check_keys(
 def incremental_program(files: Sequence[str], incmode: bool = False,
                         eliminate: bool | None = None,
                         absent: frozenset[str] = frozenset()) -> str:
-    """The multi-shot program: parts base, step(t) (t >= 1), span(lo,hi) (the slices
-    lo..hi at once) and check(t); ``eliminate``: leave out the dead rules (None:
-    ELIMINATE)."""
-    base, step, check, own, span = _split(files, eliminate, absent)
+    """The multi-shot program: parts base, start (the first slice), step(t) (a slice
+    after it), upto(hi) (the slices from the first one to hi at once) and check(t);
+    with ``incmode`` (for clingo's incmode, which grounds base and step(t)): base with
+    the first slice, step(t) and check(t).  ``eliminate``: leave out the dead rules
+    (None: ELIMINATE)."""
+    base, step, check, own, start, upto = _split(files, eliminate, absent)
     out = []
     if incmode:
         out.append("#include <incmode>.")
     out.append("#program base.")
     out += base
+    if incmode:
+        out += start
+    else:
+        out.append("#program start.")
+        out += start
+        out.append("#program upto(hi).")
+        out += upto
     out.append("#program step(t).")
     out += step
-    out.append("#program span(lo,hi).")
-    out += span
     out.append("#program check(t).")
     out.append(f"#external {QUERY}(t).")
     out += check

@@ -322,8 +322,9 @@ def _incremental_text(files: tuple[str, ...], eliminate: bool,
         list(files), eliminate=eliminate, absent=absent))
 
 
-#: Planner.extend grounds several slices as one span(lo,hi) instance (see extend);
-#: False: a step(t) instance per slice (bench/run.py compares the two).
+#: Planner.extend grounds the first slices as one upto(hi) instance (see extend);
+#: False: the first slice (start) and a step(t) instance per slice after it
+#: (bench/run.py and tests/test_spans.py compare the two).
 SPANS = True
 
 
@@ -390,8 +391,8 @@ class Planner:
         self.hinted = False
         self.unhinted = 0
         self._beyond: set[int] = set()  # the steps whose beyond/1 is now true
-        # several slices in one instance of each step rule (incremental.py's span(lo,hi));
-        # False: one step(t) instance per slice, as before (for comparison)
+        # the first slices in one instance of each time-indexed rule (incremental.py's
+        # upto(hi)); False: start and one step(t) instance per slice (for comparison)
         self.spans = SPANS
 
     def ground_part(self, name: str, args: Sequence[int]) -> None:
@@ -402,26 +403,29 @@ class Planner:
         """Ground the slices up to ``horizon``, in one call to the grounder: every call
         costs clingo a program update that grows with the program so far, so slices
         ground together take half the time they take one by one (wumpus05, eleven
-        slices of rolling.lp: 0.41 s against 0.85 s).  Two slices or more go as one
-        instance of ``span(lo,hi)`` (hapx/incremental.py) in the first call, with the
-        base part: the grounder then builds its indices once for all of them instead
-        of once per slice, as one-shot grounding does (the case study's first plan,
-        slices 3-9: 85-95 ms as step instances, 28-46 ms as a span; the ground program
-        is the same).  A later call grounds step instances: a span then joins its
-        slices with the whole program ground so far and costs several times more
-        (wumpus05, slices 16-17 after 1-15: 462 ms as a span, 136 ms as two steps)."""
+        slices of rolling.lp: 0.41 s against 0.85 s).  The first call grounds the base
+        part and the slices from the first one on as one instance of ``upto(hi)``
+        (hapx/incremental.py), as one-shot grounding does: the grounder builds its
+        indices once for all of them instead of once per slice (the case study's first
+        plan, slices 3-9: 85-95 ms as step instances, 28-46 ms as one instance), and
+        each time-indexed rule is there once, not once for the first slice and once
+        for those after it (grounding instructions: medpks010's update program 312 M
+        with such a second copy, 195 M without; the case study's first path program
+        365 M and 316 M).  The ground program is the same.  A later call grounds step
+        instances: one instance over a range of slices then joins them with the whole
+        program ground so far and costs several times more (wumpus05, slices 16-17
+        after 1-15: 462 ms so, 136 ms as two steps)."""
         if self.grounded >= horizon:
             return
         parts: list[tuple[str, list[int]]] = []
         first = self.grounded + 1
-        if first == self.start:
-            parts.append(("base", []))
+        if first == self.start and self.spans:  # one instance of each rule, from start
+            parts += [("base", []), ("upto", [horizon])]
+            first = horizon + 1
+        elif first == self.start:
+            parts += [("base", []), ("start", [])]
             first += 1
-        with_base = bool(parts)  # the first call: its slices may go as one span
-        if horizon > first and self.spans and with_base:
-            parts.append(("span", [first, horizon]))  # one instance of each step rule
-        else:
-            parts += [("step", [t]) for t in range(first, horizon + 1)]
+        parts += [("step", [t]) for t in range(first, horizon + 1)]
         parts += [("check", [t]) for t in range(self.grounded + 1, horizon + 1)]
         self.solver.ground(parts)
         self.slice_ms = self.solver.ground_ms / (horizon - self.grounded)

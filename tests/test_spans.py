@@ -1,5 +1,6 @@
-"""Several slices ground as one ``span(lo,hi)`` instance (hapx/incremental.py,
-``Planner.extend``) give the program that one ``step(t)`` instance per slice gives:
+"""The first slices ground as one ``upto(hi)`` instance (hapx/incremental.py,
+``Planner.extend``) give the program that the first slice (``start``) and one
+``step(t)`` instance per slice after it give:
 the same atoms and the same answer sets (their brave and cautious consequences), and
 no more rules."""
 
@@ -85,10 +86,10 @@ def test_random_problems_tree_program(gp: GenProblem) -> None:
     _same(gp.facts, BASE, consts, 4, [0, 2])
 
 
-def test_the_span_part_is_there() -> None:
+def test_the_upto_part_is_there() -> None:
     from hapx.planner import _incremental
 
     text = _incremental(tuple(BASE))
-    assert "#program span(lo,hi)." in text
+    assert "#program upto(hi)." in text and "#program start." in text
     ctl = clingo.Control()
     ctl.add("base", [], text)  # it parses
