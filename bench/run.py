@@ -414,7 +414,7 @@ def job_ground(domain: str, problem: str, max_actions: int) -> None:
         one_by_one.extend(t)
         slices.append(cpu() - began)
     together = Planner(goalless, encoding_files(ROLLING_ENCODINGS), all_consts, ())
-    together.spans = False  # start and a step(t) instance per slice, all in one call
+    together.spans = False  # the first slice and a step(t) instance each, in one call
     began = cpu()
     together.extend(horizon)
     one_call = cpu() - began
@@ -1349,15 +1349,16 @@ def section_ground(args: argparse.Namespace) -> str:
     return (
         "## 7. Where a first path plan goes: grounding rolling.lp in slices and one-shot\n\n"
         "CPU time of the grounder (`time.process_time`) for the program of the first path "
-        "plan (encodings/rolling.lp, window 2: the present is step 2, the base part "
-        "holds the window's steps 0-2) up to that plan's horizon: slice by slice (the "
-        "base and `start` in the first call, then a `step(t)` instance and a `ground` "
-        "call each), the same instances in one call, the base and one `upto(H)` "
-        "instance in one call (hapx/incremental.py, what `Planner.extend` does now), and "
-        "the same encodings one-shot with `-c horizon=H`. Each instance of a step rule "
-        "indexes the whole domain of the predicates it reads (every step so far), so a "
-        "slice costs more the later it is; one `upto(H)` instance builds its indices "
-        "once, as the one-shot grounder does.\n\n"
+        "plan (encodings/rolling.lp, window 2: the present is step 2, the first slice; "
+        "the base part has the state externals of steps 0-2) up to that plan's horizon "
+        "H: slice by slice (the base and `upto(2)` in the first call, then a `step(t)` "
+        "instance and a `ground` call each), the same instances in one call, the base "
+        "and one `upto(H)` instance in one call (hapx/incremental.py, what "
+        "`Planner.extend` does now), and the same encodings one-shot with "
+        "`-c horizon=H`. Each instance of a step rule indexes the whole domain of the "
+        "predicates it reads (every step so far), so a slice costs more the later it "
+        "is; one `upto(H)` instance builds its indices once, as the one-shot grounder "
+        "does.\n\n"
         + table(head, rows)
     )
 

@@ -6,11 +6,11 @@ has exactly one body atom ``time(K)``, K being the step of its head; rules never
 look at a later step than K.  That makes the incremental form mechanical:
 
 * ``time(K)`` in a rule body  ->  the rule goes to ``#program step(t).`` with
-  ``K = t`` in place of the atom, and once more to ``#program start.`` with
-  ``K = start`` (the first slice, step 0 unless the program starts from a
-  knowledge state; clingo's ``incmode`` grounds ``step(t)`` for ``t >= 1``, so a
-  slice of ``step(t)`` also requires ``t > start``; for ``incmode`` the first slice's
-  rules are in ``#program base.``);
+  ``K = t`` in place of the atom (a slice after the first one, which is step 0
+  unless the program starts from a knowledge state; clingo's ``incmode`` grounds
+  ``step(t)`` for ``t >= 1``, so a slice of ``step(t)`` also requires ``t > start``);
+  for ``incmode``, once more to ``#program base.`` with ``K = start``, the first
+  slice;
 * a rule that mentions the constant ``horizon``  ->  ``#program check(t).``,
   with ``horizon`` replaced by ``t`` and the body extended by the external
   ``query(t)``, exactly like clingo's ``examples/clingo/multishot/tohE.lp``;
@@ -56,7 +56,7 @@ from clingo.symbol import SymbolType
 
 TIME = "time"
 #: The parts of the incremental form (an encoding may not name its own so).
-PARTS = ("start", "step", "upto", "check")
+PARTS = ("step", "upto", "check")
 HORIZON = "horizon"
 START = "start"
 QUERY = "query"
@@ -452,11 +452,11 @@ def _check_keys(
 def incremental_program(files: Sequence[str], incmode: bool = False,
                         eliminate: bool | None = None,
                         absent: frozenset[str] = frozenset()) -> str:
-    """The multi-shot program: parts base, start (the first slice), step(t) (a slice
-    after it), upto(hi) (the slices from the first one to hi at once) and check(t);
-    with ``incmode`` (for clingo's incmode, which grounds base and step(t)): base with
-    the first slice, step(t) and check(t).  ``eliminate``: leave out the dead rules
-    (None: ELIMINATE)."""
+    """The multi-shot program: parts base, upto(hi) (the slices from the first one to
+    hi at once; upto(start) is the first slice alone), step(t) (a slice after the
+    first) and check(t); with ``incmode`` (for clingo's incmode, which grounds base
+    and step(t)): base with the first slice, step(t) and check(t).  ``eliminate``:
+    leave out the dead rules (None: ELIMINATE)."""
     base, step, check, own, start, upto = _split(files, eliminate, absent)
     out = []
     if incmode:
@@ -465,9 +465,7 @@ def incremental_program(files: Sequence[str], incmode: bool = False,
     out += base
     if incmode:
         out += start
-    else:
-        out.append("#program start.")
-        out += start
+    else:  # upto(start) is the first slice alone
         out.append("#program upto(hi).")
         out += upto
     out.append("#program step(t).")

@@ -323,8 +323,8 @@ def _incremental_text(files: tuple[str, ...], eliminate: bool,
 
 
 #: Planner.extend grounds the first slices as one upto(hi) instance (see extend);
-#: False: the first slice (start) and a step(t) instance per slice after it
-#: (bench/run.py and tests/test_spans.py compare the two).
+#: False: the first slice alone (upto(start)) and a step(t) instance per slice after
+#: it (bench/run.py and tests/test_spans.py compare the two).
 SPANS = True
 
 
@@ -392,7 +392,7 @@ class Planner:
         self.unhinted = 0
         self._beyond: set[int] = set()  # the steps whose beyond/1 is now true
         # the first slices in one instance of each time-indexed rule (incremental.py's
-        # upto(hi)); False: start and one step(t) instance per slice (for comparison)
+        # upto(hi)); False: the first slice and a step(t) instance per slice after it
         self.spans = SPANS
 
     def ground_part(self, name: str, args: Sequence[int]) -> None:
@@ -419,12 +419,10 @@ class Planner:
             return
         parts: list[tuple[str, list[int]]] = []
         first = self.grounded + 1
-        if first == self.start and self.spans:  # one instance of each rule, from start
-            parts += [("base", []), ("upto", [horizon])]
-            first = horizon + 1
-        elif first == self.start:
-            parts += [("base", []), ("start", [])]
-            first += 1
+        if first == self.start:  # one instance of each rule, from start
+            last = horizon if self.spans else first  # upto(start): the first slice alone
+            parts += [("base", []), ("upto", [last])]
+            first = last + 1
         parts += [("step", [t]) for t in range(first, horizon + 1)]
         parts += [("check", [t]) for t in range(self.grounded + 1, horizon + 1)]
         self.solver.ground(parts)

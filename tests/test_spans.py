@@ -1,6 +1,6 @@
 """The first slices ground as one ``upto(hi)`` instance (hapx/incremental.py,
-``Planner.extend``) give the program that the first slice (``start``) and one
-``step(t)`` instance per slice after it give:
+``Planner.extend``) give the program that the first slice alone (``upto(start)``)
+and one ``step(t)`` instance per slice after it give:
 the same atoms and the same answer sets (their brave and cautious consequences), and
 no more rules."""
 
@@ -90,6 +90,6 @@ def test_the_upto_part_is_there() -> None:
     from hapx.planner import _incremental
 
     text = _incremental(tuple(BASE))
-    assert "#program upto(hi)." in text and "#program start." in text
+    assert "#program upto(hi)." in text
     ctl = clingo.Control()
     ctl.add("base", [], text)  # it parses
