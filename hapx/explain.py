@@ -11,6 +11,7 @@ allowed number of exogenous actions.
 
 from __future__ import annotations
 
+import functools
 import re
 
 import clingo
@@ -96,13 +97,8 @@ def without_goals(facts: str) -> str:
     for line in facts.splitlines():
         if not line.strip() or line.lstrip().startswith("%"):
             continue
-        m = _FACT_LINE.fullmatch(line)
-        if (
-            m is None
-            or any(c in line for c in ':;%"')
-            or ".." in line
-            or (m.group(2) and not _one_term(m.group(2)))
-        ):
+        m = _fact_line(line)
+        if m is None:
             break
         name, args = m.group(1), m.group(2)
         if name in ("goal", "sGoal") and args and _top_level_args(args[1:-1]) == 1:
@@ -114,6 +110,23 @@ def without_goals(facts: str) -> str:
         derive_facts(goalless, facts, (("goal", 1), ("sGoal", 1)))
         return goalless
     return _without_goals_ast(facts)
+
+
+def _fact_line(line: str) -> re.Match | None:
+    """The match of a line that is one plain fact (``name(args).``), else None."""
+    m = _FACT_LINE.fullmatch(line)
+    if (m is None or any(c in line for c in ':;%"') or ".." in line
+            or (m.group(2) and not _one_term(m.group(2)))):
+        return None
+    return m
+
+
+@functools.lru_cache(maxsize=16)
+def plain_facts(text: str) -> bool:
+    """Every line of ``text`` is a plain fact, a comment or empty (as the translator
+    writes them): no rule, choice, external or directive."""
+    return all(_fact_line(line) is not None for line in text.splitlines()
+               if line.strip() and not line.lstrip().startswith("%"))
 
 
 def _one_term(args: str) -> bool:

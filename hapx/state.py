@@ -229,9 +229,13 @@ def initial_state(facts: str) -> KnowledgeState | None:
     of one).  So when no init/1 literal is a literal of a group, nor the complement of
     one, and every group has two members or more, the state is the init/1 literals,
     known about step 0 and about the initial state (knowsInit/3); when two of them
-    are complementary the program reports the contradiction."""
+    are complementary the program reports the contradiction.  Facts that are not
+    plain facts (rules, choices, externals) go to the program too."""
+    from hapx.explain import plain_facts
     from hapx.solve import facts_of
 
+    if not plain_facts(facts):
+        return None
     read = facts_of(facts)
     if any(read.atoms(name, arity) for name, arity in _PROGRAM_ATOMS):
         return None  # facts that say more than a problem: the program reads them

@@ -13,7 +13,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from hapx import api, state
-from hapx.explain import without_goals
+from hapx.explain import plain_facts, without_goals
 from hapx.planner import split_atom
 from tests.strategies import GenProblem, neg, problems
 
@@ -106,7 +106,12 @@ def test_direct_initial_state_not_vacuous() -> None:
     assert DIRECT["direct"] >= 40, DIRECT
 
 
-_BASE = "fl(p). fl(q). fl(r). a(x). hasEP(x,ep(x,0)). hasEff(ep(x,0),p).\n"
+_BASE = "fl(p).\nfl(q).\nfl(r).\na(x).\nhasEP(x,ep(x,0)).\nhasEff(ep(x,0),p).\n"
+
+
+def _facts(extra: str) -> str:
+    """_BASE and ``extra``, one fact per line as the translator writes them."""
+    return _BASE + extra.replace(". ", ".\n") + "\n"
 
 
 @pytest.mark.parametrize("extra, derived", [
@@ -121,15 +126,29 @@ _BASE = "fl(p). fl(q). fl(r). a(x). hasEP(x,ep(x,0)). hasEff(ep(x,0),p).\n"
 ])
 def test_initial_state_left_to_the_program_when_groups_tell_more(
         monkeypatch, extra: str, derived: str) -> None:
-    facts = _BASE + extra + "\n"
+    facts = _facts(extra)
+    assert plain_facts(facts)  # left to the program for what the groups tell
     assert state.initial_state(facts) is None
     program = _program(facts, monkeypatch).state
     assert program is not None and (derived, 0) in program.knows
     assert state.update(facts, None, [], 0, {}).state == program
 
 
+@pytest.mark.parametrize("extra", [
+    "init(p) :- fl(q).",  # a rule: the program grounds it
+    "{ init(p) }.",  # a choice: init(p) may be false
+    "#external init(p).",
+])
+def test_initial_state_left_to_the_program_for_rules(monkeypatch, extra: str) -> None:
+    facts = _BASE + extra + "\n"
+    assert not plain_facts(facts)
+    assert state.initial_state(facts) is None
+    assert state.update(facts, None, [], 0, {}).state == _program(facts, monkeypatch).state
+
+
 def test_initial_state_left_to_the_program_for_a_contradiction(monkeypatch) -> None:
-    facts = _BASE + "init(p). init(neg(p)).\n"
+    facts = _facts("init(p). init(neg(p)).")
+    assert plain_facts(facts)
     assert state.initial_state(facts) is None
     assert _program(facts, monkeypatch).state is None
     assert state.update(facts, None, [], 0, {}).state is None
@@ -137,7 +156,7 @@ def test_initial_state_left_to_the_program_for_a_contradiction(monkeypatch) -> N
 
 def test_initial_state_read_off_facts_beside_groups(monkeypatch) -> None:
     """Groups that no init/1 literal touches: the state is read off the facts."""
-    facts = _BASE + "oneof(0,p). oneof(0,q). init(neg(r)).\n"
+    facts = _facts("oneof(0,p). oneof(0,q). init(neg(r)).")
     direct = state.initial_state(facts)
     assert direct is not None and direct.knows == {("neg(r)", 0)}
     assert direct == _program(facts, monkeypatch).state
@@ -145,7 +164,7 @@ def test_initial_state_read_off_facts_beside_groups(monkeypatch) -> None:
 
 def test_initial_state_left_to_the_program_with_a_report() -> None:
     """A sensing report at step 0 goes through the program (it may contradict)."""
-    facts = _BASE + "a(s). hasKP(s,q). init(q).\n"
+    facts = _facts("a(s). hasKP(s,q). init(q).")
     report = state.update(facts, None, [_sensed("neg(q)")], 0, {})
     assert report.state is None  # the report contradicts what is known
 
