@@ -48,8 +48,8 @@ from __future__ import annotations
 
 import functools
 from collections.abc import Sequence
-from dataclasses import dataclass
 from pathlib import Path
+from typing import NamedTuple
 
 from clingo import ast
 from clingo.symbol import SymbolType
@@ -156,10 +156,11 @@ def _content(path: str) -> bytes | None:
         return None
 
 
-@dataclass(frozen=True)
-class _FileParts:
+class _FileParts(NamedTuple):
     """One file's statements by part, the signatures its rules without time/1 read
-    (where they are: file, line) and those its time-indexed rules define."""
+    (where they are: file, line) and those its time-indexed rules define.  (Named
+    tuples, not dataclasses: this module is imported on the way to a run's first
+    plan, and a dataclass costs 1-2 ms to make.)"""
 
     base: tuple[tuple[int, str], ...]  # (statement number, text)
     step: tuple[tuple[int, str], ...]
@@ -175,8 +176,7 @@ class _FileParts:
 Signature = tuple[str, int]
 
 
-@dataclass(frozen=True)
-class RuleFacts:
+class RuleFacts(NamedTuple):
     """Of the statements of one file (by number): the predicates each defines and
     reads (plain positive body literals), the ground atoms it needs false (``not a``),
     the ground facts, and the predicates declared ``#defined``."""
