@@ -198,7 +198,9 @@ def update(
     too many, no explanation within the bound exists.  ``still``: the steps from the
     state's step on over which the world stood still (KnowledgeState.still)."""
     began = time.perf_counter()
-    if state is None and upto == 0 and not narrative and DIRECT_INITIAL:
+    # (past_window = 0 makes hapx_base.lp inconsistent: the program says so)
+    if (state is None and upto == 0 and not narrative and DIRECT_INITIAL
+            and consts.get("past_window", -1) != 0):
         direct = initial_state(facts)
         if direct is not None:
             return Update(direct, [], (time.perf_counter() - began) * 1000)

@@ -154,6 +154,18 @@ def test_initial_state_left_to_the_program_for_a_contradiction(monkeypatch) -> N
     assert state.update(facts, None, [], 0, {}).state is None
 
 
+def test_initial_state_left_to_the_program_for_an_empty_window(monkeypatch) -> None:
+    """past_window = 0 makes hapx_base.lp inconsistent: update() says so, as the
+    program does."""
+    facts = _facts("init(p).")
+    assert state.initial_state(facts) is not None
+    with monkeypatch.context() as m:
+        m.setattr(state, "DIRECT_INITIAL", False)
+        assert state.update(facts, None, [], 0, {"past_window": 0}).state is None
+    assert state.update(facts, None, [], 0, {"past_window": 0}).state is None
+    assert state.update(facts, None, [], 0, {"past_window": 1}).state is not None
+
+
 def test_initial_state_read_off_facts_beside_groups(monkeypatch) -> None:
     """Groups that no init/1 literal touches: the state is read off the facts."""
     facts = _facts("oneof(0,p). oneof(0,q). init(neg(r)).")
