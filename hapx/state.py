@@ -196,7 +196,8 @@ def update(
     abduced in these steps (the seed's bound, rules (7a)-(7c), less those abduced
     before them): the update prefers the fewest (update.lp), so when even those are
     too many, no explanation within the bound exists.  ``still``: the steps from the
-    state's step on over which the world stood still (KnowledgeState.still)."""
+    state's step on over which the world stood still (KnowledgeState.still).  The
+    initial state is read off the facts when they decide it (``initial_state``)."""
     began = time.perf_counter()
     # (past_window = 0 makes hapx_base.lp inconsistent: the program says so)
     if (state is None and upto == 0 and not narrative and DIRECT_INITIAL
