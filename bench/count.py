@@ -34,31 +34,26 @@ import tempfile
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-ROOT = HERE.parent
 
 
 def job(instance: str, state: int) -> dict:
-    """The path_online job of section 0 for the case study or a sampled state."""
+    """Section 0's path_online job for the case study or a sampled state (bench/run.py's
+    case_job and state_job, the same sampling)."""
     sys.path.insert(0, str(HERE))
-    import run  # bench/run.py: the same jobs, the same sampling
+    import run
 
     from hapx import api
 
     if instance == "baall":
-        d = run.BAALL
-        return {"job": "path_online", "domain": str(d / "domain.pddl"),
-                "problem": str(d / "problem.pddl"), "world": (d / "world.lp").read_text(),
-                "max_horizon": 20, "budget": 300.0, "max_actions": 1}
+        return run.case_job()
     d = run.CONTINGENT / instance
     if not d.is_dir():
         raise SystemExit(f"count.py: no instance {d}")
-    domain, problem = str(d / "domain.pddl"), str(d / "problem.pddl")
-    states = run.sample_states(api.translate(domain, problem), state)
+    states = run.sample_states(api.translate(str(d / "domain.pddl"),
+                                             str(d / "problem.pddl")), state)
     if len(states) < state:
         raise SystemExit(f"count.py: {instance} has {len(states)} sampled states")
-    world = "".join(f"true({f}).\n" for f in states[state - 1])
-    return {"job": "path_online", "domain": domain, "problem": problem, "world": world,
-            "max_horizon": 60, "budget": 300.0}
+    return run.state_job(d, states[state - 1])
 
 
 def main(argv: list[str] | None = None) -> int:

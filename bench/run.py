@@ -29,7 +29,7 @@ import os
 import resource
 import sys
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -1062,6 +1062,23 @@ def _median_run(runs: list[dict]) -> dict:
     return out
 
 
+def case_job(**more: object) -> dict:
+    """Section 0a's path_online job: the case study (domains/baall, world.lp,
+    ``Settings(max_actions=1)``), its default row; ``more`` for the other rows."""
+    return {"job": "path_online", "domain": str(BAALL / "domain.pddl"),
+            "problem": str(BAALL / "problem.pddl"), "world": (BAALL / "world.lp").read_text(),
+            "max_actions": 1, "max_horizon": 20, "budget": 300.0, **more}
+
+
+def state_job(d: Path, state: Sequence[str]) -> dict:
+    """Section 0b's path_online job: the instance in directory ``d`` against the true
+    initial state ``state`` (its true fluents)."""
+    return {"job": "path_online", "domain": str(d / "domain.pddl"),
+            "problem": str(d / "problem.pddl"),
+            "world": "".join(f"true({f}).\n" for f in state), "max_horizon": 60,
+            "budget": HEAVY_BUDGET if d.name in HEAVY else TIME_LIMIT}
+
+
 def section_paths(args: argparse.Namespace) -> str:
     """The path controller: the case study beside the tree controller, the contingent
     instances with 10 sampled states, and a lifelong run."""
@@ -1075,43 +1092,30 @@ def section_paths(args: argparse.Namespace) -> str:
     base |= {"world": (BAALL / "world.lp").read_text(), "max_actions": 1}
     # the default, CASE_REPEATS times: its row gives the median of each figure (one run
     # of the case study lasts half a second, and this VM's runs vary by tens of ms)
-    repeats = [run_child({"job": "path_online", **base, "max_horizon": 20, "budget": 300.0},
-                         420) for _ in range(CASE_REPEATS)]
+    repeats = [run_child(case_job(), 420) for _ in range(CASE_REPEATS)]
     runs = {
         f"paths (default), median of {CASE_REPEATS} runs": _median_run(repeats),
         "paths, 0.5 s a step (planning while acting)": run_child(
-            {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
-             "act_seconds": 0.5}, 420),
+            case_job(act_seconds=0.5), 420),
         "paths, a step instance per slice (no spans)": run_child(
-            {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
-             "spans": False}, 420),
-        "paths, no slices ground ahead (AHEAD = 0)": run_child(
-            {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0, "ahead": 0},
-            420),
+            case_job(spans=False), 420),
+        "paths, no slices ground ahead (AHEAD = 0)": run_child(case_job(ahead=0), 420),
         "paths, a solve per length, the hint first (hinted, the schedule before)": run_child(
-            {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
-             "schedule": "hinted"}, 420),
+            case_job(schedule="hinted"), 420),
         "paths, linear horizons (no hint)": run_child(
-            {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
-             "schedule": "linear"}, 420),
+            case_job(schedule="linear"), 420),
         "paths, geometric horizons": run_child(
-            {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
-             "schedule": "geometric"}, 420),
+            case_job(schedule="geometric"), 420),
         "paths, no relaxed-plan hint (HINTS = False)": run_child(
-            {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
-             "hints": False}, 420),
+            case_job(hints=False), 420),
         "paths, no domain heuristic": run_child(
-            {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
-             "options": ["--heuristic=Vsids"]}, 420),
+            case_job(options=["--heuristic=Vsids"]), 420),
         "paths, a program per decision": run_child(
-            {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
-             "rolling": False}, 420),
+            case_job(rolling=False), 420),
         "paths, W = 4": run_child(
-            {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
-             "window": 4}, 420),
+            case_job(window=4), 420),
         "paths, W = 8": run_child(
-            {"job": "path_online", **base, "max_horizon": 20, "budget": 300.0,
-             "window": 8}, 420),
+            case_job(window=8), 420),
         "tree (Settings(paths=False))": run_child(
             {"job": "online", **base, "k": 7, "max_horizon": 20, "budget": 300.0}, 420),
         "tree, W = 3": run_child(
@@ -1168,9 +1172,7 @@ def section_paths(args: argparse.Namespace) -> str:
         count = 1 if args.quick else (HEAVY_STATES if d.name in HEAVY else PATH_STATES)
         budget = HEAVY_BUDGET if d.name in HEAVY else TIME_LIMIT
         for i, state in enumerate(sample_states(facts, count)):
-            world = "".join(f"true({f}).\n" for f in state)
-            job = {"job": "path_online", "domain": domain, "problem": problem, "world": world,
-                   "max_horizon": 60, "budget": budget}
+            job = state_job(d, state)
             jobs.append((job, budget + 60))
             keys.append((d.name, i + 1))
             if d.name in UNMERGED:  # the same states, every step counted in the window
