@@ -127,7 +127,7 @@ def split_parts(files: Sequence[str]) -> tuple[list[str], list[str], list[str]]:
 
 def _split(
     files: Sequence[str], eliminate: bool | None = None, absent: frozenset[str] = frozenset(),
-) -> tuple[list[str], list[str], list[str], list[str], list[str]]:
+) -> tuple[list[str], list[str], list[str], list[str], list[str], list[str]]:
     """base, step(t), check(t), the files' own parts (with their #program lines),
     start and upto(hi); without the dead rules (dead_rules) when ``eliminate`` (None:
     ELIMINATE) says so."""

@@ -271,15 +271,25 @@ def _cache_path(kind: str, files: tuple[str, ...], *extra: str) -> Path:
     import hashlib
     import tempfile
 
+    digest = hashlib.sha256(_files_digest(files))
+    for part in extra:
+        digest.update(part.encode() + b"\0")
+    cache = Path(os.environ.get("HAPX_CACHE", Path(tempfile.gettempdir()) / "hapx-cache"))
+    return cache / f"{kind}-{digest.hexdigest()[:24]}.lp"
+
+
+@functools.lru_cache(maxsize=32)
+def _files_digest(files: tuple[str, ...]) -> bytes:
+    """The digest of the transform's source and ``files`` (names and contents), read
+    once per process for both of their cache entries (_input_names, _incremental_text)."""
+    import hashlib
+
     from hapx import incremental
 
     digest = hashlib.sha256(Path(incremental.__file__).read_bytes())
-    for part in extra:
-        digest.update(part.encode() + b"\0")
     for name in files:
         digest.update(name.encode() + b"\0" + Path(name).read_bytes())
-    cache = Path(os.environ.get("HAPX_CACHE", Path(tempfile.gettempdir()) / "hapx-cache"))
-    return cache / f"{kind}-{digest.hexdigest()[:24]}.lp"
+    return digest.digest()
 
 
 def _cached(path: Path, make: Callable[[], str]) -> str:

@@ -235,6 +235,7 @@ def initial_state(facts: str) -> KnowledgeState | None:
     are complementary the program reports the contradiction.  Facts that are not
     plain facts (rules, choices, externals) go to the program too."""
     from hapx.explain import plain_facts
+    from hapx.plan import complement
     from hapx.solve import facts_of
 
     if not plain_facts(facts):
@@ -247,10 +248,10 @@ def initial_state(facts: str) -> KnowledgeState | None:
     for name in ("oneof", "orClause"):
         for group, lit in read.args(name, 2):
             members.setdefault(f"{name}/{group}", set()).add(str(lit))
-    grouped = set().union(*members.values()) if members else set()
+    grouped = set().union(*members.values())
     if any(len(m) < 2 for m in members.values()):
         return None
-    if any(_complement(lit) in init or lit in grouped or _complement(lit) in grouped
+    if any(complement(lit) in init or lit in grouped or complement(lit) in grouped
            for lit in init):
         return None
     return KnowledgeState(0, frozenset((lit, 0) for lit in init), initial=frozenset(init))
@@ -262,11 +263,6 @@ def initial_state(facts: str) -> KnowledgeState | None:
 _PROGRAM_ATOMS = (("exec", 3), ("sensed", 2), ("occ", 3), ("knows", 4), ("knowsInit", 3),
                   ("app", 4), ("apply", 3), ("touched", 3), ("uBr", 2), ("brInvalid", 2),
                   ("state", 2), ("stateInit", 1))
-
-
-def _complement(lit: str) -> str:
-    """The complement of a literal's text: F for neg(F), neg(F) for F."""
-    return lit[4:-1] if lit.startswith("neg(") and lit.endswith(")") else f"neg({lit})"
 
 
 def initial_const(state: KnowledgeState) -> int:
