@@ -401,9 +401,13 @@ class OnlineController:
             if (action, at) not in self.explained:
                 self.explained.append((action, at))
                 self.emit({"event": "explained", "action": action, "step": at})
+        # what is known of the abnormalities: about the steps of the window, and about
+        # step 0 (knowsInit/3: a fluent no applied EP may have changed since holds its
+        # initial value, so the earliest step is 0, as the tree controller, which keeps
+        # the whole past, derives by backward inertia)
         known = {
             (lit, t, 0)
-            for lit, t in result.state.knows
+            for lit, t in [*result.state.knows, *((lit, 0) for lit in result.state.initial)]
             if lit.startswith("ab_") or lit.startswith("neg(ab_")
         }
         for (lit, _), earliest in sorted(earliest_steps(known).items()):

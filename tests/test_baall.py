@@ -72,3 +72,23 @@ def test_a_world_where_nothing_goes_wrong_runs_the_first_plan_through() -> None:
         "drive(d4,hallway,bathroom)"]
     assert events[-1] == {"event": "goal", "step": 7}
     assert not [e for e in events if e["event"] == "explained"]
+
+
+def test_the_path_controller_postdicts_and_explains_the_same(story: list[dict]) -> None:
+    """The default controller (paths from the knowledge state, a window of 2 steps)
+    reports the tree controller's postdicted and explained events, steps included: an
+    abnormality no action changes is known to have held since step 0, as the tree
+    controller (which keeps the whole past) derives by backward inertia."""
+    from hapx.online import OnlineController
+
+    facts = translate(DOMAIN, PROBLEM)
+    paths = OnlineController(facts, SimulatedWorld.from_file(facts, "domains/baall/world.lp"),
+                             Settings(max_actions=1, budget=3600))
+    paths.run()
+
+    def told(events: list[dict]) -> list[dict]:
+        return sorted((e for e in events if e["event"] in ("postdicted", "explained", "goal")),
+                      key=lambda e: sorted(e.items()))
+
+    assert told(paths.events) == told(story)
+    assert len([e for e in story if e["event"] == "postdicted"]) == 4

@@ -202,7 +202,8 @@ def test_cli_online_bad_goals_file(tmp_path) -> None:
 # -- soundness on random problems and worlds ------------------------------------------
 
 COUNTS = {"runs": 0, "goal": 0, "states": 0, "literals": 0, "postdicted": 0, "explained": 0,
-          "replans": 0, "still": 0, "beyond_window": 0, "knowable_runs": 0, "unknowable": 0}
+          "replans": 0, "still": 0, "beyond_window": 0, "knowable_runs": 0, "unknowable": 0,
+          "postdicted_judged": 0}
 
 
 def lived_plan(ctl: OnlineController) -> dict:
@@ -270,6 +271,10 @@ def judge_run(facts: str, true: str, window: int, rolling: bool, exogenous: bool
     if exogenous:
         return ctl
     judge = world.world
+    for e in ctl.events:  # a postdiction holds at the earliest step it names
+        if e["event"] == "postdicted":
+            assert judge.holds(e["literal"], e["step"]), (e, facts, true)
+            COUNTS["postdicted_judged"] += 1
     for step, state in ctl.states.items():
         for lit, t in state.knows:
             assert judge.holds(lit, t), (
@@ -383,6 +388,9 @@ def test_the_random_runs_were_not_vacuous() -> None:
     print(f"\nrandom runs: {COUNTS}")
     assert COUNTS["replans"] >= 10, COUNTS
     assert COUNTS["postdicted"] >= 2, COUNTS  # explanation: the case study tests it
+    # postdicted events judged against the real world at the step they name
+    # (tests/test_baall.py: the case study's against the tree controller's)
+    assert COUNTS["postdicted_judged"] >= 1, COUNTS
     # states with steps over which the world stood still, merged with the next
     # (KnowledgeState.still), and what they knew about steps before the window
     assert COUNTS["still"] >= 20, COUNTS

@@ -170,7 +170,12 @@ def test_the_case_study_report_renders_in_a_browser(case_study: tuple[Path, list
     assert dom.count('<table class="timeline"') == 1  # 14 steps: one table
     assert row(dom, "goal")[13] == "GOAL reached"
     assert row(dom, "explained")[7] == "exoclosed(d3) exogenous"
-    assert row(dom, "postdicted")[0] == "ab_doopen(d1) known at 2"
+    # each abnormality at the step it held (step 0: none of them changes), with the
+    # step at which the chair came to know it
+    assert row(dom, "postdicted")[0] == "".join(
+        f"{lit} known at {at}" for lit, at in [
+            ("ab_doopen(d1)", 2), ("neg(ab_doopen(d2))", 4), ("neg(ab_doopen(d3))", 8),
+            ("neg(ab_doopen(d4))", 12)])
 
 
 def test_a_plan_report_shows_the_tree_by_branch(tmp_path: Path) -> None:
