@@ -453,8 +453,11 @@ class Controller:
 
     def _report(self, model: Model, step: int, branch: int, reported: set[str]) -> None:
         """Postdicted abnormalities and abduced exogenous actions, once each."""
-        from hapx.explain import abnormality_knowledge, earliest_steps
+        from hapx.explain import abnormality_knowledge, earliest_steps, initial_abnormalities
 
+        # what the initial state knew is no postdiction (the model keeps the whole
+        # past, so its step-0 knowledge is there at every step)
+        reported |= initial_abnormalities(model.atoms)
         known = abnormality_knowledge(model.atoms, step, {branch})
         for (lit, _), earliest in sorted(earliest_steps(known).items()):
             if earliest < step and lit not in reported:

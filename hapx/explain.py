@@ -77,6 +77,18 @@ def abnormality_knowledge(
     return found
 
 
+def initial_abnormalities(atoms: list[clingo.Symbol]) -> set[str]:
+    """The abnormality literals known at step 0 about step 0 (knows(L,0,0,0)): what the
+    initial state says, before anything was done or sensed.  Knowing them later is no
+    postdiction."""
+    return {lit for lit, _, _ in abnormality_knowledge(atoms, 0, {0})}
+
+
+def is_abnormality(lit: str) -> bool:
+    """Whether ``lit`` is a literal of an ab_ fluent."""
+    return lit.startswith("ab_") or lit.startswith("neg(ab_")
+
+
 def earliest_steps(known: set[tuple[str, int, int]]) -> dict[tuple[str, int], int]:
     """(literal, branch) -> the earliest step it is known to have held."""
     earliest: dict[tuple[str, int], int] = {}

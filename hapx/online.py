@@ -34,7 +34,7 @@ import clingo
 
 from hapx.acting import Acting, thinks
 from hapx.controller import Controller, Settings
-from hapx.explain import earliest_steps, without_goals
+from hapx.explain import earliest_steps, is_abnormality, without_goals
 from hapx.paths import (
     SHORTEST,
     PathPlan,
@@ -408,8 +408,10 @@ class OnlineController:
         known = {
             (lit, t, 0)
             for lit, t in [*result.state.knows, *((lit, 0) for lit in result.state.initial)]
-            if lit.startswith("ab_") or lit.startswith("neg(ab_")
+            if is_abnormality(lit)
         }
+        if step == 0:  # what the initial state knows is no postdiction
+            self.reported |= {lit for lit, _, _ in known}
         for (lit, _), earliest in sorted(earliest_steps(known).items()):
             if earliest < step and lit not in self.reported:
                 self.reported.add(lit)

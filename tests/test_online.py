@@ -46,3 +46,22 @@ def test_with_optimize_the_controller_acts_on_the_optimal_plan() -> None:
     plans = [e for e in events if e["event"] == "plan"]
     assert plans[0]["actions"] == 2 and plans[0]["strength"] == 50, plans
     assert events[-1] == {"event": "goal", "step": 2}
+
+
+@pytest.mark.parametrize("paths", [True, False])
+def test_what_the_initial_state_knows_is_not_postdicted(paths: bool) -> None:
+    """A door known to work from the start (init) is not reported as postdicted when
+    it opens; a door whose working is learned by opening it is."""
+    from hapx.online import make_controller
+    from tests.door import DOOR as FACTS
+
+    def postdicted(facts: str) -> list[dict]:
+        ctl = make_controller(facts, SimulatedWorld(facts, ""),
+                              Settings(max_horizon=5, paths=paths))
+        final = ctl.run()
+        assert final["event"] == "goal", ctl.events
+        return [e for e in ctl.events if e["event"] == "postdicted"]
+
+    assert postdicted(FACTS) == [
+        {"event": "postdicted", "literal": "neg(ab_doopen(d1))", "step": 0}]
+    assert postdicted(FACTS + "init(neg(ab_doopen(d1))).\n") == []
