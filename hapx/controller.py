@@ -183,7 +183,11 @@ class Controller:
         self._plan_event(model, (time.perf_counter() - t0) * 1000)
         self.model = model
         step, branch = 0, 0
-        reported: set[str] = set()
+        # what the initial state knows (the first plan's knowledge at step 0 about step
+        # 0) is no postdiction: counted as reported, once
+        from hapx.explain import initial_abnormalities
+
+        reported = initial_abnormalities(model.atoms)
         while True:
             self.path.append((step, branch))
             if model.has("wGoal", step, branch):
@@ -453,11 +457,8 @@ class Controller:
 
     def _report(self, model: Model, step: int, branch: int, reported: set[str]) -> None:
         """Postdicted abnormalities and abduced exogenous actions, once each."""
-        from hapx.explain import abnormality_knowledge, earliest_steps, initial_abnormalities
+        from hapx.explain import abnormality_knowledge, earliest_steps
 
-        # what the initial state knew is no postdiction (the model keeps the whole
-        # past, so its step-0 knowledge is there at every step)
-        reported |= initial_abnormalities(model.atoms)
         known = abnormality_knowledge(model.atoms, step, {branch})
         for (lit, _), earliest in sorted(earliest_steps(known).items()):
             if earliest < step and lit not in reported:

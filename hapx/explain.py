@@ -17,6 +17,7 @@ import re
 import clingo
 from clingo import ast
 
+from hapx.plan import POSTDICTED_PREFIX, fluent_of
 from hapx.planner import encoding_files, solve_raw
 from hapx.solve import derive_facts
 from hapx.world import parse_statements
@@ -72,7 +73,7 @@ def abnormality_knowledge(
         ):
             lit = a.arguments[0]
             fluent = lit.arguments[0] if lit.match("neg", 1) else lit
-            if fluent.name.startswith("ab_"):
+            if fluent.name.startswith(POSTDICTED_PREFIX):
                 found.add((str(lit), a.arguments[1].number, a.arguments[3].number))
     return found
 
@@ -85,8 +86,9 @@ def initial_abnormalities(atoms: list[clingo.Symbol]) -> set[str]:
 
 
 def is_abnormality(lit: str) -> bool:
-    """Whether ``lit`` is a literal of an ab_ fluent."""
-    return lit.startswith("ab_") or lit.startswith("neg(ab_")
+    """Whether ``lit`` is a literal of an abnormality fluent (hapx.plan's
+    POSTDICTED_PREFIX, as abnormality_knowledge reads them)."""
+    return fluent_of(lit).startswith(POSTDICTED_PREFIX)
 
 
 def earliest_steps(known: set[tuple[str, int, int]]) -> dict[tuple[str, int], int]:
