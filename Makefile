@@ -28,10 +28,11 @@ report: venv
 
 # docs/PREDICATES.md from the encodings' comments, and the multi-shot form of the
 # encodings as the runner derives it (encodings/incremental/; tests/test_encdoc.py and
-# tests/test_multishot.py check that both are current).
+# tests/test_multishot.py check that both are current); the architecture picture.
 docs: venv
-	$(PY) -m hapx.encdoc > docs/PREDICATES.md
-	$(PY) -m hapx.incremental --write encodings/incremental
+	dot -Tsvg docs/architecture.dot -o docs/architecture.svg
+	$(PY) -m hapx.solver.encdoc > docs/PREDICATES.md
+	$(PY) -m hapx.solver.incremental --write encodings/incremental
 
 lint: venv
 	$(PY) -m ruff check .

@@ -12,7 +12,7 @@ Sections (``--only`` picks some, ``--quick`` runs a small subset as a smoke test
 * ``case``:     the baall case study, incremental controller against ``from_scratch``;
 * ``time``:     the timed case study (baall_timed), with and without encodings/time.lp;
 * ``configs``:  clingo's configurations and parallel mode on the case study's re-plan;
-* ``expand``:   strong plans by expansion (hapx.expand) and their one-shot check;
+* ``expand``:   strong plans by expansion (hapx.planning.expand) and their one-shot check;
 * ``ground``:   where a first path plan's time goes: the multi-shot slices of
   rolling.lp against one-shot grounding of the same encodings (CPU time).
 
@@ -125,14 +125,14 @@ def one_shot_size(facts: str, horizon: int, consts: dict[str, int]) -> dict:
     program is found inconsistent while it is read in, and inflated near that point)."""
     import clingo
 
-    from hapx import planner
+    from hapx.solver import encodings
 
     start = time.perf_counter()
     args = [f"-c{k}={v}" for k, v in {"horizon": horizon, **consts}.items()]
     ctl = clingo.Control(args, logger=lambda code, msg: None)
     count = GroundCount()
     ctl.register_observer(count)
-    ctl.load(str(planner.BASE))
+    ctl.load(str(encodings.BASE))
     ctl.add("base", [], facts)
     ctl.ground([("base", [])])
     return {
@@ -145,22 +145,22 @@ def one_shot_size(facts: str, horizon: int, consts: dict[str, int]) -> dict:
 
 @contextmanager
 def planners_made() -> Iterator[list]:
-    """Record the ``hapx.planner.Planner`` objects that ``plan()`` creates meanwhile."""
-    from hapx import planner
+    """Record the ``hapx.solver.multishot.Planner`` objects that ``plan()`` creates meanwhile."""
+    from hapx.solver import multishot
 
     made: list = []
-    original = planner.Planner
+    original = multishot.Planner
 
     class Recording(original):
         def __init__(self, *args: object, **kwargs: object) -> None:
             super().__init__(*args, **kwargs)
             made.append(self)
 
-    planner.Planner = Recording
+    multishot.Planner = Recording
     try:
         yield made
     finally:
-        planner.Planner = original
+        multishot.Planner = original
 
 
 def plan_consts(k: int, weak: bool) -> dict[str, int]:
@@ -209,15 +209,16 @@ def job_size(domain: str, problem: str, k: int, horizon: int, weak: bool, window
 
 def job_config(domain: str, problem: str, narrative: str, horizon: int, options: list) -> None:
     """One shot with a narrative (what a re-plan solves), first model, given clingo options."""
-    from hapx import api, planner
+    from hapx import api
+    from hapx.solver import encodings, multishot
 
     facts = api.translate(domain, problem) + narrative
     consts = {"max_branch": 7, "strong_goals": 0, "max_actions": 1}
     start = time.perf_counter()
-    found = planner.solve_raw(
+    found = multishot.solve_raw(
         facts,
         horizon,
-        planner.encoding_files(["hapx_base", "online", "explain"]),
+        encodings.encoding_files(["hapx_base", "online", "explain"]),
         consts,
         options,
         limit=1,
@@ -226,14 +227,15 @@ def job_config(domain: str, problem: str, narrative: str, horizon: int, options:
 
 
 def job_horizon(domain: str, problem: str, k: int, horizon: int, weak: bool) -> None:
-    """The one-shot ground size at a fixed horizon, then ``planner.solve_models`` there."""
-    from hapx import api, planner
+    """The one-shot ground size at a fixed horizon, then ``oneshot.solve_models`` there."""
+    from hapx import api
+    from hapx.planning import oneshot
 
     facts = api.translate(domain, problem)
     consts = plan_consts(k, weak)
     emit(**one_shot_size(facts, horizon, consts))
     start = time.perf_counter()
-    models = planner.solve_models(facts, horizon, limit=1, consts=consts)
+    models = oneshot.solve_models(facts, horizon, limit=1, consts=consts)
     emit(status="plan" if models else "no-plan", time_s=time.perf_counter() - start)
 
 
@@ -251,8 +253,8 @@ def job_online(
 ) -> None:
     """One run of the online controller against a simulated world."""
     from hapx import api
-    from hapx.controller import Controller, Settings
-    from hapx.world import SimulatedWorld
+    from hapx.control.tree_control import Controller, Settings
+    from hapx.worlds.world import SimulatedWorld
 
     facts = api.translate(domain, problem)
     settings = Settings(
@@ -301,17 +303,19 @@ def job_path_online(
     merge_still: bool = True,
     hints: bool = True,
 ) -> None:
-    """One run of the path controller (hapx.online) against a simulated world
+    """One run of the path controller (hapx.control.path_control) against a simulated world
     (``act_seconds``: each step takes that long; the controller plans while acting;
-    ``ahead``: hapx.paths.AHEAD; ``merge_still``: Settings.merge_still; ``hints``:
-    hapx.paths.HINTS)."""
-    from hapx import api, paths, planner
-    from hapx.controller import Settings
-    from hapx.online import OnlineController
-    from hapx.solve import TOTALS
-    from hapx.world import SimulatedWorld
+    ``ahead``: hapx.planning.paths.AHEAD; ``merge_still``: Settings.merge_still; ``hints``:
+    hapx.planning.paths.HINTS)."""
+    from hapx import api
+    from hapx.control.path_control import OnlineController
+    from hapx.control.tree_control import Settings
+    from hapx.planning import paths
+    from hapx.solver import multishot
+    from hapx.solver.solve import TOTALS
+    from hapx.worlds.world import SimulatedWorld
 
-    planner.SPANS = spans
+    multishot.SPANS = spans
     paths.HINTS = hints
     if ahead is not None:
         paths.AHEAD = ahead
@@ -355,8 +359,9 @@ def job_path_online(
 
 
 def job_expand(domain: str, problem: str, max_horizon: int) -> None:
-    """A strong plan by expansion (hapx.expand), then its one-shot check, timed apart."""
-    from hapx import api, expand
+    """A strong plan by expansion (hapx.planning.expand), then its one-shot check, timed apart."""
+    from hapx import api
+    from hapx.planning import expand
 
     start = time.perf_counter()
     facts = api.translate(domain, problem)
@@ -388,11 +393,12 @@ def job_ground(domain: str, problem: str, max_actions: int) -> None:
     upto(hi) instance: Planner.extend's first call), and the same encodings ground
     one-shot (``-c horizon``); CPU milliseconds of the grounder, and the slice times."""
     from hapx import api
-    from hapx.explain import without_goals
-    from hapx.paths import ROLLING_ENCODINGS, RollingPlanner, reachability
-    from hapx.planner import Planner, encoding_files
-    from hapx.solve import Solver
-    from hapx.state import rolling_consts, update
+    from hapx.planning.explain import without_goals
+    from hapx.planning.paths import ROLLING_ENCODINGS, RollingPlanner, reachability
+    from hapx.planning.state import rolling_consts, update
+    from hapx.solver.encodings import encoding_files
+    from hapx.solver.multishot import Planner
+    from hapx.solver.solve import Solver
 
     facts = api.translate(domain, problem)
     goalless = without_goals(facts)
@@ -820,7 +826,7 @@ def section_families(args: argparse.Namespace, suffix: str) -> str:
         "(60 s limit; ground size of the planner's multi-shot solver at the plan's or the last "
         "tried horizon).\n\n" + table(head, rows) + f"\n\n![growth in N]({plot_n.name})\n\n"
         f"### Horizon at fixed N = {n_fixed}\n\n"
-        "`planner.solve_models(facts, horizon, limit=1, consts={max_branch, strong_goals})` "
+        "`oneshot.solve_models(facts, horizon, limit=1, consts={max_branch, strong_goals})` "
         "one shot per horizon (no time limit inside; the child is killed after 180 s); "
         "before it, the ground size of the same one-shot program (what `clingo hapx_base.lp "
         "FACTS -c horizon=H` grounds) in a separate `Control`, counted by an observer "
@@ -1086,7 +1092,8 @@ def section_paths(args: argparse.Namespace) -> str:
 
     from hapx import api
 
-    parts = ["## 0. Path plans from the knowledge state (hapx.online, the default controller)"]
+    parts = ["## 0. Path plans from the knowledge state (hapx.control.path_control, the default "
+             "controller)"]
     # -- the case study, path and tree controller, one after the other --------------
     base = {"domain": str(BAALL / "domain.pddl"), "problem": str(BAALL / "problem.pddl")}
     base |= {"world": (BAALL / "world.lp").read_text(), "max_actions": 1}
@@ -1218,7 +1225,7 @@ def section_paths(args: argparse.Namespace) -> str:
         f"{PATH_STATES} sampled true states per instance ({HEAVY_STATES} for doors15 and "
         f"wumpus10, with a budget of {HEAVY_BUDGET:.0f} s: a run there takes minutes), the "
         "same sampling as section 1b; `Settings(max_horizon=60, budget=60)`, the default "
-        "window (`hapx.online.postdiction_window`: 2 for localize5 and medpks010, 1 for "
+        "window (`postdiction_window`: 2 for localize5 and medpks010, 1 for "
         "the others, which have neither conditional effects nor exogenous actions, "
         "`NARROW_WINDOW`; the steps over which the world stood "
         "still, sensing and idle steps of a problem without exogenous actions, are merged "
@@ -1227,13 +1234,13 @@ def section_paths(args: argparse.Namespace) -> str:
         "as before merging); the rows *hinted* have the schedule "
         "before `shortest`: a solve per length from the bound, a re-plan first trying the "
         "length the last path had left); the rows *no relaxed-plan hint* have "
-        "`hapx.paths.HINTS = False` (encodings/hint.lp's actions not hinted). *wall* is "
+        "`hapx.planning.paths.HINTS = False` (encodings/hint.lp's actions not hinted). *wall* is "
         "the child process from "
         "start to exit (Python start, imports and translation included; it exits as the "
         "`hapx` command does, hapx.cli.exit_now, without tearing the solvers down), "
         f"{args.jobs} at a time. *CPU*: the child's user + system time. *outside run()*: "
         "wall less `run()`'s own time (start, imports, translation, exit). *grounding*, "
-        "*solving*: every grounder call and every solve of the run (hapx.solve.TOTALS); "
+        "*solving*: every grounder call and every solve of the run (hapx.solver.solve.TOTALS); "
         "*state updates*: the updates of the lived path, their grounding and solving "
         "included (so they overlap the two columns before).\n\n" + table(head, rows)
     )
@@ -1290,7 +1297,7 @@ EXPAND_HORIZON = 40  # the tree's horizon bound: doors5's tree needs 26 steps
 
 
 def section_expand(args: argparse.Namespace) -> str:
-    from hapx.expand import PIECE_LEAVES
+    from hapx.planning.expand import PIECE_LEAVES
 
     names = EXPAND_INSTANCES[:2] if args.quick else EXPAND_INSTANCES
     rows = []
@@ -1311,7 +1318,7 @@ def section_expand(args: argparse.Namespace) -> str:
               "W",
               "peak RSS (MB)"]
     return (
-        "## 6. Strong plans by expansion (hapx.expand)\n\n"
+        "## 6. Strong plans by expansion (hapx.planning.expand)\n\n"
         f"`expand.expand(max_horizon={EXPAND_HORIZON}, time_limit=60)`: path plans from "
         "the root and from every open node (the other outcome of each sensing), failed "
         "prefixes forbidden, solved states reused, a pool of 2 processes once a path has "
@@ -1321,7 +1328,7 @@ def section_expand(args: argparse.Namespace) -> str:
         "shared prefix; the same model as the whole check), 2 at a time. *depth* = the "
         "tree's horizon (the step its last leaf knows the goal); *paths* = path plans found, "
         "*failed* = open nodes without a path, *reused* = memo hits; *W* = the past window "
-        "(hapx.online.postdiction_window). *expand* excludes the check; *total* is both, "
+        "(`postdiction_window`). *expand* excludes the check; *total* is both, "
         "translation included. One instance at a time, each in its own child process.\n\n"
         + table(header, rows)
     )
@@ -1355,7 +1362,7 @@ def section_ground(args: argparse.Namespace) -> str:
         "the base part has the state externals of steps 0-2) up to that plan's horizon "
         "H: slice by slice (the base and `upto(2)` in the first call, then a `step(t)` "
         "instance and a `ground` call each), the same instances in one call, the base "
-        "and one `upto(H)` instance in one call (hapx/incremental.py, what "
+        "and one `upto(H)` instance in one call (hapx/solver/incremental.py, what "
         "`Planner.extend` does now), and the same encodings one-shot with "
         "`-c horizon=H`. Each instance of a step rule indexes the whole domain of the "
         "predicates it reads (every step so far), so a slice costs more the later it "

@@ -5,7 +5,7 @@ Purpose: errors in the input instead of a silent UNSATISFIABLE (SPEC §6), in th
          plain clingo run shows; TEXT says what is wrong, ARGS name the facts or
          constants.  hapx_base.lp and hpx.lp include this file and ground no time
          step when there is an error (time/1 is empty), so the answer is the errors
-         and nothing else; hapx (hapx.errors) turns them into messages and exit
+         and nothing else; hapx (hapx.model.errors) turns them into messages and exit
          status 2.  Every rule reads facts and constants only: the grounder decides
          them, and a correct input costs one pass over its facts.
 Input predicates:  fl/1, a/1, ea/1, hasEP/2, hasCond/2, hasEff/2, hasPre/2, hasKP/2,

@@ -12,8 +12,8 @@ Purpose: the shortest path within the horizon in one solve, instead of a ladder 
 Input predicates:  mGoal/1 (translator: (:maintain ...))
 Used predicates:   notGoal/2, uBr/2, knows/4, time/1 (hapx_base.lp)
 Output predicates: (none: two optimisation criteria, levels 1 and 0)
-Call:              python only (hapx.paths, the schedule "shortest"): with hapx_base.lp
-                   path.lp state.lp [rolling.lp]; hapx.paths.search solves it a few
+Call:              python only (hapx.planning.paths, the schedule "shortest"): with hapx_base.lp
+                   path.lp state.lp [rolling.lp]; hapx.planning.paths.search solves it a few
                    steps beyond the lower bound, and longer ones when it has no plan
 *%
 

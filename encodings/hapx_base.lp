@@ -200,7 +200,7 @@ carries it from step to step, and the knowledge about a past step that causation
 inertia and postdiction read about a fixed condition of an applied EP is brought
 back from the present (the rule after T6c): the knowledge about the present is the
 same, the ground program smaller, and its positive loops (forward against backward
-inertia) fewer.  For programs that read the present only: a path planner (hapx.paths,
+inertia) fewer.  For programs that read the present only: a path planner (hapx.planning.paths,
 show_past = 0) sets 0.
 *%
 #const fixed_past = 1.

@@ -1,7 +1,7 @@
 %*
 Purpose: a search heuristic toward the goal (clingo's domain heuristics, Gebser et al.,
          "Domain-specific heuristics in answer set programming", AAAI 2013).  The
-         actions of a relaxed plan from the state (hapx.reach.Reachability.relaxed_plan:
+         actions of a relaxed plan from the state (hapx.planning.reach.Reachability.relaxed_plan:
          from the goal back through the first action that reached each literal when
          nothing is deleted and sensing gives both results) are tried first where
          they are possible, each until the path has done it once (a sensing action
@@ -16,7 +16,7 @@ Input predicates:  hint/1, hinting/0   (#external: the controller switches them 
 Used predicates:   a/1, hasKP/2, possible/3, occ/3, kw/4, time/1 (hapx_base.lp)
 Output predicates: (none shown: a #heuristic)
 Defined predicates: usedHint/3, hintSenses/1
-Call:              python only (hapx.paths): with hapx_base.lp path.lp state.lp
+Call:              python only (hapx.planning.paths): with hapx_base.lp path.lp state.lp
                    [rolling.lp], --heuristic=Domain
 *%
 
@@ -30,7 +30,7 @@ Args:
 
 %*! hinting
 The hints are followed (the planner switches it off when a search with them has
-taken too long: hapx.paths.HINT_CONFLICTS).
+taken too long: hapx.planning.paths.HINT_CONFLICTS).
 *%
 #external hinting.
 

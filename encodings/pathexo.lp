@@ -10,8 +10,8 @@ Purpose: the seed's bound on exogenous actions (rules (7a)-(7c)) for path plans.
          The rolling program's steps are shifted by an offset (absolute = shifted +
          offset); exoPhase/1 gives  offset mod exo_mod , so that the bound is the one of
          the absolute horizon without grounding anew.
-Input predicates:  exoUsed/1, exoPhase/1   (facts from hapx.paths.plan_path, or
-                   #external atoms that hapx.paths.RollingPlanner switches)
+Input predicates:  exoUsed/1, exoPhase/1   (facts from hapx.planning.paths.plan_path, or
+                   #external atoms that hapx.planning.paths.RollingPlanner switches)
 Used predicates:   occ/3, ea/1 (hapx_base.lp, request.lp), the constant start
 Output predicates: pathExo/2, pathMaxExo/2   (#show)
 Defined predicates: usedExo/1, exoShift/1, exoLeft/2

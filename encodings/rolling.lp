@@ -15,13 +15,13 @@ Input predicates:  state/2, stateApp/2, stateInit/1, stateTouched/1, initialStep
                    knowable/1 (facts, optional: the literals a state may know)
 Used predicates:   compl/2, hasEP/2 (hapx_base.lp), state.lp's rules
 Output predicates: (those of hapx_base.lp, path.lp and state.lp)
-Call:              python only (hapx.paths.RollingPlanner): hapx_base.lp path.lp
+Call:              python only (hapx.planning.paths.RollingPlanner): hapx_base.lp path.lp
                    state.lp rolling.lp -c start=W -c past_window=W -c initial=-1
 *%
 
 %*! knowable(L)
 A state of this run may know L (the controller gives them: every literal that relaxed
-reachability reaches from the first state, hapx.reach.Reachability.knowable).  Only
+reachability reaches from the first state, hapx.planning.reach.Reachability.knowable).  Only
 the knowable literals get state externals, so the literals no state can know add no
 atoms to the program.
 When a state knows another one (a lying sensor believed, SPEC §5), the controller
@@ -53,7 +53,7 @@ someKnowable :- knowable(_).
 % initialStep/1 comes from the controller, not from the constant.
 :- initial >= 0.
 
-%# Slices ground ahead of the horizon (hapx.paths.AHEAD) ---------------------------------
+%# Slices ground ahead of the horizon (hapx.planning.paths.AHEAD) ---------------------------------
 %*! beyond(T)
 Step T lies after the horizon of this solve (the planner switches it): nothing is done
 there.  The slices ground for longer plans then cost a shorter plan's solve only

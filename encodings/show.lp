@@ -11,7 +11,7 @@ Call:              included by hapx_base.lp and hpx.lp
 
 %*! show_past
 1 (default): show knows/4 about every step; 0: only what is known about the present,
-knows(L,T1,T1,B): a path planner reads no more (hapx.paths), and reading the model is
+knows(L,T1,T1,B): a path planner reads no more (hapx.planning.paths), and reading the model is
 then much cheaper; -1: none (update.lp shows the step it reads).
 *%
 #const show_past = 1.

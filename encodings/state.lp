@@ -5,7 +5,7 @@ Purpose: start from a knowledge state instead of the initial state.  With
          propositions applied there) is given as facts.  The steps before N are not
          ground again, so the cost of a decision grows with what is left to do, not
          with how long the robot has run.  The controller computes the state by
-         running these same encodings over the last executed step (hapx/state.py).
+         running these same encodings over the last executed step (hapx/planning/state.py).
 Input predicates:  state/2, stateApp/2, stateInit/1, stateTouched/1
 Used predicates:   time/1 (hapx_base.lp), the constant start (hapx_base.lp)
 Output predicates: (none shown of its own: update.lp shows the state it reads)

@@ -15,11 +15,11 @@ Integer variables: s(T,B)       start time (seconds) of the valid node (T,B); s(
                    makespan     at least the start of every valid node
 Call (one shot):   python -m clingodl encodings/hapx_base.lp encodings/time.lp FACTS \
                        -c horizon=N [-c time_bound=min]
-                   From Python: hapx.timed.plan_timed, `run.py plan --timed`.
+                   From Python: hapx.planning.timed.plan_timed, `run.py plan --timed`.
 
 Makespan.  The variable makespan is only bounded from below here.  Minimising it is
 the lowest priority (@0, below quality.lp's four): clingo-dl's Python module has no
---minimize-variable, so hapx.timed bounds it, `&diff{ makespan - 0 } <= b` for
+--minimize-variable, so hapx.planning.timed bounds it, `&diff{ makespan - 0 } <= b` for
 b = the last makespan - 1, keeping quality.lp's optimum, until no plan is left
 (`plan --timed --optimize`).
 

@@ -1,6 +1,6 @@
 %*
 Purpose: update the knowledge state of the lived path with the steps just executed
-         (hapx/state.py): the h-approximation over those steps, with their narrative
+         (hapx/planning/state.py): the h-approximation over those steps, with their narrative
          (online.lp) and the abduction of exogenous actions (explain.lp), preferring
          the explanation with the fewest exogenous actions (the seed's criterion @4).
          Nothing is planned: the controller makes every step of the program executed
@@ -12,7 +12,7 @@ Used predicates:   exoHappened/3 (explain.lp), knows/4, app/4, knowsInit/3, touc
 Output predicates: (none of its own: it shows the new state of branch 0, the
                    knowledge and the EPs, at the step read only; run with
                    -c show_past=-1, so that hapx_base.lp shows no knowledge)
-Call:              python only (hapx.state): hapx_base.lp online.lp explain.lp
+Call:              python only (hapx.planning.state): hapx_base.lp online.lp explain.lp
                    state.lp path.lp update.lp [rolling.lp]
 *%
 

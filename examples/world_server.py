@@ -25,8 +25,8 @@ import argparse
 import json
 import sys
 
-from hapx.world import SimulatedWorld, load_world
-from hapx.worldproc import answer  # the protocol's server side
+from hapx.worlds.process import answer  # the protocol's server side
+from hapx.worlds.world import SimulatedWorld, load_world
 from translator import InputError, translate_files
 
 

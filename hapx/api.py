@@ -6,22 +6,24 @@
     plan["status"], plan["occurrences"], plan["knowledge"]
 
 Errors in the input raise ``translator.InputError`` (file, line, column, message); a
-malformed fact set given to ``plan_facts`` raises ``hapx.errors.FactError``, one.
+malformed fact set given to ``plan_facts`` raises ``hapx.model.errors.FactError``, one.
 """
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Callable, Sequence
 from typing import Any
 
-from hapx import planner
+from hapx.model.errors import check_facts
+from hapx.planning import expand, oneshot
+from hapx.solver.encodings import encoding_files
+from translator import translate_files
 
 
 def translate(domain: str, problem: str, closed_init: bool | None = None) -> str:
     """The ASP facts (SPEC §2) of a domain and problem file; warnings go to stderr."""
-    import sys
 
-    from translator import translate_files
 
     translation = translate_files(domain, problem, closed_init=closed_init)
     for warning in translation.warnings:  # e.g. a problem for a misspelt domain name
@@ -54,16 +56,14 @@ def plan_facts(
 ) -> dict:
     """Plan for facts that are already translated.
 
-    Strong goals (sGoal/1 facts, not ``weak``) are planned by expansion (hapx.expand:
+    Strong goals (sGoal/1 facts, not ``weak``) are planned by expansion (hapx.planning.expand:
     path plans from the open nodes, the tree checked by the one-shot encodings);
-    ``one_shot=True`` grounds the whole tree at once instead (hapx.planner), as does
+    ``one_shot=True`` grounds the whole tree at once instead (hapx.planning.oneshot), as does
     a weak goal.  ``optimize`` needs the one-shot planner: it is used when the
     problem is small enough (``one_shot_fits``); otherwise the plan comes from
     expansion, not optimised, and ``progress`` says so.  ``past_window``: -1 lets
     the one-shot planner keep the whole past and expansion choose its window
-    (hapx.online.postdiction_window)."""
-    from hapx.errors import check_facts
-
+    (hapx.planning.window.postdiction_window)."""
     # malformed facts: their messages (FactError, an InputError), not an empty answer
     check_facts(facts, {"max_branch": max_branch, **({"horizon": horizon} if horizon else {})})
     if one_shot is None:
@@ -74,8 +74,6 @@ def plan_facts(
             if not fits and progress:
                 progress(f"--optimize: {why}; planning by expansion, not optimised")
     if not one_shot:
-        from hapx import expand
-
         return expand.plan_strong(
             facts,
             horizon=horizon,
@@ -98,11 +96,11 @@ def plan_facts(
         "max_actions": max_actions,
         "strong_goals": 0 if weak else 1,
     }
-    return planner.plan(
+    return oneshot.plan(
         facts,
         horizon=horizon,
         max_horizon=max_horizon,
-        encodings=planner.encoding_files(names),
+        encodings=encoding_files(names),
         consts=consts,
         options=options,
         time_limit=time_limit,

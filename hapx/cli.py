@@ -313,16 +313,17 @@ def cmd_translate(args: argparse.Namespace) -> int:
 
 
 def cmd_plan(args: argparse.Namespace, clingo_args: list[str], limit: float | None) -> int:
-    """``plan``; with ``--timed`` hapx.timed.plan_timed, whose text adds the start times."""
+    """``plan``; with ``--timed`` hapx.planning.timed.plan_timed, whose text adds the start
+    times."""
     from hapx.api import plan_facts, translate
-    from hapx.explain import abnormal_fluents
-    from hapx.planner import stderr_progress
+    from hapx.planning.explain import abnormal_fluents
+    from hapx.planning.oneshot import stderr_progress
     from hapx.render import plan_tree_text
 
     facts = translate(args.domain, args.problem, args.closed_init)
     solve = plan_facts
     if args.timed:
-        from hapx.timed import plan_timed as solve
+        from hapx.planning.timed import plan_timed as solve
     result = solve(
         facts,
         horizon=args.horizon,
@@ -340,7 +341,7 @@ def cmd_plan(args: argparse.Namespace, clingo_args: list[str], limit: float | No
     if args.json:
         print(json.dumps(result))
     elif args.timed:
-        from hapx.timed import start_times_text
+        from hapx.planning.timed import start_times_text
 
         print(plan_tree_text(result, abnormal_fluents(facts)).rstrip("\n") + "\n"
               + start_times_text(result), end="")
@@ -367,7 +368,7 @@ def cmd_plan(args: argparse.Namespace, clingo_args: list[str], limit: float | No
 
 def cmd_explain(args: argparse.Namespace) -> int:
     from hapx.api import translate
-    from hapx.explain import explain, explanation_text, read_narrative
+    from hapx.planning.explain import explain, explanation_text, read_narrative
 
     facts = translate(args.domain, args.problem, args.closed_init)
     try:
@@ -385,11 +386,11 @@ def cmd_explain(args: argparse.Namespace) -> int:
 
 def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | None) -> int:
     from hapx.api import translate
-    from hapx.controller import Settings
-    from hapx.online import make_controller
+    from hapx.control.path_control import make_controller
+    from hapx.control.tree_control import Settings
     from hapx.story import story_line
-    from hapx.world import load_world
-    from hapx.worldproc import ProcessWorld, WorldFault, fluents_of
+    from hapx.worlds.process import ProcessWorld, WorldFault, fluents_of
+    from hapx.worlds.world import load_world
     from translator import translate_goals
 
     facts = translate(args.domain, args.problem, args.closed_init)
@@ -467,7 +468,7 @@ def cmd_ros_world(args: argparse.Namespace) -> int:
     """``ros-world``: the simulated world of a world file, served as a ROS node."""
     from hapx.api import translate
     from hapx.ros import DEFAULT_NS, serve
-    from hapx.world import load_world
+    from hapx.worlds.world import load_world
 
     facts = translate(args.domain, args.problem, args.closed_init)
     world = load_world(facts, args.world, domain=args.domain, problem=args.problem,
@@ -498,8 +499,8 @@ def run_online(controller: Any, world: Any, show: Callable[[dict], None]) -> int
 
 
 def cmd_incremental(args: argparse.Namespace) -> int:
-    from hapx.incremental import incremental_program
-    from hapx.planner import encoding_files
+    from hapx.solver.encodings import encoding_files
+    from hapx.solver.incremental import incremental_program
 
     sys.stdout.write(incremental_program(args.files or encoding_files(), incmode=True))
     return EXIT_OK
@@ -520,8 +521,8 @@ def cmd_report(args: argparse.Namespace) -> int:
 
 
 def cmd_check(args: argparse.Namespace) -> int:
-    """``check``: the errors of a fact set (hapx.errors), or a line that there are none."""
-    from hapx.errors import check_facts
+    """``check``: the errors of a fact set (hapx.model.errors), or a line that there are none."""
+    from hapx.model.errors import check_facts
     from translator import InputError
 
     try:
@@ -540,7 +541,7 @@ def cmd_check(args: argparse.Namespace) -> int:
 
 
 def cmd_encodings() -> int:
-    from hapx.planner import ENCODINGS
+    from hapx.solver.encodings import ENCODINGS
 
     print(ENCODINGS)
     return EXIT_OK

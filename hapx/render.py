@@ -32,7 +32,8 @@ from typing import Any, NamedTuple
 
 import graphviz
 
-from hapx.plan import Node, _chain, complement, plan_tree, postdictions  # noqa: F401
+from hapx.model.plan import Node, _chain, plan_tree
+from hapx.model.postdiction import postdicted_in
 
 #: Suffixes that ``write_dot`` renders with Graphviz's ``dot`` when it is installed.
 RENDERED_FORMATS = ("png", "svg", "pdf")
@@ -74,7 +75,7 @@ def _starts(plan: dict[str, Any]) -> dict[tuple[int, int], int]:
 def plan_tree_text(plan: dict[str, Any], abnormal: Collection[str] = frozenset()) -> str:
     """The plan as an indented tree, one line per step and branch (module docstring);
     a leaf names the ``abnormal`` literals postdicted on its path (abnormal/1 of the
-    facts: hapx.explain.abnormal_fluents)."""
+    facts: hapx.planning.explain.abnormal_fluents)."""
     root = plan_tree(plan)
     if root is None:
         status = plan.get("status", "no-plan")
@@ -92,7 +93,7 @@ def plan_tree_text(plan: dict[str, Any], abnormal: Collection[str] = frozenset()
             if n.is_leaf:
                 text = "GOAL" if n.goal else "no goal"
                 earliest: dict[str, int] = {}  # each literal once, at its earliest step
-                for lit, t, _ in postdictions(plan, n.branch, abnormal):
+                for lit, t, _ in postdicted_in(plan, n.branch, abnormal):
                     earliest[lit] = min(earliest.get(lit, t), t)
                 if earliest:
                     text += "  postdicted: " + ", ".join(
@@ -126,7 +127,7 @@ def plan_graph(
 ) -> graphviz.Digraph:
     """The plan as a ``graphviz.Digraph``: nodes (step, branch), labelled splits.
 
-    A path plan (``hapx.online``) starts at ``plan["start"]`` and labels the edge
+    A path plan (``hapx.control.path_control``) starts at ``plan["start"]`` and labels the edge
     after a sensing step with the result it assumes (``plan["assumed"]``).  For a
     run report (``hapx.report``): the nodes ``lived`` (step, branch) and the edges
     between them are drawn bold blue, the node ``marked`` (where the world

@@ -17,9 +17,9 @@ style sheet:
   part of it the run lived through bold blue, goal leaves green, and the node
   where the world disagreed with it (and the controller re-planned) orange.
 
-The plan events carry their plans: a path plan (hapx.online) its
+The plan events carry their plans: a path plan (hapx.control.path_control) its
 ``occurrences`` and ``assumed`` sensing results from step ``from``; a tree plan
-(hapx.controller) its ``occurrences``, ``branches`` and ``leaves``.
+(hapx.control.tree_control) its ``occurrences``, ``branches`` and ``leaves``.
 
 A sensed event is a *sensing result* when it follows an exec event of its own
 step (the world answered an action), and a *monitoring report* otherwise (the
@@ -34,6 +34,7 @@ screenshot in docs/ read them from the DOM of a headless browser.
 from __future__ import annotations
 
 import html
+import json
 import math
 import re
 import shutil
@@ -46,6 +47,7 @@ from pathlib import Path
 from typing import Any
 
 from hapx.render import plan_graph
+from translator import InputError
 
 #: At most this many steps in one timeline table (a longer run gets more tables).
 STEPS_PER_TABLE = 16
@@ -404,9 +406,7 @@ def saved_run(text: str, source: str = "<events>") -> RunReport:
     """The report of a saved run: the JSON lines of ``online --json`` (one event a
     line), or the one object of ``plan --json``.  A line that is not such an object
     raises ``translator.InputError`` with its line."""
-    import json
 
-    from translator import InputError
 
     report = RunReport(f"hapx report: {Path(source).name}", f"hapx report {source}")
     stripped = text.strip()

@@ -8,7 +8,7 @@ topics (``std_msgs/String`` holding JSON).
 
 * ``hapx online ... --ros``: the bridge in ``controller`` mode *is* the world command:
   :func:`bridge_command` is what ``--world-cmd`` would be, and
-  :class:`hapx.worldproc.ProcessWorld` runs it with its timeouts, fault handling and
+  :class:`hapx.worlds.process.ProcessWorld` runs it with its timeouts, fault handling and
   process-group kill.  So the events are those of ``--world-cmd``, and of ``--world``.
 * ``hapx ros-world ... WORLD``: :func:`serve` runs the bridge in ``world`` mode and
   answers the requests it passes on with the simulated world of the world file.
@@ -29,8 +29,9 @@ import sys
 from pathlib import Path
 from typing import IO
 
-from hapx.world import World
-from hapx.worldproc import answer
+from hapx.ros_bridge import NAME
+from hapx.worlds.process import answer
+from hapx.worlds.world import World
 
 __all__ = ["BRIDGE", "DEFAULT_NS", "RosFault", "bridge_command", "check_ns", "serve"]
 
@@ -53,8 +54,6 @@ def ros_python() -> str:
 
 def check_ns(ns: str) -> str:
     """``ns`` if it is a ROS graph name (``/hapx``, ``robot1/hapx``), else ValueError."""
-    from hapx.ros_bridge import NAME
-
     if not NAME.fullmatch(ns):
         raise ValueError(f"{ns!r} is not a ROS graph name (letters, digits, _ and /, "
                          "such as /hapx)")

@@ -7,7 +7,7 @@ and ``std_msgs``.  It speaks hapx's JSON-lines world protocol (SPEC §5,
 docs/WORLD_PROTOCOL.md) on its stdin/stdout and carries it over ROS topics:
 
     python3 ros_bridge.py controller --ns /hapx [--timeout S]
-        stdin: §5 requests from hapx (hapx.worldproc.ProcessWorld);  stdout: the
+        stdin: §5 requests from hapx (hapx.worlds.process.ProcessWorld);  stdout: the
         world node's answers.  Publishes /hapx/monitor, /hapx/execute, /hapx/end;
         subscribes to /hapx/monitored and /hapx/outcome.
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 def story_line(event: dict) -> str:
     kind = event.get("event")
     if kind == "plan":
-        if event.get("strength") is None:  # a path plan (hapx.online)
+        if event.get("strength") is None:  # a path plan (hapx.control.path_control)
             assumed = ", ".join(f"{a['literal']}@{a['step']}" for a in event.get("assumed", []))
             line = (
                 f"plan     horizon {event['horizon']}, path from step {event.get('from', 0)}, "

@@ -33,7 +33,7 @@ node has one child labelled ``{}``.  A branch ends where its path ends (a weak p
 leaf may not reach the goal: ``result.metrics`` has the counts).  The plan object of
 SPEC §3 that hapx returned is ``planner.last_plan``.
 
-``HapxController`` is the online controller (hapx.online) for a UP problem, driven by
+``HapxController`` is the online controller (hapx.control.path_control) for a UP problem, driven by
 the caller: ``next_action()`` gives the next action instance, ``observe(...)`` tells
 the result of a sensing action.
 """
@@ -507,7 +507,7 @@ def plan_to_contingent(plan: dict, mapping: UPFacts) -> ContingentPlan:
 def _reads_writes(facts: str) -> tuple[dict[str, set[str]], dict[str, set[str]]]:
     """Action -> the fluents it reads (executability conditions, conditions of its
     effect propositions, what it senses), and -> the fluents its effects change."""
-    from hapx.solve import facts_of
+    from hapx.solver.solve import facts_of
 
     read = facts_of(facts)
     reads: dict[str, set[str]] = {}
@@ -681,7 +681,7 @@ def _log(message: str) -> Any:
 
 
 class _CallerWorld:
-    """hapx.world.World fed by the caller of ``HapxController``: ``execute`` hands the
+    """hapx.worlds.world.World fed by the caller of ``HapxController``: ``execute`` hands the
     actions over and, for a sensing action, waits until the caller observed it."""
 
     takes_time = False
@@ -696,7 +696,7 @@ class _CallerWorld:
         return []  # no monitoring: UP has no monitoring actions
 
     def execute(self, step: int, actions: list[str]) -> Any:
-        from hapx.world import Outcome, WorldError
+        from hapx.worlds.world import Outcome, WorldError
 
         if self.closed:
             raise WorldError("the controller was closed")
@@ -718,7 +718,7 @@ class _CallerWorld:
 
 
 class HapxController:
-    """Online control of a UP problem: hapx.online.OnlineController (path plans from
+    """Online control of a UP problem: hapx.control.path_control.OnlineController (path plans from
     the knowledge state, postdiction, re-planning) in a thread, with a world that the
     caller feeds.
 
@@ -740,8 +740,8 @@ class HapxController:
     def __init__(self, problem: Any, *, max_horizon: int = 20, time_limit: float = 86400.0,
                  max_actions: int = 1,
                  on_event: Callable[[dict], None] | None = None) -> None:
-        from hapx.controller import Settings
-        from hapx.online import OnlineController
+        from hapx.control.path_control import OnlineController
+        from hapx.control.tree_control import Settings
 
         kind = problem.kind
         if not HapxPlanner.supports(kind):

@@ -41,7 +41,7 @@ from clintest.quantifier import Any as Some
 from clintest.test import And as Both
 from clintest.test import Assert, Test
 
-from hapx.solve import Solver
+from hapx.solver.solve import Solver
 
 #: The repository root: encoding, domain and problem paths are relative to it.
 ROOT = Path(__file__).resolve().parents[1]

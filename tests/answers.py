@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import clingo
 
-from hapx.planner import Planner
+from hapx.solver.multishot import Planner
 
 
 def consequences(planner: Planner, horizon: int) -> list[frozenset[str] | None]:

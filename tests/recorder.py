@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from hapx.world import SimulatedWorld
+from hapx.worlds.world import SimulatedWorld
 
 
 class Recorder:

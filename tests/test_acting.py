@@ -1,4 +1,4 @@
-"""Planning while acting (hapx/acting.py): the world executes a step in a worker
+"""Planning while acting (hapx/control/acting.py): the world executes a step in a worker
 thread while the controller plans.  The tree controller extends the horizon and keeps
 a stronger plan (the seed's extension); the path controller prepares the path for the
 outcome its path does not assume.  The worlds here answer when the controller has
@@ -13,9 +13,9 @@ from pathlib import Path
 
 from hapx.api import translate
 from hapx.cli import main
-from hapx.controller import Controller, Settings
-from hapx.online import OnlineController
-from hapx.world import Outcome, SimulatedWorld
+from hapx.control.path_control import OnlineController
+from hapx.control.tree_control import Controller, Settings
+from hapx.worlds.world import Outcome, SimulatedWorld
 
 REPO = Path(__file__).resolve().parents[1]
 

@@ -1,4 +1,4 @@
-"""hapx.planner.split_atom, the one reader of printed atoms, against clingo's own
+"""hapx.solver.atoms.split_atom, the one reader of printed atoms, against clingo's own
 reading of the same symbol (random terms: nested functions, tuples, negative numbers,
 strings with commas, parentheses and escaped quotes)."""
 
@@ -6,7 +6,7 @@ import clingo
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from hapx.planner import split_atom
+from hapx.solver.atoms import split_atom
 
 names = st.sampled_from(["a", "knows", "neg", "f_1", "open"])
 strings = st.text(alphabet='ab,()" \\x', max_size=6).map(clingo.String)

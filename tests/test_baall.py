@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 from hapx.api import translate
-from hapx.controller import Controller, Settings
-from hapx.world import SimulatedWorld
+from hapx.control.tree_control import Controller, Settings
+from hapx.worlds.world import SimulatedWorld
 
 DOMAIN = "domains/baall/domain.pddl"
 PROBLEM = "domains/baall/problem.pddl"
@@ -79,7 +79,7 @@ def test_the_path_controller_postdicts_and_explains_the_same(story: list[dict]) 
     reports the tree controller's postdicted and explained events, steps included: an
     abnormality no action changes is known to have held since step 0, as the tree
     controller (which keeps the whole past) derives by backward inertia."""
-    from hapx.online import OnlineController
+    from hapx.control.path_control import OnlineController
 
     facts = translate(DOMAIN, PROBLEM)
     paths = OnlineController(facts, SimulatedWorld.from_file(facts, "domains/baall/world.lp"),

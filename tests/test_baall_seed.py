@@ -6,9 +6,9 @@ from __future__ import annotations
 import pytest
 
 from hapx.api import translate
-from hapx.controller import Settings
-from hapx.online import make_controller
-from hapx.world import SimulatedWorld
+from hapx.control.path_control import make_controller
+from hapx.control.tree_control import Settings
+from hapx.worlds.world import SimulatedWorld
 
 DOMAIN = "domains/baall_seed/domain.pddl"
 PROBLEM = "domains/baall_seed/problem.pddl"

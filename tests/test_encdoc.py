@@ -1,4 +1,4 @@
-"""The encodings' headers and docstrings say what the rules do (hapx.encdoc), and
+"""The encodings' headers and docstrings say what the rules do (hapx.solver.encdoc), and
 docs/PREDICATES.md is generated from them."""
 
 from __future__ import annotations
@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from hapx.encdoc import markdown, problems, read_encoding, read_encodings
-from hapx.planner import ENCODINGS
+from hapx.solver.encdoc import markdown, problems, read_encoding, read_encodings
+from hapx.solver.encodings import ENCODINGS
 
 REPO = Path(__file__).resolve().parents[1]
 

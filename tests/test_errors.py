@@ -12,7 +12,7 @@ from pathlib import Path
 import clingo
 import pytest
 
-from hapx.errors import fact_errors
+from hapx.model.errors import fact_errors
 
 REPO = Path(__file__).resolve().parents[1]
 ENC = REPO / "encodings"

@@ -2,8 +2,8 @@
 
 The seed's central scenario is a change nobody in the model made ("someone
 closed the door"), which the controller explains by abducing an exogenous action
-and plans around.  The path controller (hapx.online) is the fast one; the tree
-controller (hapx.controller, one multi-shot program over the whole narrative) is
+and plans around.  The path controller (hapx.control.path_control) is the fast one; the tree
+controller (hapx.control.tree_control, one multi-shot program over the whole narrative) is
 the reference it must match.  Here both run in random problems whose exogenous
 actions really happen in the true world, at random steps, on fluents that are
 sensed or monitored, known from the initial state or unknown:
@@ -40,10 +40,10 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from hapx.api import translate
-from hapx.controller import Controller, Settings
-from hapx.online import OnlineController
-from hapx.solve import facts_of
-from hapx.world import SimulatedWorld
+from hapx.control.path_control import OnlineController
+from hapx.control.tree_control import Controller, Settings
+from hapx.solver.solve import facts_of
+from hapx.worlds.world import SimulatedWorld
 from tests.recorder import Recorder
 from tests.reference import Problem
 from tests.strategies import GenProblem, fluent, neg, problems

@@ -1,4 +1,4 @@
-"""Strong plans by expansion (hapx.expand): the tree is an h-approximation plan.
+"""Strong plans by expansion (hapx.planning.expand): the tree is an h-approximation plan.
 
 Every tree that ``plan_strong`` returns has passed the one-shot check (hapx_base.lp
 with exactly its occurrences); here the possible-worlds reference judges it too:
@@ -18,7 +18,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from hapx.api import plan_facts, translate
-from hapx.expand import (
+from hapx.planning.expand import (
     ExpansionError,
     Subtree,
     _number,

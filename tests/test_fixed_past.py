@@ -21,7 +21,9 @@ from __future__ import annotations
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from hapx.planner import encoding_files, solve_raw, split_atom
+from hapx.solver.atoms import split_atom
+from hapx.solver.encodings import encoding_files
+from hapx.solver.multishot import solve_raw
 from tests.reference import Problem, check_plan, failure_message
 from tests.strategies import GenProblem, problems
 from tests.test_paths import path_as_tree

@@ -20,8 +20,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from hapx.api import translate
-from hapx.explain import read_narrative
-from hapx.world import load_world
+from hapx.planning.explain import read_narrative
+from hapx.worlds.world import load_world
 from translator import InputError, translate_files, translate_text
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -1,4 +1,4 @@
-"""hapx.explain.without_goals: the line filter for the translator's facts says the same
+"""hapx.planning.explain.without_goals: the line filter for the translator's facts says the same
 as clingo's parser, and anything that is not one fact per line goes to the parser."""
 
 from pathlib import Path
@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 
 from hapx import api
-from hapx.explain import _without_goals_ast, without_goals
+from hapx.planning.explain import _without_goals_ast, without_goals
 
 ROOT = Path(__file__).resolve().parent.parent
 PROBLEMS = sorted(ROOT.parent.glob("shared/benchmarks/contingent/*/domain.pddl")) + [

@@ -1,4 +1,4 @@
-"""The multi-shot form leaves out the rules that can never fire (hapx.incremental's
+"""The multi-shot form leaves out the rules that can never fire (hapx.solver.incremental's
 dead_rules) and so grounds the same program: the same atoms and the same answer sets
 (their brave and cautious consequences) with and without them, for the path and
 update programs where it leaves out hapx_base.lp's branching rules; the tree
@@ -13,11 +13,13 @@ from pathlib import Path
 import pytest
 from hypothesis import HealthCheck, given, settings
 
-from hapx import api, incremental
-from hapx.explain import without_goals
-from hapx.paths import PATH_ENCODINGS, ROLLING_ENCODINGS
-from hapx.planner import Planner, _incremental, encoding_files
-from hapx.state import ROLLING_UPDATE, rolling_consts, update
+from hapx import api
+from hapx.planning.explain import without_goals
+from hapx.planning.paths import PATH_ENCODINGS, ROLLING_ENCODINGS
+from hapx.planning.state import ROLLING_UPDATE, rolling_consts, update
+from hapx.solver import incremental
+from hapx.solver.encodings import encoding_files
+from hapx.solver.multishot import Planner, _incremental
 from tests.answers import consequences
 from tests.strategies import GenProblem, problems
 

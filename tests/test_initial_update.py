@@ -1,5 +1,5 @@
-"""The initial state's update (hapx.state.update at step 0 without a state) loads
-hapx.state.INITIAL_ENCODINGS, not all of UPDATE_ENCODINGS: it must give the same
+"""The initial state's update (hapx.planning.state.update at step 0 without a state) loads
+hapx.planning.state.INITIAL_ENCODINGS, not all of UPDATE_ENCODINGS: it must give the same
 state (or the same contradiction) as the full set, with and without a sensing report
 at step 0 that agrees or disagrees with the initial state."""
 
@@ -12,9 +12,10 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from hapx import api, state
-from hapx.explain import plain_facts, without_goals
-from hapx.planner import split_atom
+from hapx import api
+from hapx.planning import state
+from hapx.planning.explain import plain_facts, without_goals
+from hapx.solver.atoms import split_atom
 from tests.strategies import GenProblem, neg, problems
 
 BENCH = Path(__file__).resolve().parents[2] / "shared" / "benchmarks" / "contingent"
@@ -23,7 +24,7 @@ BAALL = Path(__file__).resolve().parents[1] / "domains" / "baall"
 
 def _both(facts: str, narrative: list[clingo.Symbol], monkeypatch) -> tuple:
     """(the update with INITIAL_ENCODINGS, the update with UPDATE_ENCODINGS), both by
-    the program (not read off the facts: hapx.state.DIRECT_INITIAL off)."""
+    the program (not read off the facts: hapx.planning.state.DIRECT_INITIAL off)."""
     with monkeypatch.context() as m:
         m.setattr(state, "DIRECT_INITIAL", False)
         small = state.update(facts, None, narrative, 0, {})
@@ -78,7 +79,7 @@ def test_initial_update_same_state_case_study(monkeypatch) -> None:
     assert small.state == full.state
 
 
-# -- the initial state read off the facts (hapx.state.initial_state) -------------------
+# -- the initial state read off the facts (hapx.planning.state.initial_state) -------------------
 
 #: random problems whose initial state was read off the facts / left to the program
 DIRECT = {"direct": 0, "program": 0}

@@ -1,6 +1,6 @@
 """The multi-shot form of the encodings is committed (encodings/incremental/, written
 by ``make docs``) so that a reviewer reads it as a file, and it is current: the
-runner derives the same text (hapx.incremental)."""
+runner derives the same text (hapx.solver.incremental)."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from hapx.api import translate
-from hapx.incremental import COMMITTED, committed_text
+from hapx.solver.incremental import COMMITTED, committed_text
 
 REPO = Path(__file__).resolve().parents[1]
 DIR = REPO / "encodings" / "incremental"

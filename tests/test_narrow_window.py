@@ -1,4 +1,4 @@
-"""hapx.online.NARROW_WINDOW: the past window 1 of a problem without conditional
+"""hapx.planning.window.NARROW_WINDOW: the past window 1 of a problem without conditional
 effects (hasCond/2) and without exogenous actions.
 
 Such a problem has nothing to postdict and nothing to explain; a wider window only
@@ -20,8 +20,9 @@ from __future__ import annotations
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from hapx.online import NARROW_WINDOW, postdiction_window
-from hapx.planner import encoding_files, solve_raw
+from hapx.planning.window import NARROW_WINDOW, postdiction_window
+from hapx.solver.encodings import encoding_files
+from hapx.solver.multishot import solve_raw
 from tests.reference import Problem, check_plan, failure_message
 from tests.strategies import GenProblem, problems
 from tests.test_fixed_past import _forced, _parts

@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 from hapx.api import translate
-from hapx.controller import Controller, Settings
-from hapx.world import SimulatedWorld
+from hapx.control.tree_control import Controller, Settings
+from hapx.worlds.world import SimulatedWorld
 
 DOOR = ("domains/door/domain.pddl", "domains/door/problem.pddl")
 
@@ -52,7 +52,7 @@ def test_with_optimize_the_controller_acts_on_the_optimal_plan() -> None:
 def test_what_the_initial_state_knows_is_not_postdicted(paths: bool) -> None:
     """A door known to work from the start (init) is not reported as postdicted when
     it opens; a door whose working is learned by opening it is."""
-    from hapx.online import make_controller
+    from hapx.control.path_control import make_controller
     from tests.door import DOOR as FACTS
 
     def postdicted(facts: str) -> list[dict]:

@@ -1,4 +1,4 @@
-"""The path controller (hapx.online): the case study, the door, goals that arrive,
+"""The path controller (hapx.control.path_control): the case study, the door, goals that arrive,
 the rolling programs against fresh ones, and soundness on random problems.
 
 Soundness here is judged against the simulated world itself: every literal of
@@ -21,10 +21,10 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from hapx.api import translate
-from hapx.controller import Controller, Settings
-from hapx.online import OnlineController, make_controller
-from hapx.online import _goal_literals as goal_literals
-from hapx.world import SimulatedWorld
+from hapx.control.path_control import OnlineController, make_controller
+from hapx.control.path_control import _goal_literals as goal_literals
+from hapx.control.tree_control import Controller, Settings
+from hapx.worlds.world import SimulatedWorld
 from tests.recorder import Recorder
 from tests.reference import Problem, check_plan, failure_message
 from tests.strategies import GenProblem, problems
@@ -111,7 +111,7 @@ def test_the_door() -> None:
 
 
 def test_goals_that_arrive_while_running(monkeypatch) -> None:
-    from hapx.paths import RollingPlanner
+    from hapx.planning.paths import RollingPlanner
 
     facts = translate(*BAALL)
     world = SimulatedWorld.from_file(facts, "domains/baall/world_ok.lp")
@@ -141,7 +141,7 @@ def test_goals_that_arrive_while_running(monkeypatch) -> None:
 def test_a_re_plan_is_not_hinted_what_was_executed(monkeypatch) -> None:
     """The case study's re-plans (d1 broken, d3 closed by Mary): each is told the
     actions executed so far for the goal, which hint.lp then does not hint."""
-    from hapx.paths import RollingPlanner
+    from hapx.planning.paths import RollingPlanner
 
     facts = translate(*BAALL)
     world = SimulatedWorld.from_file(facts, "domains/baall/world.lp")
@@ -288,7 +288,7 @@ def judge_run(facts: str, true: str, window: int, rolling: bool, exogenous: bool
         COUNTS["still"] += bool(state.still)
         COUNTS["beyond_window"] += sum(1 for _, t in state.knows if t < step - ctl.window)
     if ctl.rolling is not None and ctl.rolling.knowable is not None:
-        # rolling.lp's knowable/1 (hapx.reach.Reachability.knowable): no state of a
+        # rolling.lp's knowable/1 (hapx.planning.reach.Reachability.knowable): no state of a
         # truthful world knows more, so the program never had to be built again
         knowable = ctl.rolling.knowable
         for step, state in ctl.states.items():
@@ -357,7 +357,7 @@ def test_still_steps_keep_postdiction_over_many_inspections(name: str) -> None:
     d = ROOT / "tests" / "data" / name if name == "medpks5" else CONTINGENT / name
     facts = translate(str(d / "domain.pddl"), str(d / "problem.pddl"))
     size = 5 if name == "medpks5" else 10
-    from hapx.online import postdiction_window
+    from hapx.planning.window import postdiction_window
     assert postdiction_window(facts, merged=True) == 2
     assert postdiction_window(facts) == size + 2  # every step counted
     beyond = 0
@@ -500,8 +500,8 @@ def test_a_path_whose_assumption_is_now_known_false_is_given_up() -> None:
     """A path that assumed open(d1) at step 1 (and projected it there) is not kept at
     step 3 once the state knows neg(open(d1)) at step 1 (an explanation or a
     postdiction said so), even though all it projected about step 3 holds."""
-    from hapx.paths import PathPlan
-    from hapx.state import KnowledgeState
+    from hapx.planning.paths import PathPlan
+    from hapx.planning.state import KnowledgeState
 
     plan = PathPlan(start=0, horizon=5, goal_at=5, actions={},
                     assumed={1: "open(d1)"},

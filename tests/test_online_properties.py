@@ -20,9 +20,10 @@ import clingo
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from hapx.controller import Controller, Settings
-from hapx.planner import encoding_files, solve_raw
-from hapx.world import SimulatedWorld
+from hapx.control.tree_control import Controller, Settings
+from hapx.solver.encodings import encoding_files
+from hapx.solver.multishot import solve_raw
+from hapx.worlds.world import SimulatedWorld
 from tests.recorder import Recorder
 from tests.reference import Problem, check_plan
 from tests.strategies import GenProblem, problems

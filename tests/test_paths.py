@@ -1,10 +1,10 @@
-"""Path plans (encodings/path.lp) and the relaxed-reachability bound (hapx.reach).
+"""Path plans (encodings/path.lp) and the relaxed-reachability bound (hapx.planning.reach).
 
 * Soundness: a path plan's knowledge holds in every possible world that agrees with
   the path's assumed sensing results.  A path is judged by the possible-worlds
   reference as the tree it stands for: every assumed result is a split, the path
   follows the assumed side (a child branch when the assumption is negative).
-* The bound: no path plan is shorter than hapx.reach says, and when it says no
+* The bound: no path plan is shorter than hapx.planning.reach says, and when it says no
   number of steps can do, no path plan exists up to a horizon well beyond.
 """
 
@@ -13,9 +13,11 @@ from __future__ import annotations
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from hapx.paths import horizons, read_path
-from hapx.planner import encoding_files, solve_raw, split_atom
-from hapx.reach import Reachability
+from hapx.planning.paths import horizons, read_path
+from hapx.planning.reach import Reachability
+from hapx.solver.atoms import split_atom
+from hapx.solver.encodings import encoding_files
+from hapx.solver.multishot import solve_raw
 from tests.reference import Problem, check_plan, failure_message
 from tests.strategies import GenProblem, problems
 from tests.test_online_paths import true_state
@@ -153,15 +155,15 @@ AHEAD_STATS = {"plans": 0, "idle_beyond": 0, "shortest_beyond_goal": 0}
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 @given(problems())
 def test_slices_ahead_change_no_plan_length(gp: GenProblem) -> None:
-    """Slices ground ahead of the length tried (hapx.paths.AHEAD) leave every solve's
+    """Slices ground ahead of the length tried (hapx.planning.paths.AHEAD) leave every solve's
     answer as it was: the first path from the initial state of the linear ladder of
     lengths has the same status and length with none, with 2 and with 5 slices ahead,
     nothing is done after the horizon, and the steps after the horizon are the ones
     switched idle (rolling.lp's beyond/1).  The schedule ``shortest`` (one solve a
     few steps beyond the bound, minimising the goal step: encodings/goalstep.lp) finds
     a path just as short, also when it solves at a length beyond it."""
-    from hapx.paths import RollingPlanner
-    from hapx.state import update
+    from hapx.planning.paths import RollingPlanner
+    from hapx.planning.state import update
 
     consts = {"past_window": 2}
     state = update(gp.facts, None, [], 0, consts).state
@@ -210,7 +212,7 @@ def _path_at(facts: str, state, length: int, consts: dict) -> bool:
     bound not asked)."""
     import time
 
-    from hapx.paths import search, state_planner
+    from hapx.planning.paths import search, state_planner
 
     res = search(state_planner(facts, state, consts), state.step, 0, length, length, "linear",
                  time.perf_counter(), None, ahead=0)
@@ -222,14 +224,14 @@ def _path_at(facts: str, state, length: int, consts: dict) -> bool:
 @given(problems(), st.integers(0, 1 << 20))
 def test_the_bound_is_a_lower_bound_from_every_lived_state(gp: GenProblem, pick: int) -> None:
     """From every knowledge state of a lived path (the path controller against a
-    random true world), no path plan is shorter than hapx.reach says, and none exists
+    random true world), no path plan is shorter than hapx.planning.reach says, and none exists
     when it says none can: what the state knows now of a literal it keeps from being
     sensed the other way (until an action may change it), what it knows of a fluent
     no action changes, for good."""
-    from hapx.controller import Settings
-    from hapx.online import OnlineController
-    from hapx.paths import lower_bound
-    from hapx.world import SimulatedWorld
+    from hapx.control.path_control import OnlineController
+    from hapx.control.tree_control import Settings
+    from hapx.planning.paths import lower_bound
+    from hapx.worlds.world import SimulatedWorld
 
     picked = true_state(gp, pick)
     if picked is None:
@@ -264,10 +266,10 @@ def test_the_case_study_bound_knows_the_broken_door() -> None:
     action that opens it needs it not broken, which it stays): 7 steps to the
     bathroom through d2, not 5 through d1; and no path of 6 steps exists."""
     from hapx.api import translate
-    from hapx.controller import Settings
-    from hapx.online import OnlineController
-    from hapx.paths import lower_bound
-    from hapx.world import SimulatedWorld
+    from hapx.control.path_control import OnlineController
+    from hapx.control.tree_control import Settings
+    from hapx.planning.paths import lower_bound
+    from hapx.worlds.world import SimulatedWorld
 
     facts = translate("domains/baall/domain.pddl", "domains/baall/problem.pddl")
     world = SimulatedWorld.from_file(facts, "domains/baall/world.lp")
@@ -322,12 +324,12 @@ def test_hints_compared_were_not_vacuous() -> None:
 
 def test_the_rolling_planner_hints_a_relaxed_plan_but_not_what_was_done() -> None:
     """RollingPlanner.plan switches on hint/1 for the actions of the relaxed plan
-    from the state (hapx.reach), less the ``done`` ones (the controller's actions
+    from the state (hapx.planning.reach), less the ``done`` ones (the controller's actions
     executed for this goal: the relaxation cannot see that doing one again tells
     nothing new, medpks010's second stain)."""
     from hapx.api import translate
-    from hapx.paths import RollingPlanner, reachability
-    from hapx.state import update
+    from hapx.planning.paths import RollingPlanner, reachability
+    from hapx.planning.state import update
 
     facts = translate("domains/baall/domain.pddl", "domains/baall/problem.pddl")
     state = update(facts, None, [], 0, {}).state
@@ -347,13 +349,13 @@ UNHINTED = {"plans": 0, "unhinted": 0}
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 @given(problems())
 def test_a_search_that_drops_its_hints_finds_the_same_shortest_path(gp: GenProblem) -> None:
-    """hapx.paths._solve: a hinted solve that has not ended within HINT_CONFLICTS
+    """hapx.planning.paths._solve: a hinted solve that has not ended within HINT_CONFLICTS
     conflicts goes on without the hints, for a better model than its best (or any);
     with a budget of 1 conflict (nearly every solve goes on), the schedule
     ``shortest`` still finds a path exactly as short as the ladder of lengths."""
-    import hapx.paths as paths
-    from hapx.paths import RollingPlanner
-    from hapx.state import update
+    import hapx.planning.paths as paths
+    from hapx.planning.paths import RollingPlanner
+    from hapx.planning.state import update
 
     consts = {"past_window": 2}
     state = update(gp.facts, None, [], 0, consts).state
@@ -387,8 +389,8 @@ def test_a_goal_outside_knowable_gets_a_program_without_it(monkeypatch) -> None:
     the program without knowable/1 and plans for the whole goal, as without the
     restriction."""
     from hapx.api import translate
-    from hapx.paths import RollingPlanner, reachability
-    from hapx.state import update
+    from hapx.planning.paths import RollingPlanner, reachability
+    from hapx.planning.state import update
 
     facts = translate("domains/baall/domain.pddl", "domains/baall/problem.pddl")
     state = update(facts, None, [], 0, {}).state

@@ -1,7 +1,7 @@
 """Property tests: the planner is sound under the possible-worlds semantics.
 
 For random small problems (tests/strategies.py), every answer set that
-``hapx.planner.solve_models`` returns at horizons 1..3 is judged by the
+``hapx.planning.oneshot.solve_models`` returns at horizons 1..3 is judged by the
 reference (tests/reference.py): every ``knows(L,T,T1,B)`` holds at T in every
 world that agrees with B's sensing results before T1, every occurrence is
 executable in every world reaching it, and every goal leaf has the goal in
@@ -15,7 +15,7 @@ import time
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from hapx.planner import solve_models  # never skipped: soundness is the release blocker
+from hapx.planning.oneshot import solve_models  # never skipped: soundness is the release blocker
 from tests.door import DOOR
 from tests.reference import Problem, check_plan, failure_message, postdictive
 from tests.strategies import GenProblem, problems

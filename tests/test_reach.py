@@ -1,4 +1,4 @@
-"""Regression tests of the relaxed-reachability bound (hapx.reach); the property
+"""Regression tests of the relaxed-reachability bound (hapx.planning.reach); the property
 (the bound never exceeds the first path plan's length) is in tests/test_paths.py."""
 
 from __future__ import annotations
@@ -7,9 +7,10 @@ import clingo
 import pytest
 from hypothesis import HealthCheck, given, settings
 
-from hapx.paths import read_path
-from hapx.planner import encoding_files, solve_raw
-from hapx.reach import Reachability
+from hapx.planning.paths import read_path
+from hapx.planning.reach import Reachability
+from hapx.solver.encodings import encoding_files
+from hapx.solver.multishot import solve_raw
 from tests.strategies import GenProblem, problems
 
 #: Found by test_the_bound_is_a_lower_bound: act0 senses open(d1) and has an effect
@@ -71,9 +72,10 @@ def _atoms(facts: str) -> list[clingo.Symbol]:
 
 _RELAXED = """
 import sys
-from hapx import api, paths
-from hapx.explain import without_goals
-from hapx.state import update
+from hapx import api
+from hapx.planning import paths
+from hapx.planning.explain import without_goals
+from hapx.planning.state import update
 d = sys.argv[1]
 facts = api.translate(d + "/domain.pddl", d + "/problem.pddl")
 state = update(without_goals(facts), None, [], 0, {}).state

@@ -8,7 +8,8 @@ from pathlib import Path
 import pytest
 
 from hapx import render
-from hapx.render import complement, plan_dot, plan_tree, plan_tree_text, write_dot
+from hapx.model.literal import complement
+from hapx.render import plan_dot, plan_tree, plan_tree_text, write_dot
 
 
 def occ(action: str, step: int, branch: int = 0) -> dict:

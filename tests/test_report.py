@@ -19,7 +19,8 @@ REPO = Path(__file__).resolve().parents[1]
 BAALL = ["domains/baall/domain.pddl", "domains/baall/problem.pddl"]
 DOOR = ["domains/door/domain.pddl", "domains/door/problem.pddl"]
 
-#: A path controller's events (hapx.online), cut down from the door with a broken opener.
+#: A path controller's events (hapx.control.path_control), cut down from the door with a
+#: broken opener.
 PATH_RUN = [
     {"event": "sensed", "literal": "neg(open(d1))", "step": 0},  # monitoring, before acting
     {"event": "plan", "horizon": 2, "strength": None, "ms": 5.0, "actions": 2, "from": 0,
@@ -38,7 +39,7 @@ PATH_RUN = [
     {"event": "goal", "step": 3},
 ]
 
-#: A tree controller's events (hapx.controller): the run follows the split into branch 1.
+#: A tree controller's events (hapx.control.tree_control): the run follows the split into branch 1.
 TREE_PLAN = {
     "event": "plan", "horizon": 3, "strength": 50, "ms": 9.0, "m_value": 0, "exogenous": 0,
     "actions": 4, "from": 0, "branch": 0,

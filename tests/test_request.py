@@ -9,9 +9,9 @@ from pathlib import Path
 import pytest
 
 from hapx.api import plan_facts, translate
-from hapx.controller import Settings
-from hapx.online import make_controller
-from hapx.world import SimulatedWorld
+from hapx.control.path_control import make_controller
+from hapx.control.tree_control import Settings
+from hapx.worlds.world import SimulatedWorld
 from translator import InputError, translate_text
 
 REPO = Path(__file__).resolve().parents[1]
@@ -108,7 +108,7 @@ def _state_at(facts: str, step: int, consts: dict):
     """The lived path's state after ``step`` idle steps from the initial state."""
     import clingo
 
-    from hapx.state import update
+    from hapx.planning.state import update
 
     idle = [clingo.Function("idle", [clingo.Number(t), clingo.Number(0)]) for t in range(step)]
     return update(facts, None, idle, step, consts, 0).state
@@ -116,7 +116,7 @@ def _state_at(facts: str, step: int, consts: dict):
 
 def _paths(consts: dict, used: int = 0, step: int = 0):
     """The path plan of plan_path and of the rolling program, from ``step``."""
-    from hapx.paths import RollingPlanner, plan_path
+    from hapx.planning.paths import RollingPlanner, plan_path
 
     facts = translate(DOMAIN, TWO)
     consts = {"past_window": 2, **consts}
@@ -241,8 +241,8 @@ def test_requests_keep_the_ladder_of_lengths() -> None:
     solve at a longer length does not answer for the shorter ones: the schedule
     ``shortest`` is refused for a problem with requestable actions, and the path
     controller tries the lengths one by one there (``hinted``)."""
-    from hapx.online import OnlineController
-    from hapx.paths import RollingPlanner, shortest_applies
+    from hapx.control.path_control import OnlineController
+    from hapx.planning.paths import RollingPlanner, shortest_applies
 
     facts = translate(DOMAIN, TWO)
     assert not shortest_applies(facts)

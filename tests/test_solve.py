@@ -1,4 +1,4 @@
-"""The solver layer (hapx/solve.py) and the typed plan (hapx/plan.py)."""
+"""The solver layer (hapx/solver/solve.py) and the typed plan (hapx/model/plan.py)."""
 
 from __future__ import annotations
 
@@ -8,8 +8,16 @@ import time
 import clingo
 import pytest
 
-from hapx.plan import Plan
-from hapx.solve import NO_PLAN, PLAN, TIMEOUT, Solver, facts_of, options, split_dl_options
+from hapx.model.plan import Plan
+from hapx.solver.solve import (
+    NO_PLAN,
+    PLAN,
+    TIMEOUT,
+    Solver,
+    facts_of,
+    options,
+    split_dl_options,
+)
 
 #: A pigeon-hole problem: 14 pigeons, 13 holes.  No model, and clasp needs far longer than
 #: the tests wait to prove it (minutes), so a short time-out always ends the search.

@@ -19,7 +19,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from hapx.api import translate
-from hapx.planner import encoding_files, solve_raw
+from hapx.solver.encodings import encoding_files
+from hapx.solver.multishot import solve_raw
 from tests.strategies import GenProblem, problems
 
 COMPARED = {"programs": 0, "models": 0}

@@ -1,4 +1,4 @@
-"""The first slices ground as one ``upto(hi)`` instance (hapx/incremental.py,
+"""The first slices ground as one ``upto(hi)`` instance (hapx/solver/incremental.py,
 ``Planner.extend``) give the program that the first slice alone (``upto(start)``)
 and one ``step(t)`` instance per slice after it give:
 the same atoms and the same answer sets (their brave and cautious consequences), and
@@ -12,10 +12,11 @@ import clingo
 from hypothesis import HealthCheck, given, settings
 
 from hapx import api
-from hapx.explain import without_goals
-from hapx.paths import PATH_ENCODINGS, ROLLING_ENCODINGS
-from hapx.planner import Planner, encoding_files
-from hapx.state import rolling_consts, update
+from hapx.planning.explain import without_goals
+from hapx.planning.paths import PATH_ENCODINGS, ROLLING_ENCODINGS
+from hapx.planning.state import rolling_consts, update
+from hapx.solver.encodings import encoding_files
+from hapx.solver.multishot import Planner
 from tests.answers import consequences
 from tests.strategies import GenProblem, problems
 
@@ -87,7 +88,7 @@ def test_random_problems_tree_program(gp: GenProblem) -> None:
 
 
 def test_the_upto_part_is_there() -> None:
-    from hapx.planner import _incremental
+    from hapx.solver.multishot import _incremental
 
     text = _incremental(tuple(BASE))
     assert "#program upto(hi)." in text

@@ -1,4 +1,4 @@
-"""Still steps (hapx.state.KnowledgeState.still): a step over which the world stood
+"""Still steps (hapx.planning.state.KnowledgeState.still): a step over which the world stood
 still (nothing with an effect proposition executed, no exogenous action in the
 problem) is merged with the step after it, so the window of W steps reaches back
 over W steps at which something may have changed.
@@ -16,9 +16,15 @@ import clingo
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from hapx.solve import facts_of
-from hapx.state import KnowledgeState, RollingUpdate, state_externals, still_steps, update
-from hapx.world import SimulatedWorld, WorldError
+from hapx.planning.state import (
+    KnowledgeState,
+    RollingUpdate,
+    state_externals,
+    still_steps,
+    update,
+)
+from hapx.solver.solve import facts_of
+from hapx.worlds.world import SimulatedWorld, WorldError
 from tests.strategies import GenProblem, problems
 from tests.test_online_paths import true_state
 
@@ -102,7 +108,7 @@ def judge(state: KnowledgeState, world: SimulatedWorld, facts: str, true: str,
 def test_the_merged_narratives_were_not_vacuous() -> None:
     """Runs after the property above (derandomized: the same counts every run): states
     with merged still steps, knowledge about steps before the window, and states that
-    no longer cover the initial step (hapx.state.KnowledgeState.initial_step)."""
+    no longer cover the initial step (hapx.planning.state.KnowledgeState.initial_step)."""
     print(f"\nmerged narratives: {COUNTS}")
     assert COUNTS["narratives"] >= 30, COUNTS
     assert COUNTS["merged"] >= 100, COUNTS

@@ -1,4 +1,5 @@
-"""Time: durations and deadlines (translator), encodings/time.lp and hapx.timed (clingo-dl).
+"""Time: durations and deadlines (translator), encodings/time.lp and hapx.planning.timed
+(clingo-dl).
 
 The spec-test DSL runs plain clingo, which cannot ground ``&diff`` atoms, so the
 timed encoding is tested here, on the plan objects that ``plan_timed`` returns.
@@ -15,10 +16,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from hapx.incremental import split_parts
-from hapx.planner import encoding_files
-from hapx.planner import plan as plan_untimed
-from hapx.timed import path_nodes, plan_timed, split_dl_options, start_times_text
+from hapx.planning.oneshot import plan as plan_untimed
+from hapx.planning.timed import path_nodes, plan_timed, start_times_text
+from hapx.solver.encodings import encoding_files
+from hapx.solver.incremental import split_parts
+from hapx.solver.solve import split_dl_options
 from translator import InputError, translate_files, translate_text
 
 REPO = Path(__file__).resolve().parents[1]

@@ -15,8 +15,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from hapx.api import translate
-from hapx.controller import Controller, Settings
-from hapx.world import SimulatedWorld
+from hapx.control.tree_control import Controller, Settings
+from hapx.worlds.world import SimulatedWorld
 
 REPO = Path(__file__).resolve().parents[1]
 COMMUTE = REPO / "domains" / "commute"

@@ -1,10 +1,10 @@
-"""Tests of the simulated world (hapx.world) the online controller acts in."""
+"""Tests of the simulated world (hapx.worlds.world) the online controller acts in."""
 
 from __future__ import annotations
 
 import pytest
 
-from hapx.world import Outcome, SimulatedWorld, World, WorldError
+from hapx.worlds.world import Outcome, SimulatedWorld, World, WorldError
 from tests.door import DOOR
 from translator import InputError
 

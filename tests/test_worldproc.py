@@ -22,10 +22,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from hapx.api import translate
-from hapx.controller import Controller, Settings
-from hapx.online import OnlineController
-from hapx.world import SimulatedWorld
-from hapx.worldproc import END_GRACE, ProcessWorld, WorldFault, fluents_of
+from hapx.control.path_control import OnlineController
+from hapx.control.tree_control import Controller, Settings
+from hapx.worlds.process import END_GRACE, ProcessWorld, WorldFault, fluents_of
+from hapx.worlds.world import SimulatedWorld
 
 ROOT = Path(__file__).resolve().parents[1]
 FAULTY = ROOT / "tests" / "worlds" / "faulty_world.py"

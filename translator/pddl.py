@@ -466,7 +466,7 @@ class Reader:
     def read_problem(self, nodes: list[Node], file: str) -> None:
         self.file = file
         _, sections = self._define(nodes, "problem")
-        # :hidden (CLG): the true states of a world, for hapx.world, not for planning
+        # :hidden (CLG): the true states of a world, for hapx.worlds.world, not for planning
         known = (":domain", ":requirements", ":objects", ":init", ":goal", ":maintain",
                  ":deadline", ":hidden")
         for section in sections:

@@ -21,8 +21,9 @@ from pathlib import Path
 import clingo
 
 from hapx.api import plan_facts, translate
-from hapx.planner import DEFAULT_OPTIONS, encoding_files
-from hapx.timed import TimedSolver
+from hapx.planning.timed import TimedSolver
+from hapx.solver.encodings import encoding_files
+from hapx.solver.solve import DEFAULT_OPTIONS
 
 ROOT = Path(__file__).resolve().parents[2]
 

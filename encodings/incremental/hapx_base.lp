@@ -1,5 +1,5 @@
 % The multi-shot form of hapx_base.lp, as
-% hapx.incremental derives it (``make docs`` writes this file; do not edit).
+% hapx.solver.incremental derives it (``make docs`` writes this file; do not edit).
 % Run it with: clingo THIS_FILE FACTS -c imax=N
 #include <incmode>.
 #program base.

@@ -12,9 +12,9 @@
 * ``facts_of(text)``: the one reader of a problem's facts (SPEC §2), ground once per
   text and process, indexed by signature.
 
-The planner (``hapx.planner``), the timed planner (``hapx.timed``), the expansion's
-tree check (``hapx.expand``), the controllers (through ``Planner``) and the spec
-runner (``spec_tests/runner.py``) all solve through this module.
+The planner (``hapx.planning.oneshot``), the timed planner (``hapx.planning.timed``), the
+expansion's tree check (``hapx.planning.expand``), the controllers (through ``Planner``) and
+the spec runner (``spec_tests/runner.py``) all solve through this module.
 """
 
 from __future__ import annotations
@@ -209,7 +209,7 @@ class Solver:
         stop the search (the result is then a plan, not a time-out).  ``settle``: once
         a model is found, search at most this many seconds more for a better one
         (optimisation with a budget: the best model so far is the plan).  ``stop``: the
-        search is cancelled as soon as it is set (hapx.acting: the world answered while
+        search is cancelled as soon as it is set (hapx.control.acting: the world answered while
         the controller planned ahead), a time-out unless a model was found.
         ``good_enough``: an optimisation ends at a model whose cost is at most this
         (clasp's --opt-stop, compared level by level from the highest): a lower bound
@@ -334,7 +334,7 @@ _DERIVED: dict[str, tuple[str, frozenset[tuple[str, int]]]] = {}
 
 def derive_facts(text: str, source: str, dropped: Iterable[tuple[str, int]]) -> None:
     """Say that ``text`` is the facts of ``source`` without the atoms of ``dropped``
-    (hapx.explain.without_goals, when it filtered facts line by line): facts_of(text)
+    (hapx.planning.explain.without_goals, when it filtered facts line by line): facts_of(text)
     is then read from facts_of(source) instead of being ground again (grounding the
     facts once more is a noticeable part of every controller's start)."""
     if len(_DERIVED) > 64:

@@ -9,12 +9,12 @@ actions (``encodings/explain.lp``); with ``optimize`` the plans are chosen by th
 seed's quality criteria (``encodings/quality.lp``) while acting.
 
 The controller is in three parts: this loop (act, feed the world's answers back,
-keep or re-plan, events), the online solver it feeds (``hapx.tree_solver``:
+keep or re-plan, events), the online solver it feeds (``hapx.control.tree_solver``:
 ``TreeSolver`` and its plans, ``Model``) and the deadline bookkeeping
-(``hapx.deadlines``).  The path controller of ``hapx.online`` is the default for
-weak goals; this one serves --optimize, time and --from-scratch.
+(``hapx.control.deadlines``).  The path controller of ``hapx.control.path_control`` is the
+default for weak goals; this one serves --optimize, time and --from-scratch.
 
-The controller talks to the world only through ``hapx.world.World``
+The controller talks to the world only through ``hapx.worlds.world.World``
 (``monitor(step)``, ``execute(step, actions)``), so a robot can replace the
 simulator.  Events (SPEC §3) go to a callback as dictionaries.
 """
@@ -27,13 +27,19 @@ from dataclasses import dataclass
 
 import clingo
 
-from hapx.acting import Acting, thinks
-from hapx.deadlines import Deadlines
-from hapx.explain import abnormal_fluents
-from hapx.planner import Planner
-from hapx.solve import facts_of
-from hapx.tree_solver import SPARE_IDS, Model, TreeSolver, follow  # noqa: F401 (re-exported)
-from hapx.world import World, WorldError
+from hapx.control.acting import Acting, thinks
+from hapx.control.deadlines import Deadlines
+from hapx.control.tree_solver import Model, TreeSolver, follow
+from hapx.planning.explain import (
+    abnormal_fluents,
+    abnormality_knowledge,
+    earliest_steps,
+    explain,
+    initial_abnormalities,
+)
+from hapx.solver.multishot import Planner
+from hapx.solver.solve import facts_of
+from hapx.worlds.world import World, WorldError
 
 Event = dict
 
@@ -46,7 +52,7 @@ class Settings:
     optimize: bool = False
     opt_budget: float = 1.0  # seconds of optimisation per re-plan after the first model
     budget: float = 120.0  # wall clock for the whole run
-    # Planning while acting (hapx.acting): while the world executes a step, the tree
+    # Planning while acting (hapx.control.acting): while the world executes a step, the tree
     # controller extends the horizon (the seed's extension) and keeps a stronger plan,
     # the path controller prepares the plan for the sensing outcome its path does not
     # assume.  None: when the world takes time (act_seconds, a world process that
@@ -61,7 +67,7 @@ class Settings:
     # Knowledge about at most past_window steps back (hapx_base.lp); -1: no bound.
     past_window: int = -1
     options: Sequence[str] = ()
-    # Path plans from the knowledge state (hapx.online, the default for weak online
+    # Path plans from the knowledge state (hapx.control.path_control, the default for weak online
     # planning); False: the tree controller below.  optimize, time and from_scratch
     # always use the tree controller.
     paths: bool | None = None
@@ -71,7 +77,7 @@ class Settings:
     # The path controller: merge the steps over which the world stood still (sensing
     # and idle steps of a problem without exogenous actions) with the step after them,
     # so that the window counts only the steps at which something may have changed
-    # (hapx.state.KnowledgeState.still).  False: the window counts every step.
+    # (hapx.planning.state.KnowledgeState.still).  False: the window counts every step.
     merge_still: bool = True
 
 
@@ -108,7 +114,7 @@ class Controller:
         self.think_next = 0
         self.must_replan = False  # the narrative lost something the plan counted on
 
-    # -- the problem and the solver (hapx.tree_solver) -------------------------------
+    # -- the problem and the solver (hapx.control.tree_solver) -------------------------------
     @staticmethod
     def _read_problem(facts: str) -> tuple[set[str], list[tuple[clingo.Symbol, int]], bool]:
         """Exogenous actions, deadlines (literal, seconds), whether there are durations."""
@@ -187,7 +193,6 @@ class Controller:
         step, branch = 0, 0
         # what the initial state knows (the first plan's knowledge at step 0 about step
         # 0) is no postdiction: counted as reported, once
-        from hapx.explain import initial_abnormalities
 
         reported = initial_abnormalities(model.atoms, self.abnormal)
         while True:
@@ -399,7 +404,7 @@ class Controller:
                     return False
         return model.reaches_goal_below(step, branch)
 
-    # -- time (hapx.deadlines) ------------------------------------------------------
+    # -- time (hapx.control.deadlines) ------------------------------------------------------
     @property
     def clock(self) -> int:
         return self.timeline.clock
@@ -413,7 +418,7 @@ class Controller:
         return self.timeline.took
 
     def arrivals(self, model: Model, step: int, branch: int) -> list[dict]:
-        """Per deadline: when its literal becomes known at the latest (hapx.deadlines)."""
+        """Per deadline: when its literal becomes known at the latest (hapx.control.deadlines)."""
         return self.timeline.arrivals(model, step, branch, self.path)
 
     def _missed(self, model: Model, step: int) -> str | None:
@@ -453,14 +458,12 @@ class Controller:
         }
         if self.timed and self.deadlines:
             event["deadlines"] = self.arrivals(model, step, branch)
-        if acting is not None:  # found while the actions of this step ran (hapx.acting)
+        if acting is not None:  # found while the actions of this step ran (hapx.control.acting)
             event["acting"] = acting
         self.emit(event)
 
     def _report(self, model: Model, step: int, branch: int, reported: set[str]) -> None:
         """Postdicted abnormalities and abduced exogenous actions, once each."""
-        from hapx.explain import abnormality_knowledge, earliest_steps
-
         known = abnormality_knowledge(model.atoms, step, {branch}, self.abnormal)
         for (lit, _), earliest in sorted(earliest_steps(known).items()):
             if earliest < step and lit not in reported:
@@ -481,8 +484,6 @@ class Controller:
 
     def _explain_failure(self, step: int, branch: int) -> None:
         """No plan: still say what the narrative tells (postdictions, explanations)."""
-        from hapx.explain import explain
-
         narrative = "".join(f"{a}." for a in self.narrative)
         result = explain(
             self.facts, narrative, step, self.s.max_branch, self.s.max_exo, self.s.exo_mod

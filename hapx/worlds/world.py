@@ -3,7 +3,7 @@
 A real robot (or a ROS bridge) implements :class:`World`; :class:`SimulatedWorld`
 implements it from the problem's facts (SPEC §2) and a world file (SPEC §3):
 
-    from hapx.world import SimulatedWorld
+    from hapx.worlds.world import SimulatedWorld
     world = SimulatedWorld.from_file(facts, "domains/door/world.lp")
     world.monitor(0)                       # ['...'] literals of the monitored fluents at 0
     out = world.execute(0, ["doopen(d1)"])  # Outcome(sensed=[...], took={...}, failed=[...])
@@ -22,7 +22,6 @@ World file: ASP facts ``true(F).`` (F true at step 0, every other fluent false),
 
 from __future__ import annotations
 
-import re
 import time
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -32,7 +31,8 @@ from typing import Protocol
 import clingo
 import clingo.ast as cast
 
-from hapx.solve import facts_of
+from hapx.solver.solve import facts_of
+from hapx.solver.statements import parse_statements
 from translator import HiddenLiteral, InputError, hidden_state
 
 __all__ = [
@@ -40,10 +40,8 @@ __all__ = [
     "SimulatedWorld",
     "World",
     "WorldError",
-    "ascii_facts",
     "is_pddl_world",
     "load_world",
-    "parse_statements",
 ]
 
 
@@ -105,14 +103,11 @@ def _uniq(items: Iterable) -> list:
     return list(dict.fromkeys(items))
 
 
-_LOG_POS = re.compile(r":(\d+):(\d+)(?:-[\d:]+)?:\s*(?:error|info|warning):\s*(.*)", re.S)
-
-
 class _Problem:
     """The facts of SPEC §2 that the simulation needs, read from the grounded facts."""
 
     def __init__(self, facts: str) -> None:
-        read = facts_of(facts)  # hapx.solve: ground once, shared with the controller
+        read = facts_of(facts)  # hapx.solver.solve: ground once, shared with the controller
         self.fluents: set[Symbol] = set()
         self.actions: set[Symbol] = set()
         self.exogenous: set[Symbol] = set()
@@ -193,56 +188,6 @@ def _term(node: cast.AST) -> Symbol | None:
     return None
 
 
-_CONTROL = re.compile(r"[\x00-\x08\x0e-\x1f\x7f]")
-
-
-def ascii_facts(text: str, file: str) -> str:
-    """``text`` made safe for clingo's parser: InputError for binary data and for a
-    character beyond ASCII outside a ``%`` comment (facts of hapx terms are ASCII; clingo
-    5.8 aborts the process on a message that quotes a cut UTF-8 character), and each
-    such character inside a comment replaced by a blank (columns stay true)."""
-    lines = text.removeprefix("\ufeff").split("\n")
-    for number, line in enumerate(lines, start=1):
-        bad = _CONTROL.search(line)
-        if bad:
-            raise InputError(file, number, bad.start() + 1,
-                             f"binary data: control character U+{ord(bad.group()):04X}")
-        if line.isascii():
-            continue
-        comment = line.find("%")
-        for column, char in enumerate(line, start=1):
-            if not char.isascii() and (comment < 0 or column - 1 < comment):
-                raise InputError(file, number, column, f"character {char!r} is not ASCII "
-                                 "(ASP facts of hapx terms are ASCII; others only in % comments)")
-        lines[number - 1] = "".join(c if c.isascii() else " " for c in line)
-    return "\n".join(lines)
-
-
-def parse_statements(text: str, file: str, what: str = "world file") -> list[cast.AST]:
-    """The statements of an ASP file (a world, a narrative), read by clingo's parser;
-    a syntax error is an InputError at clingo's line and column.  Statements are
-    checked by the caller afterwards: an exception raised inside clingo's callback
-    would not come out as itself."""
-    text = ascii_facts(text, file)
-    stmts: list[cast.AST] = []
-    messages: list[str] = []
-
-    def logger(_code: clingo.MessageCode, message: str) -> None:
-        messages.append(message)
-
-    try:
-        cast.parse_string(text, stmts.append, logger=logger)
-    except RuntimeError as exc:
-        for msg in messages:
-            m = _LOG_POS.search(msg)
-            if m:
-                raise InputError(
-                    file, int(m.group(1)), int(m.group(2)), m.group(3).strip()
-                ) from None
-        raise InputError(file, 1, 1, f"cannot parse {what}: {exc}") from None
-    return stmts
-
-
 def _parse_world(text: str, file: str) -> list[_Fact]:
     """The facts of a world file with their positions; InputError for anything else."""
     stmts = parse_statements(text, file)
@@ -287,7 +232,7 @@ class SimulatedWorld:
     conditional effects evaluated at their step; preconditions, if any, must hold).
     ``act_seconds``: real seconds that ``execute`` takes for a step at which the agent
     acts (a sleep; idle steps take none), so that the controller plans while it acts
-    (hapx.acting; ``online --act-seconds S``).  It does not change ``took``.
+    (hapx.control.acting; ``online --act-seconds S``).  It does not change ``took``.
     """
 
     def __init__(

@@ -27,8 +27,12 @@ from dataclasses import dataclass, field
 
 import clingo
 
-from hapx.planner import NO_CLEANUP, Planner, encoding_files, shown_atoms
-from hapx.solve import TOTALS
+from hapx.model.literal import complement
+from hapx.planning.explain import plain_facts
+from hapx.solver.atoms import shown_atoms
+from hapx.solver.encodings import encoding_files
+from hapx.solver.multishot import NO_CLEANUP, Planner
+from hapx.solver.solve import TOTALS, facts_of
 
 #: The encodings of a state update.
 UPDATE_ENCODINGS = ("hapx_base", "online", "explain", "state", "path", "update", "request")
@@ -130,8 +134,6 @@ def still_steps(facts: str) -> frozenset[str] | None:
     """The actions that may change the world (those with an effect proposition), or
     None when the world may change at any step (the problem has exogenous actions,
     ea/1, or requestable ones): then no step is still."""
-    from hapx.solve import facts_of
-
     f = facts_of(facts)
     if f.atoms("ea", 1) or f.atoms("requestable", 1):
         return None
@@ -234,10 +236,6 @@ def initial_state(facts: str) -> KnowledgeState | None:
     known about step 0 and about the initial state (knowsInit/3); when two of them
     are complementary the program reports the contradiction.  Facts that are not
     plain facts (rules, choices, externals) go to the program too."""
-    from hapx.explain import plain_facts
-    from hapx.plan import complement
-    from hapx.solve import facts_of
-
     if not plain_facts(facts):
         return None
     read = facts_of(facts)
@@ -287,7 +285,7 @@ def _solve_update(
 ) -> Update:
     best: list[list[clingo.Symbol]] = []
     solving = time.perf_counter()
-    # a synchronous solve, not hapx.solve.Solver.solve's asynchronous one: an update has
+    # a synchronous solve, not hapx.solver.solve.Solver.solve's asynchronous one: an update has
     # no time-out, and a thread per solve would cost a large share of a short update
     with ctl.solve(yield_=True) as handle:
         for model in handle:
@@ -437,7 +435,7 @@ class RollingUpdate:
         self.window, self.steps = window, steps
         all_consts = {**rolling_consts(consts, window), "show_past": -1}
         self.planner = Planner(facts, encoding_files(ROLLING_UPDATE), all_consts, ())
-        self.planner.ctl.enable_cleanup = not NO_CLEANUP  # as hapx.paths.RollingPlanner
+        self.planner.ctl.enable_cleanup = not NO_CLEANUP  # as hapx.planning.paths.RollingPlanner
         self.planner.extend(window + steps)
         self.on: set[clingo.Symbol] = set()
         self.literals: dict[clingo.Symbol, int] = {}  # switch_externals' look-ups

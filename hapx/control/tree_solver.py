@@ -1,6 +1,6 @@
-"""The online solver of the tree controller (``hapx.controller``).
+"""The online solver of the tree controller (``hapx.control.tree_control``).
 
-One multi-shot solver (``hapx.planner.Planner``) over hapx_base.lp + online.lp +
+One multi-shot solver (``hapx.solver.multishot.Planner``) over hapx_base.lp + online.lp +
 explain.lp + request.lp (+ quality.lp with ``optimize``, + time.lp with durations
 or deadlines), that the controller feeds with the lived narrative (``exec/3``,
 ``idle/2``, ``sensed/2``: the ``#external`` atoms of online.lp, made true as they
@@ -11,12 +11,12 @@ happen) and asks for plans:
 * ``plan_from(low)``: the first horizon from ``low`` on with a plan (iterative
   deepening); ``plan_growing``: the same, doubling the branch ids when they ran out;
 * ``search_while(horizon, stop, key)``: the search while the robot acts, cancelled
-  when ``stop`` is set (hapx.acting); ``judge(model, ...)``: the current plan with
+  when ``stop`` is set (hapx.control.acting); ``judge(model, ...)``: the current plan with
   the narrative now.
 
 A plan is a ``Model``: the answer set's atoms, its SPEC §3 plan object and its tree
-(``hapx.plan.Plan``).  The controller (the loop) and the deadline bookkeeping
-(``hapx.deadlines``) are elsewhere.
+(``hapx.model.plan.Plan``).  The controller (the loop) and the deadline bookkeeping
+(``hapx.control.deadlines``) are elsewhere.
 """
 
 from __future__ import annotations
@@ -29,8 +29,9 @@ from typing import Any
 
 import clingo
 
-from hapx.plan import Plan
-from hapx.planner import Planner, encoding_files, maintenance_goals, plan_from_atoms
+from hapx.model.plan import Plan, maintenance_goals, plan_from_atoms
+from hapx.solver.encodings import encoding_files
+from hapx.solver.multishot import Planner
 
 #: Branch ids kept free beyond the current branch when re-planning (``spare_ids``).
 SPARE_IDS = 2
@@ -123,7 +124,7 @@ class TreeSolver:
         self.facts = facts
         self.s = settings
         self.timed = timed
-        self.took = took  # (step, branch, seconds) of every executed node (hapx.deadlines)
+        self.took = took  # (step, branch, seconds) of every executed node (hapx.control.deadlines)
         self.remaining = remaining  # seconds left of the run's budget
         names = ["hapx_base", "online", "explain", "request"]
         names += ["quality"] if settings.optimize else []

@@ -18,10 +18,11 @@ from collections.abc import Collection
 import clingo
 from clingo import ast
 
-from hapx.plan import fluent_of
-from hapx.planner import encoding_files, solve_raw
-from hapx.solve import derive_facts, facts_of
-from hapx.world import parse_statements
+from hapx.model.literal import fluent_of
+from hapx.solver.encodings import encoding_files
+from hapx.solver.multishot import solve_raw
+from hapx.solver.solve import derive_facts, facts_of
+from hapx.solver.statements import parse_statements
 from translator import InputError
 
 NARRATIVE = {("exec", 3), ("sensed", 2), ("idle", 2)}

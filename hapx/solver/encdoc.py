@@ -33,7 +33,7 @@ rules read with clingo's own parser, ``clingo.ast``):
   read first); another file that mentions it says so in a plain ``%`` comment.
 
 ``markdown(encodings)`` is docs/PREDICATES.md (``make docs`` writes it; a test
-checks that it is up to date): ``python -m hapx.encdoc [DIR]`` prints it.
+checks that it is up to date): ``python -m hapx.solver.encdoc [DIR]`` prints it.
 """
 
 from __future__ import annotations
@@ -294,9 +294,9 @@ def markdown(encodings: Sequence[Encoding]) -> str:
         "# The encodings: files, constants, predicates",
         "",
         "Generated from the comments of `encodings/*.lp` by `make docs`",
-        "(`python -m hapx.encdoc`); `make check` fails when it is out of date or when a",
+        "(`python -m hapx.solver.encdoc`); `make check` fails when it is out of date or when a",
         "header names a predicate that its file does not define, show or read as it claims",
-        "(hapx/encdoc.py).  Do not edit by hand.",
+        "(hapx/solver/encdoc.py).  Do not edit by hand.",
         "",
     ]
     shown = {x for enc in encodings for x in enc.shown if x[0]}  # not `#show.` itself
@@ -358,8 +358,8 @@ def markdown(encodings: Sequence[Encoding]) -> str:
     return "\n".join(lines).rstrip("\n") + "\n"
 
 
-if __name__ == "__main__":  # python -m hapx.encdoc [DIR]: docs/PREDICATES.md on stdout
-    from hapx.planner import ENCODINGS
+if __name__ == "__main__":  # python -m hapx.solver.encdoc [DIR]: docs/PREDICATES.md on stdout
+    from hapx.solver.encodings import ENCODINGS
 
     directory = Path(sys.argv[1]) if len(sys.argv) > 1 else ENCODINGS
     sys.stdout.write(markdown(read_encodings(directory)))

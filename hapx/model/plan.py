@@ -18,7 +18,7 @@ planner and the pictures ask of a tree:
 * ``tree()``: the plan as linked ``Node`` objects for drawing (``hapx.render``).
 
 A plan node is a pair (step, branch).  Branch 0 starts at step 0 (a path plan of
-``hapx.online``: at ``start``); a child branch created by a split at step T starts at
+``hapx.control.path_control``: at ``start``); a child branch created by a split at step T starts at
 step T+1 and shares its parent's path up to T.  At a split the sensing outcome
 ``neg(F)`` goes to the child branch and ``F`` stays in the parent.
 """
@@ -28,9 +28,16 @@ from __future__ import annotations
 import functools
 import itertools
 from collections import defaultdict
-from collections.abc import Collection
+from collections.abc import Collection, Iterable
 from dataclasses import dataclass, field
 from typing import Any
+
+import clingo
+
+from hapx.model.literal import complement, fluent_of  # noqa: F401 (re-exported)
+from hapx.model.postdiction import postdicted_in
+from hapx.solver.atoms import shown_atoms
+from hapx.solver.solve import facts_of
 
 
 @dataclass
@@ -52,20 +59,6 @@ class Node:
     @property
     def is_leaf(self) -> bool:
         return self.goal is not None
-
-
-def complement(literal: str) -> str:
-    """``neg(F)`` for ``F`` and ``F`` for ``neg(F)``."""
-    if literal.startswith("neg(") and literal.endswith(")"):
-        return literal[4:-1]
-    return f"neg({literal})"
-
-
-def fluent_of(literal: str) -> str:
-    """``F`` for ``F`` and for ``neg(F)``."""
-    if literal.startswith("neg(") and literal.endswith(")"):
-        return literal[4:-1]
-    return literal
 
 
 def plan_tree(plan: dict[str, Any]) -> Node | None:
@@ -117,26 +110,6 @@ def _chain(node: Node | None):
     while node is not None:
         yield node
         node = node.next
-
-
-def postdictions(plan: dict[str, Any], branch: int,
-                 abnormal: Collection[str]) -> list[tuple[str, int, int]]:
-    """(literal, step, known at) of the abnormality literals learnt later in
-    ``branch`` (``abnormal``: the abnormal fluents, abnormal/1 of the facts).
-
-    A literal about step T counts when it is first known at some step T1 > T:
-    it was postdicted, not observed.
-    """
-    first_known: dict[tuple[str, int], int] = {}
-    for k in plan.get("knowledge", []):
-        if k["branch"] != branch:
-            continue
-        fluent = complement(k["literal"]) if k["literal"].startswith("neg(") else k["literal"]
-        if fluent not in abnormal:
-            continue
-        key = (k["literal"], k["step"])
-        first_known[key] = min(first_known.get(key, k["at"]), k["at"])
-    return sorted((literal, step, at) for (literal, step), at in first_known.items() if at > step)
 
 
 class Plan:
@@ -208,7 +181,7 @@ class Plan:
         return any(self.leaves.get(b, False) for b in self.below(step, branch))
 
     def postdictions(self, branch: int, abnormal: Collection[str]) -> list[tuple[str, int, int]]:
-        return postdictions(self.json, branch, abnormal)
+        return postdicted_in(self.json, branch, abnormal)
 
     @functools.cached_property
     def root(self) -> Node | None:
@@ -217,3 +190,87 @@ class Plan:
     def tree(self) -> Node | None:
         """The plan as linked ``Node``s (None when there is no plan)."""
         return self.root
+
+
+#: The atoms a plan object is read from, by name: their arity.
+_PLAN_ATOMS = {
+    "occ": 3, "nextBr": 3, "split": 3, "uBr": 2, "wGoal": 2, "knows": 4,
+    "exoHappened": 3, "requested": 3, "strength": 2, "mVal": 2,
+}
+
+
+@functools.lru_cache(maxsize=16)
+def maintenance_goals(facts: str) -> frozenset[str]:
+    """The maintenance goal literals of the facts (mGoal/1)."""
+    return frozenset(facts_of(facts).strings("mGoal"))
+
+
+def plan_from_atoms(atoms: Iterable[clingo.Symbol], horizon: int, status: str = "plan",
+                    maintain: Collection[str] = frozenset()) -> dict:
+    """The SPEC §3 plan object of one answer set (its shown atoms: the output contract of
+    the encodings).  ``maintain``: the maintenance goals (mGoal/1 of the facts), for the
+    m-value when quality.lp, which measures it, is not loaded."""
+    occ, nextbr, splits, leaves, wgoal, knowledge = [], [], {}, [], set(), []
+    exo_occ: set[tuple[int, int, str]] = set()  # (step, branch, action)
+    nodes: set[tuple[int, int]] = set()
+    measured: dict[str, int] = {}
+    at = str(horizon)
+    for name, args in shown_atoms(atoms, _PLAN_ATOMS):
+        if name == "knows":
+            knowledge.append((int(args[3]), int(args[2]), int(args[1]), args[0]))
+        elif name == "occ":
+            occ.append((int(args[1]), int(args[2]), args[0]))
+        elif name == "nextBr":
+            nextbr.append((int(args[0]), int(args[1]), int(args[2])))
+        elif name == "split":
+            splits[(int(args[0]), int(args[1]))] = args[2]
+        elif name == "uBr":
+            step = int(args[0])
+            if step <= horizon:
+                nodes.add((step, int(args[1])))
+            if step == horizon:
+                leaves.append(int(args[1]))
+        elif name == "wGoal" and args[0] == at:
+            wgoal.add(int(args[1]))
+        elif name in ("exoHappened", "requested"):  # the exogenous occurrences
+            exo_occ.add((int(args[1]), int(args[2]), args[0]))
+        elif name in ("strength", "mVal") and args[1] == at:
+            measured[name] = int(args[0])
+    occ.sort()
+    nextbr.sort()
+    knowledge.sort()
+    own = [o for o in occ if o not in exo_occ]
+    strength = measured.get("strength")
+    if strength is None:  # quality.lp not loaded: the same figure, counted here
+        strength = 100 * len(wgoal & set(leaves)) // len(leaves) if leaves else 0
+    m_value = measured.get("mVal")
+    if m_value is None:  # the same figure as quality.lp's mVal/2 (rule (10))
+        held = {(lit, t, b) for b, t1, t, lit in knowledge if t == t1 and lit in maintain}
+        m_sum = sum(1 for _, t, b in held if (t, b) in nodes)
+        m_value = 100 * m_sum // len(nodes) if nodes else 0
+    return {
+        "status": status,
+        "horizon": horizon,
+        "strength": strength,
+        "m_value": m_value,
+        "exogenous": sum(1 for o in occ if o in exo_occ),
+        "actions": len(own),
+        "occurrences": [{"action": a, "step": t, "branch": b} for t, b, a in occ],
+        "branches": [
+            {
+                "step": t,
+                "parent": b,
+                "child": c,
+                "literal": f"neg({splits[(t, b)]})" if (t, b) in splits else None,
+            }
+            for t, b, c in nextbr
+        ],
+        "leaves": [{"branch": b, "goal": b in wgoal} for b in sorted(leaves)],
+        "knowledge": [
+            {"literal": lit, "step": t, "at": t1, "branch": b} for b, t1, t, lit in knowledge
+        ],
+    }
+
+
+def no_plan(status: str, horizon: int | None) -> dict:
+    return {"status": status, "horizon": horizon}

@@ -3,7 +3,7 @@
 ``plan_timed(facts, ...)`` solves ``hapx_base.lp`` (and ``quality.lp`` with
 ``optimize``) together with ``encodings/time.lp`` under clingo-dl 1.5: one fresh
 one-shot solver per horizon, horizons ``min_horizon, ..., max_horizon``
-(iterative deepening, like ``hapx.planner.plan``) or just ``horizon``.  It returns
+(iterative deepening, like ``hapx.planning.oneshot.plan``) or just ``horizon``.  It returns
 the SPEC §3 plan object, extended by
 
 * ``"start"`` on every occurrence: the start time (seconds) of its node;
@@ -39,9 +39,9 @@ from dataclasses import dataclass, field
 
 import clingo
 
-from hapx.plan import Plan
-from hapx.planner import encoding_files, no_plan, plan_from_atoms
-from hapx.solve import DL_OPTIONS, PLAN, Solver, facts_of, split_dl_options  # noqa: F401 (re-exported)
+from hapx.model.plan import Plan, no_plan, plan_from_atoms
+from hapx.solver.encodings import encoding_files
+from hapx.solver.solve import PLAN, Solver, facts_of
 
 TIME_BOUNDS = ("max", "min")
 #: clingo-dl's own options (without the leading ``--``); flags take ``no-`` as well.

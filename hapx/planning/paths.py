@@ -4,7 +4,7 @@
 at ``state.step``: hapx_base.lp with path.lp (a sensing action assumes the result
 it needs instead of splitting) and state.lp (the root is the state), in one
 multi-shot solver extended step by step.  The horizon search starts at the lower
-bound of hapx.reach (relaxed reachability of knowledge) instead of at zero, so the
+bound of hapx.planning.reach (relaxed reachability of knowledge) instead of at zero, so the
 short horizons that cannot work are never proved unsatisfiable one by one; when
 there is no bound, there is no plan at any horizon and nothing is solved.
 The horizons are tried as ``schedule`` says: ``"shortest"`` (the default of the
@@ -25,10 +25,8 @@ from dataclasses import dataclass, field, replace
 
 import clingo
 
-from hapx.planner import NO_CLEANUP, Planner, SolveResult, encoding_files, shown_atoms
-from hapx.reach import Reachability
-from hapx.solve import facts_of
-from hapx.state import (
+from hapx.planning.reach import Reachability
+from hapx.planning.state import (
     KnowledgeState,
     initial_const,
     parse_term,
@@ -36,6 +34,10 @@ from hapx.state import (
     state_externals,
     switch_externals,
 )
+from hapx.solver.atoms import shown_atoms
+from hapx.solver.encodings import encoding_files
+from hapx.solver.multishot import NO_CLEANUP, Planner, SolveResult
+from hapx.solver.solve import facts_of
 
 PATH_ENCODINGS = ("hapx_base", "path", "state", "request", "pathexo")
 ROLLING_ENCODINGS = (*PATH_ENCODINGS, "rolling", "hint")
@@ -112,7 +114,7 @@ class PathResult:
     status: str  # "plan" | "no-plan" | "timeout"
     plan: PathPlan | None
     horizon: int | None  # the last horizon tried
-    bound: int | None  # hapx.reach's lower bound (steps after start); None: unreachable
+    bound: int | None  # hapx.planning.reach's lower bound (steps after start); None: unreachable
     ms: float = 0.0
     tried: list[int] = field(default_factory=list)
 
@@ -126,7 +128,7 @@ def reachability(facts: str) -> Reachability:
 def lower_bound(
     facts: str, state: KnowledgeState, max_layer: int, goal: Sequence[str] | None = None
 ) -> int | None:
-    """hapx.reach: the fewest steps after ``state.step`` at which every goal literal
+    """hapx.planning.reach: the fewest steps after ``state.step`` at which every goal literal
     (the facts' own, or ``goal``) may be known; None when no number of steps up to
     ``max_layer`` can."""
     return reachability(facts).bound(state.literals, goal=goal, most=max_layer,
@@ -213,8 +215,8 @@ def plan_path(
 ) -> PathResult:
     """A path plan from ``state`` reaching the goal within ``max_horizon`` steps of it
     (the longest path tried; horizons are absolute in the plan).  ``extra``: more rules
-    for the program (hapx.expand forbids paths it has found wanting with them).
-    ``stop``: give up (a time-out) as soon as it is set (hapx.acting).  ``exo_used``:
+    for the program (hapx.planning.expand forbids paths it has found wanting with them).
+    ``stop``: give up (a time-out) as soon as it is set (hapx.control.acting).  ``exo_used``:
     the exogenous actions of the lived path so far, abduced or requested: with the
     path's requests at most the seed's bound (7a)-(7c) at the horizon (pathexo.lp)."""
     began = time.perf_counter()
@@ -501,7 +503,7 @@ class RollingPlanner:
         self.planner.idle_beyond = True  # rolling.lp's beyond/1
         # no clean-up of the grounder's atoms after each solve (clingo's default): it
         # visits every atom of the program at each decision, for a program that is
-        # ground again seldom (hapx.planner.NO_CLEANUP)
+        # ground again seldom (hapx.solver.multishot.NO_CLEANUP)
         self.planner.ctl.enable_cleanup = not NO_CLEANUP
         self.on: set[clingo.Symbol] = set()  # the state externals now true
         self.literals: dict[clingo.Symbol, int] = {}  # switch_externals' look-ups

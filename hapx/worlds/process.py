@@ -1,6 +1,6 @@
 """A world in another process (SPEC §5): the JSON-lines protocol of ``--world-cmd``.
 
-:class:`ProcessWorld` implements :class:`hapx.world.World` by talking to a program
+:class:`ProcessWorld` implements :class:`hapx.worlds.world.World` by talking to a program
 (a ROS 2 node, a smart home gateway, ``examples/world_server.py``) on its stdin and
 stdout, one JSON object per line; its stderr passes through.  docs/WORLD_PROTOCOL.md
 is the guide for writing such a program.
@@ -33,8 +33,8 @@ from collections.abc import Sequence
 
 import clingo
 
-from hapx.solve import facts_of
-from hapx.world import Outcome, World, WorldError
+from hapx.solver.solve import facts_of
+from hapx.worlds.world import Outcome, World, WorldError
 
 __all__ = ["ProcessWorld", "WorldFault", "fluents_of"]
 
@@ -100,7 +100,7 @@ class ProcessWorld:
         self._step = 0  # the step of the next request
         self._closed = False
         self.faulted = False  # it raised a WorldFault: not to be trusted with more
-        # some answer reported a 'took' of more than 0 seconds (hapx.acting.takes_time)
+        # some answer reported a 'took' of more than 0 seconds (hapx.control.acting.takes_time)
         self.takes_time = False
         try:
             self.process = subprocess.Popen(

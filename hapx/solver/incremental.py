@@ -34,7 +34,7 @@ look at a later step than K.  That makes the incremental form mechanical:
   out spares the grounder that work at every step).  A predicate
   declared ``#defined`` may come from outside (facts, a narrative) and is not taken
   for empty, nor is one that no rule of the files defines, unless the caller says
-  that nothing from outside names it (``absent``: hapx.planner reads the names in
+  that nothing from outside names it (``absent``: hapx.planning.oneshot reads the names in
   the facts of the program, so that a problem without conditional effects loses the
   rules about conditions, one without exogenous actions those of explanation, and
   the grounder has less again to instantiate).
@@ -46,6 +46,7 @@ plain ``clingo`` runs it too.
 
 from __future__ import annotations
 
+import argparse
 import functools
 from collections.abc import Sequence
 from pathlib import Path
@@ -53,6 +54,8 @@ from typing import NamedTuple
 
 from clingo import ast
 from clingo.symbol import SymbolType
+
+from hapx.solver.encodings import encoding_files
 
 TIME = "time"
 #: The parts of the incremental form (an encoding may not name its own so).
@@ -62,7 +65,7 @@ HORIZON = "horizon"
 #: the multi-shot form: their rules read facts only, and every program of a run would
 #: derive them again.  Without them inputError/0 is false, and a malformed fact set
 #: gives no model, as the constraints of the model say; ``hapx check`` and
-#: ``hapx.api.plan_facts`` check the facts once instead (hapx.errors).
+#: ``hapx.api.plan_facts`` check the facts once instead (hapx.model.errors).
 CHECKS = "errors.lp"
 START = "start"
 QUERY = "query"
@@ -206,7 +209,7 @@ def dead_rules(files: Sequence[RuleFacts], absent: frozenset[str] = frozenset()
     whose every defining statement is such a one (to a fixpoint).  A predicate that no
     statement defines, or that a file declares ``#defined``, may come from outside
     and is never empty, unless its name is in ``absent``: the caller knows that
-    nothing from outside names it (hapx.planner: the facts of the program do not)."""
+    nothing from outside names it (hapx.planning.oneshot: the facts of the program do not)."""
     facts = frozenset().union(*(f.facts for f in files))
     declared = frozenset(sig for f in files for sig in f.declared if sig[0] not in absent)
     defining: dict[Signature, set[tuple[int, int]]] = {}
@@ -234,7 +237,7 @@ def dead_rules(files: Sequence[RuleFacts], absent: frozenset[str] = frozenset()
 def input_names(files: Sequence[str]) -> frozenset[str]:
     """The names of the predicates that may come from outside the combined files: those
     a file declares ``#defined``, and those a statement reads that none defines.  Only
-    these can be ``absent`` in dead_rules (hapx.planner keeps them on disk with the
+    these can be ``absent`` in dead_rules (hapx.planning.oneshot keeps them on disk with the
     multi-shot form, so that a new process does not parse the encodings for them)."""
     parts = [_file_parts(path, _content(path)) for path in files]
     defined = {sig for part in parts for heads in part.rules.heads.values() for sig in heads}
@@ -498,20 +501,16 @@ COMMITTED = {
 
 def committed_text(name: str) -> str:
     """The committed multi-shot form ``name`` (COMMITTED), for clingo's incmode."""
-    from hapx.planner import encoding_files
-
     files = COMMITTED[name]
     head = (f"% The multi-shot form of {', '.join(f + '.lp' for f in files)}, as\n"
-            "% hapx.incremental derives it (``make docs`` writes this file; do not edit).\n"
+            "% hapx.solver.incremental derives it (``make docs`` writes this file; do not edit).\n"
             "% Run it with: clingo THIS_FILE FACTS -c imax=N\n")
     return head + incremental_program(encoding_files(files), incmode=True, eliminate=False)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """``python -m hapx.incremental --write DIR``: the committed multi-shot forms."""
-    import argparse
-
-    parser = argparse.ArgumentParser(prog="python -m hapx.incremental")
+    """``python -m hapx.solver.incremental --write DIR``: the committed multi-shot forms."""
+    parser = argparse.ArgumentParser(prog="python -m hapx.solver.incremental")
     parser.add_argument("--write", metavar="DIR", required=True)
     args = parser.parse_args(argv)
     out = Path(args.write)

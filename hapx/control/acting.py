@@ -7,7 +7,7 @@ the planning horizon up to 10"), and a new sensing result interrupts that extens
 worker thread: ``execute(step, actions)``, then ``monitor(step + 1)``, the two calls
 the controller makes anyway, in the same order.  While it runs the controller's
 main thread searches (clingo's asynchronous solve, waited on in slices of 10 ms,
-``hapx.solve.Solver.solve``); when the world answers, ``done`` is set and the
+``hapx.solver.solve.Solver.solve``); when the world answers, ``done`` is set and the
 search is cancelled.  Only the worker calls the world, only the main thread calls
 clingo.
 
@@ -22,7 +22,7 @@ import threading
 import time
 from collections.abc import Callable
 
-from hapx.world import Outcome, World
+from hapx.worlds.world import Outcome, World
 
 
 def takes_time(world: World) -> bool:

@@ -1,4 +1,4 @@
-"""The deadline bookkeeping of the tree controller (``hapx.controller``).
+"""The deadline bookkeeping of the tree controller (``hapx.control.tree_control``).
 
 The robot's clock (the sum of the real durations of the executed nodes), the start
 time of every lived node, and per ``deadline(L,S)`` fact of the problem (SPEC §2,
@@ -23,7 +23,7 @@ from typing import Any
 
 import clingo
 
-from hapx.plan import Plan
+from hapx.model.plan import Plan
 
 Node = tuple[int, int]
 

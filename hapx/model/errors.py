@@ -3,7 +3,7 @@
 ``check_facts`` raises them as one ``translator.InputError``, which the ``hapx``
 command prints and exits with status 2.
 
-    from hapx.errors import fact_errors
+    from hapx.model.errors import fact_errors
     fact_errors("fl(a). init(a). init(neg(a)).")
     # ['<facts>:1:7: error: complementary initial literals: init(a), init(neg(a))']
 """
@@ -14,7 +14,7 @@ from collections.abc import Mapping
 
 import clingo
 
-from hapx.planner import encoding_files
+from hapx.solver.encodings import encoding_files
 from translator import InputError
 
 

@@ -1,14 +1,14 @@
 """Strong plans by AND-OR expansion of path plans, checked by the h-approximation.
 
-The one-shot planner (hapx.planner) grounds the whole branching tree: every action
+The one-shot planner (hapx.planning.oneshot) grounds the whole branching tree: every action
 at every step in every branch id.  Expansion builds the same kind of tree from
 paths instead:
 
 1. plan a *path* from the root's knowledge state with the path planner
-   (hapx.paths.plan_path: a sensing action assumes the result the path needs);
+   (hapx.planning.paths.plan_path: a sensing action assumes the result the path needs);
 2. every sensing on the path whose fluent was not known-whether has another
    outcome: an *open node*, whose knowledge state is the path's history up to the
-   sensing plus the other result (hapx.state.update, the same encodings over those
+   sensing plus the other result (hapx.planning.state.update, the same encodings over those
    steps); plan a path from each open node, and so on (an AND over the outcomes of a
    sensing, an OR over the paths of a node);
 3. an open node with no path within the horizon (or an outcome the h-approximation
@@ -38,9 +38,9 @@ grounds a very large program, and its pieces together take much less time (two a
 time, on two cores).
 
 Knowledge of a path is knowledge under a bounded past window (``past_window``,
-hapx.online.postdiction_window by default); the states and the check use the same
+hapx.planning.window.postdiction_window by default); the states and the check use the same
 window, under which the state-based computation derives exactly what the one-shot
-program derives on that path (hapx.state).
+program derives on that path (hapx.planning.state).
 """
 
 from __future__ import annotations
@@ -54,11 +54,13 @@ from dataclasses import dataclass, field
 
 import clingo
 
-from hapx.paths import PathPlan, plan_path
-from hapx.plan import complement, fluent_of
-from hapx.planner import encoding_files, no_plan, plan_from_atoms, split_atom
-from hapx.solve import Solver
-from hapx.state import KnowledgeState, update
+from hapx.model.plan import complement, fluent_of, no_plan, plan_from_atoms
+from hapx.planning.paths import PathPlan, plan_path
+from hapx.planning.state import KnowledgeState, update
+from hapx.planning.window import postdiction_window
+from hapx.solver.atoms import split_atom
+from hapx.solver.encodings import encoding_files
+from hapx.solver.solve import Solver
 
 #: Paths tried per node before it counts as failed (each one forbids a prefix).
 MAX_TRIES = 12
@@ -223,8 +225,6 @@ def expand(
 ) -> Expansion:
     """The AND-OR expansion of path plans from the initial state: a tree whose every
     leaf knows the goal by step ``max_horizon``."""
-    from hapx.online import postdiction_window
-
     began = time.perf_counter()
     window = past_window if past_window and past_window > 0 else postdiction_window(facts)
     all_consts = {**(consts or {}), "past_window": window, "max_exo": 0}

@@ -33,8 +33,8 @@ from collections import defaultdict
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 
-from hapx.plan import complement, fluent_of
-from hapx.solve import facts_of
+from hapx.model.literal import complement, fluent_of
+from hapx.solver.solve import facts_of
 
 #: How relaxed_plan's layers reached a literal: the actions that gave it (none: a
 #: oneof/or group gave it) and the literals they needed for it.

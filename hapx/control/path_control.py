@@ -4,11 +4,11 @@ The loop of the seed's architecture, with a planning core whose cost per decisio
 depends on what is left to do:
 
 1. the controller keeps the knowledge state of the lived path
-   (``hapx.state.KnowledgeState``: what is known now about the last W steps);
-2. it plans a *path* from that state (``hapx.paths.plan_path``): sensing actions
+   (``hapx.planning.state.KnowledgeState``: what is known now about the last W steps);
+2. it plans a *path* from that state (``hapx.planning.paths.plan_path``): sensing actions
    assume the result the plan needs, no branch ids are ground;
 3. it executes the path's actions at once, gives the world's answers (executed
-   actions, sensing results, monitoring reports) to ``hapx.state.update``, which
+   actions, sensing results, monitoring reports) to ``hapx.planning.state.update``, which
    derives the new state with the h-approximation over the last steps, explains
    unexpected changes by abducing exogenous actions, and postdicts;
 4. it keeps the path while the new state knows everything the path projected for
@@ -17,7 +17,7 @@ depends on what is left to do:
 
 Nothing before the window is ground again, so neither a decision nor the memory
 grows with the length of the run.  ``--optimize``, time (clingo-dl) and
-``--from-scratch`` use the tree controller (``hapx.controller.Controller``), which
+``--from-scratch`` use the tree controller (``hapx.control.tree_control.Controller``), which
 plans branching trees over the whole narrative.  ``make_controller`` chooses.
 
 Goals may arrive while running (``goals``, SPEC §5): when one is reached, the next
@@ -32,10 +32,11 @@ from collections.abc import Callable, Sequence
 
 import clingo
 
-from hapx.acting import Acting, thinks
-from hapx.controller import Controller, Settings
-from hapx.explain import abnormal_fluents, earliest_steps, is_abnormality, without_goals
-from hapx.paths import (
+from hapx.control.acting import Acting, thinks
+from hapx.control.tree_control import Controller, Settings
+from hapx.model.literal import complement, fluent_of
+from hapx.planning.explain import abnormal_fluents, earliest_steps, is_abnormality, without_goals
+from hapx.planning.paths import (
     SHORTEST,
     PathPlan,
     PathResult,
@@ -44,27 +45,18 @@ from hapx.paths import (
     reachability,
     shortest_applies,
 )
-from hapx.plan import complement, fluent_of
-from hapx.solve import facts_of
-from hapx.state import KnowledgeState, RollingUpdate, Update, still_steps, update
-from hapx.world import Outcome, World, WorldError
+from hapx.planning.state import (
+    KnowledgeState,
+    RollingUpdate,
+    Update,
+    still_steps,
+    update,
+)
+from hapx.planning.window import DEFAULT_WINDOW, postdiction_window
+from hapx.solver.solve import facts_of
+from hapx.worlds.world import Outcome, World, WorldError
 
 Event = dict
-
-#: The past window of the path controller when Settings.past_window is -1 and the
-#: problem needs no more (``postdiction_window``): the smallest that the case study
-#: needs (the broken door's abnormality at step 0 is postdicted from the sensing
-#: result known at step 2).  A wider window makes every state update and re-plan
-#: costlier (more past steps to reason about at every decision).
-DEFAULT_WINDOW = 2
-
-#: The past window of a problem without conditional effects and exogenous actions
-#: (``postdiction_window``).  What a wider window W adds there: a sensing result at
-#: steps 1 to W-1 of a run about a fluent that changes at that very step, carried
-#: back to the initial state, and what the oneof/or groups then say of other fluents
-#: (tests/test_narrow_window.py: that case, and on random problems without
-#: conditions the same knowledge about the present in every plan compared).
-NARROW_WINDOW = 1
 
 #: The past window of the rolling path planner when the caller does not choose one:
 #: the same as DEFAULT_WINDOW (the smallest the case study needs), since a re-plan's
@@ -95,48 +87,6 @@ def _num(n: int) -> clingo.Symbol:
     return clingo.Number(n)
 
 
-def postdiction_window(facts: str, merged: bool = False) -> int:
-    """The default past window for a problem: DEFAULT_WINDOW, or wider when the problem
-    learns a oneof group only by postdiction.  That is a group none of whose fluents is
-    sensed, whose fluents are conditions of EPs with sensed effects (medpks010: the
-    illness is the condition of the stain's colour; a stain is inspected, the illness
-    never).  One action may then be followed by one sensing action per member, each
-    postdicting about that action's step: the window must reach back over all of them
-    (size + 1 steps).  ``merged``: the steps over which the world stood still are
-    merged with the next (KnowledgeState.still), so sensing actions without effects
-    do not count.  A problem without conditional effects (no hasCond/2) and without
-    exogenous actions has nothing to postdict (rules T6b, T6c) and nothing to explain:
-    NARROW_WINDOW, the one step that a sensing result about the step before needs
-    (a smaller state and a smaller planning program than with DEFAULT_WINDOW).
-    A heuristic of the window's size only: every window is sound."""
-    read = facts_of(facts)
-    if not read.atoms("hasCond", 2) and not read.atoms("ea", 1):
-        return NARROW_WINDOW
-    def pairs(name: str) -> list[tuple[str, str]]:
-        return [(str(x), str(y)) for x, y in read.args(name, 2)]
-
-    sensed: dict[str, set[str]] = {}  # fluent -> the actions that sense it
-    for action, f in pairs("hasKP"):
-        sensed.setdefault(f, set()).add(action)
-    changing = {action for action, _ in pairs("hasEP")}  # actions with an EP
-    effect = {ep: fluent_of(lit) for ep, lit in pairs("hasEff")}
-    conditions: dict[str, set[str]] = {}
-    for ep, lit in pairs("hasCond"):
-        conditions.setdefault(ep, set()).add(fluent_of(lit))
-    groups: dict[str, set[str]] = {}
-    for group, lit in pairs("oneof"):
-        groups.setdefault(group, set()).add(fluent_of(lit))
-    indirect = set()
-    for ep, f in effect.items():
-        if f in sensed and not (merged and not sensed[f] & changing):
-            indirect |= conditions.get(ep, set())
-    size = max(
-        (len(m) for m in groups.values() if m & indirect and not m & sensed.keys()),
-        default=0,
-    )
-    return max(DEFAULT_WINDOW, size + 1 if size else 0)
-
-
 class OnlineController:
     """Plan a path, act, update the knowledge state, re-plan when the world disagrees."""
 
@@ -156,7 +106,7 @@ class OnlineController:
         self.s = settings or Settings()
         self.on_event = on_event or (lambda e: None)
         # the actions that may change the world (None: every step may, and no step is
-        # merged with the next, hapx.state.KnowledgeState.still)
+        # merged with the next, hapx.planning.state.KnowledgeState.still)
         self.changing = still_steps(facts) if self.s.merge_still else None
         # an update re-derives REDERIVE steps back only to place an exogenous action
         # there: without any (ea/1), the state one step before is all the past says
@@ -340,7 +290,7 @@ class OnlineController:
 
     def _monitor(self, step: int, reports: list[str] | None = None) -> None:
         """Feed the monitoring reports of ``step`` (asked for now, unless given: the
-        worker of hapx.acting asked already)."""
+        worker of hapx.control.acting asked already)."""
         if reports is None:
             reports = self.world.monitor(step)
         for lit in reports:
@@ -599,7 +549,7 @@ class OnlineController:
     def _act_and_prepare(
         self, plan: PathPlan, state: KnowledgeState, step: int, actions: list[str]
     ) -> tuple[Outcome, list[str], dict]:
-        """Execute the step in a worker thread (hapx.acting, monitoring the next step
+        """Execute the step in a worker thread (hapx.control.acting, monitoring the next step
         too) and meanwhile prepare, for each outcome the path does not assume
         (``_outcomes``), the state it would give and a path from there.  A plan for an
         outcome that the world's answer is not is cancelled at once.  The outcome, the

@@ -1,0 +1,69 @@
+"""The past window of a knowledge state: how many steps back it keeps knowledge.
+
+A sensing result can tell what held several steps before (postdiction, rules T6b and
+T6c); the knowledge state of the lived path (``hapx.planning.state``) keeps the last
+W steps, and ``postdiction_window`` chooses W for a problem.  Every window is sound;
+a narrower one knows less about the past and costs less at every decision.
+"""
+
+from __future__ import annotations
+
+from hapx.model.literal import fluent_of
+from hapx.solver.solve import facts_of
+
+#: The past window of the path controller when Settings.past_window is -1 and the
+#: problem needs no more (``postdiction_window``): the smallest that the case study
+#: needs (the broken door's abnormality at step 0 is postdicted from the sensing
+#: result known at step 2).  A wider window makes every state update and re-plan
+#: costlier (more past steps to reason about at every decision).
+DEFAULT_WINDOW = 2
+
+#: The past window of a problem without conditional effects and exogenous actions
+#: (``postdiction_window``).  What a wider window W adds there: a sensing result at
+#: steps 1 to W-1 of a run about a fluent that changes at that very step, carried
+#: back to the initial state, and what the oneof/or groups then say of other fluents
+#: (tests/test_narrow_window.py: that case, and on random problems without
+#: conditions the same knowledge about the present in every plan compared).
+NARROW_WINDOW = 1
+
+
+def postdiction_window(facts: str, merged: bool = False) -> int:
+    """The default past window for a problem: DEFAULT_WINDOW, or wider when the problem
+    learns a oneof group only by postdiction.  That is a group none of whose fluents is
+    sensed, whose fluents are conditions of EPs with sensed effects (medpks010: the
+    illness is the condition of the stain's colour; a stain is inspected, the illness
+    never).  One action may then be followed by one sensing action per member, each
+    postdicting about that action's step: the window must reach back over all of them
+    (size + 1 steps).  ``merged``: the steps over which the world stood still are
+    merged with the next (KnowledgeState.still), so sensing actions without effects
+    do not count.  A problem without conditional effects (no hasCond/2) and without
+    exogenous actions has nothing to postdict (rules T6b, T6c) and nothing to explain:
+    NARROW_WINDOW, the one step that a sensing result about the step before needs
+    (a smaller state and a smaller planning program than with DEFAULT_WINDOW).
+    A heuristic of the window's size only: every window is sound."""
+    read = facts_of(facts)
+    if not read.atoms("hasCond", 2) and not read.atoms("ea", 1):
+        return NARROW_WINDOW
+    def pairs(name: str) -> list[tuple[str, str]]:
+        return [(str(x), str(y)) for x, y in read.args(name, 2)]
+
+    sensed: dict[str, set[str]] = {}  # fluent -> the actions that sense it
+    for action, f in pairs("hasKP"):
+        sensed.setdefault(f, set()).add(action)
+    changing = {action for action, _ in pairs("hasEP")}  # actions with an EP
+    effect = {ep: fluent_of(lit) for ep, lit in pairs("hasEff")}
+    conditions: dict[str, set[str]] = {}
+    for ep, lit in pairs("hasCond"):
+        conditions.setdefault(ep, set()).add(fluent_of(lit))
+    groups: dict[str, set[str]] = {}
+    for group, lit in pairs("oneof"):
+        groups.setdefault(group, set()).add(fluent_of(lit))
+    indirect = set()
+    for ep, f in effect.items():
+        if f in sensed and not (merged and not sensed[f] & changing):
+            indirect |= conditions.get(ep, set())
+    size = max(
+        (len(m) for m in groups.values() if m & indirect and not m & sensed.keys()),
+        default=0,
+    )
+    return max(DEFAULT_WINDOW, size + 1 if size else 0)
