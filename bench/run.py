@@ -253,7 +253,8 @@ def job_online(
 ) -> None:
     """One run of the online controller against a simulated world."""
     from hapx import api
-    from hapx.control.tree_control import Controller, Settings
+    from hapx.control.settings import Settings
+    from hapx.control.tree_control import Controller
     from hapx.worlds.world import SimulatedWorld
 
     facts = api.translate(domain, problem)
@@ -309,7 +310,7 @@ def job_path_online(
     hapx.planning.paths.HINTS)."""
     from hapx import api
     from hapx.control.path_control import OnlineController
-    from hapx.control.tree_control import Settings
+    from hapx.control.settings import Settings
     from hapx.planning import paths
     from hapx.solver import multishot
     from hapx.solver.solve import TOTALS

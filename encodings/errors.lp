@@ -10,7 +10,7 @@ Purpose: errors in the input instead of a silent UNSATISFIABLE (SPEC §6), in th
          them, and a correct input costs one pass over its facts.
 Input predicates:  fl/1, a/1, ea/1, hasEP/2, hasCond/2, hasEff/2, hasPre/2, hasKP/2,
                    init/1, oneof/2, orClause/2, goal/1, sGoal/1, requestable/1,
-                   abnormal/1, monitors/2
+                   refused/1, abnormal/1, monitors/2
 Used predicates:   (none)
 Output predicates: error/1   (#show)
 Defined predicates: inputError/0, literal/1
@@ -49,6 +49,7 @@ Args:
 #defined hasCond/2. #defined hasEff/2.  #defined hasPre/2.  #defined hasKP/2.
 #defined init/1.    #defined oneof/2.   #defined orClause/2.
 #defined goal/1.    #defined sGoal/1.   #defined requestable/1.
+#defined refused/1.
 
 %*! literal(L)
 L is a literal of a declared fluent: F or neg(F) with fl(F).
@@ -82,6 +83,8 @@ error(("a sensing action that is not declared (a/1)",hasKP(A,F))) :- hasKP(A,F),
 error(("an exogenous action that is not declared (a/1)",ea(A))) :- ea(A), not a(A).
 error(("a requestable action that is not exogenous (ea/1)",requestable(A))) :-
     requestable(A), not ea(A).
+error(("a refused request of an action that is not requestable (requestable/1)",
+       refused(A))) :- refused(A), not requestable(A).
 
 error(("an abnormality that is not a declared fluent (fl/1)",abnormal(F))) :-
     abnormal(F), not fl(F).

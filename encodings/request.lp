@@ -7,7 +7,8 @@ Purpose: exogenous actions in plans (seed, "Exogenous Actions": "exogenous actio
          the world reports whether it was done.  It is still an exogenous action: with
          explain.lp the seed's bound (7a)-(7c) limits how many a plan has, with
          quality.lp the criterion @4 of (11) prefers plans with fewer.
-Input predicates:  requestable/1   (translator: (:exogenous NAME ... :requestable))
+Input predicates:  requestable/1   (translator: (:exogenous NAME ... :requestable)),
+                   refused/1       (the controller: the world did not carry it out)
 Used predicates:   ea/1, hasPre/2, knows/4, uBr/2, notGoal/2, executed/2, time/1
                    (hapx_base.lp); exoHappened/3 (explain.lp, optional)
 Output predicates: requested/3   (#show)
@@ -31,7 +32,14 @@ Args:
   - B: a branch (0 is the root)
 *%
 
+%*! refused(A)
+The world did not carry out a request of A in this run: the rest of the run's plans do not
+request it again (A stays an exogenous action, which explain.lp may abduce).
+Args:
+  - A: a requestable exogenous action
+*%
 #defined requestable/1.
+#defined refused/1.
 #defined exoHappened/3.
 
 %# Generate: requests, where their conditions are known (as the seed's rule (2)) -----------
@@ -42,7 +50,7 @@ Args:
   - T: a step
   - B: a branch (0 is the root)
 *%
-possibleRequest(A,T,B) :- requestable(A), ea(A), uBr(T,B), time(T),
+possibleRequest(A,T,B) :- requestable(A), not refused(A), ea(A), uBr(T,B), time(T),
                           knows(L,T,T,B) : hasPre(A,L).
 { occ(A,T,B) : possibleRequest(A,T,B) } :- uBr(T,B), notGoal(T,B), not executed(T,B), time(T).
 

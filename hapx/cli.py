@@ -387,7 +387,7 @@ def cmd_explain(args: argparse.Namespace) -> int:
 def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | None) -> int:
     from hapx.api import translate
     from hapx.control.path_control import make_controller
-    from hapx.control.tree_control import Settings
+    from hapx.control.settings import Settings
     from hapx.story import story_line
     from hapx.worlds.process import ProcessWorld, WorldFault, fluents_of
     from hapx.worlds.world import load_world

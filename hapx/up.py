@@ -741,7 +741,7 @@ class HapxController:
                  max_actions: int = 1,
                  on_event: Callable[[dict], None] | None = None) -> None:
         from hapx.control.path_control import OnlineController
-        from hapx.control.tree_control import Settings
+        from hapx.control.settings import Settings
 
         kind = problem.kind
         if not HapxPlanner.supports(kind):

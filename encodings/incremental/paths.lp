@@ -61,6 +61,7 @@ assumeResults.
 #false :- state(_,T); T > start.
 #false :- stateApp(_,T); T >= start.
 #defined requestable/1.
+#defined refused/1.
 #defined exoHappened/3.
 #show.
 #show requested/3.
@@ -157,7 +158,7 @@ knows(L,T,T1,0) :- T1 = start; state(L,T); T1 = start.
 app(E,T,T1,0) :- T1 = start; stateApp(E,T); T1 = start.
 knowsInit(L,T1,0) :- T1 = start; stateInit(L); T1 = start.
 touched(F,T1,0) :- T1 = start; stateTouched(F); T1 = start.
-possibleRequest(A,T,B) :- T = start; requestable(A); ea(A); uBr(T,B); knows(L,T,T,B): hasPre(A,L).
+possibleRequest(A,T,B) :- T = start; requestable(A); not refused(A); ea(A); uBr(T,B); knows(L,T,T,B): hasPre(A,L).
 { occ(A,T,B): possibleRequest(A,T,B) } :- T = start; uBr(T,B); notGoal(T,B); not executed(T,B).
 #external exec(A,T,B) : T = start; possibleRequest(A,T,B). [false]
 requested(A,T,B) :- T = start; occ(A,T,B); possibleRequest(A,T,B); not exoHappened(A,T,B).
@@ -243,7 +244,7 @@ knows(L,T,T1,0) :- T1 = t; t > start; state(L,T); T1 = start.
 app(E,T,T1,0) :- T1 = t; t > start; stateApp(E,T); T1 = start.
 knowsInit(L,T1,0) :- T1 = t; t > start; stateInit(L); T1 = start.
 touched(F,T1,0) :- T1 = t; t > start; stateTouched(F); T1 = start.
-possibleRequest(A,T,B) :- T = t; t > start; requestable(A); ea(A); uBr(T,B); knows(L,T,T,B): hasPre(A,L).
+possibleRequest(A,T,B) :- T = t; t > start; requestable(A); not refused(A); ea(A); uBr(T,B); knows(L,T,T,B): hasPre(A,L).
 { occ(A,T,B): possibleRequest(A,T,B) } :- T = t; t > start; uBr(T,B); notGoal(T,B); not executed(T,B).
 #external exec(A,T,B) : T = t; t > start; possibleRequest(A,T,B). [false]
 requested(A,T,B) :- T = t; t > start; occ(A,T,B); possibleRequest(A,T,B); not exoHappened(A,T,B).

@@ -70,6 +70,7 @@ assumeResults.
 #show assumed/3.
 #show.
 #defined requestable/1.
+#defined refused/1.
 #defined exoHappened/3.
 #show.
 #show requested/3.
@@ -177,7 +178,7 @@ sRes(L,T,B) :- T = start; assumed(L,T,B).
 #show app(E,T,T1,0) : T1 = start; app(E,T,T1,0); readAt(T1).
 #show knowsInit(L,T1,0) : T1 = start; knowsInit(L,T1,0); readAt(T1).
 #show touched(F,T1,0) : T1 = start; touched(F,T1,0); readAt(T1).
-possibleRequest(A,T,B) :- T = start; requestable(A); ea(A); uBr(T,B); knows(L,T,T,B): hasPre(A,L).
+possibleRequest(A,T,B) :- T = start; requestable(A); not refused(A); ea(A); uBr(T,B); knows(L,T,T,B): hasPre(A,L).
 { occ(A,T,B): possibleRequest(A,T,B) } :- T = start; uBr(T,B); notGoal(T,B); not executed(T,B).
 #external exec(A,T,B) : T = start; possibleRequest(A,T,B). [false]
 requested(A,T,B) :- T = start; occ(A,T,B); possibleRequest(A,T,B); not exoHappened(A,T,B).
@@ -286,7 +287,7 @@ sRes(L,T,B) :- T = t; t > start; assumed(L,T,B).
 #show app(E,T,T1,0) : T1 = t; t > start; app(E,T,T1,0); readAt(T1).
 #show knowsInit(L,T1,0) : T1 = t; t > start; knowsInit(L,T1,0); readAt(T1).
 #show touched(F,T1,0) : T1 = t; t > start; touched(F,T1,0); readAt(T1).
-possibleRequest(A,T,B) :- T = t; t > start; requestable(A); ea(A); uBr(T,B); knows(L,T,T,B): hasPre(A,L).
+possibleRequest(A,T,B) :- T = t; t > start; requestable(A); not refused(A); ea(A); uBr(T,B); knows(L,T,T,B): hasPre(A,L).
 { occ(A,T,B): possibleRequest(A,T,B) } :- T = t; t > start; uBr(T,B); notGoal(T,B); not executed(T,B).
 #external exec(A,T,B) : T = t; t > start; possibleRequest(A,T,B). [false]
 requested(A,T,B) :- T = t; t > start; occ(A,T,B); possibleRequest(A,T,B); not exoHappened(A,T,B).

@@ -28,14 +28,17 @@ from __future__ import annotations
 
 import threading
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Sequence
+from typing import Any
 
 import clingo
 
 from hapx.control.acting import Acting, thinks
-from hapx.control.tree_control import Controller, Settings
+from hapx.control.core import Event, RunCore
+from hapx.control.settings import Settings
+from hapx.control.tree_control import Controller
 from hapx.model.literal import complement, fluent_of
-from hapx.planning.explain import abnormal_fluents, earliest_steps, is_abnormality, without_goals
+from hapx.planning.explain import without_goals
 from hapx.planning.paths import (
     SHORTEST,
     PathPlan,
@@ -54,9 +57,7 @@ from hapx.planning.state import (
 )
 from hapx.planning.window import DEFAULT_WINDOW, postdiction_window
 from hapx.solver.solve import facts_of
-from hapx.worlds.world import Outcome, World, WorldError
-
-Event = dict
+from hapx.worlds.world import Outcome, World
 
 #: The past window of the rolling path planner when the caller does not choose one:
 #: the same as DEFAULT_WINDOW (the smallest the case study needs), since a re-plan's
@@ -87,8 +88,9 @@ def _num(n: int) -> clingo.Symbol:
     return clingo.Number(n)
 
 
-class OnlineController:
-    """Plan a path, act, update the knowledge state, re-plan when the world disagrees."""
+class OnlineController(RunCore):
+    """The path strategy: plan a path, act, update the knowledge state, re-plan when the
+    world disagrees."""
 
     def __init__(
         self,
@@ -101,10 +103,8 @@ class OnlineController:
         keep_history: bool = False,
         rolling: bool | None = None,
     ) -> None:
+        super().__init__(facts, world, settings, on_event)
         self.base_facts = facts
-        self.world = world
-        self.s = settings or Settings()
-        self.on_event = on_event or (lambda e: None)
         # the actions that may change the world (None: every step may, and no step is
         # merged with the next, hapx.planning.state.KnowledgeState.still)
         self.changing = still_steps(facts) if self.s.merge_still else None
@@ -135,9 +135,7 @@ class OnlineController:
         self.goal_index = 0
         self.facts = facts
         self.goal_lits = _goal_literals(facts)
-        lits = _literals(facts, "mGoal", "requestable")
-        self.maintain = lits["mGoal"]  # maintenance goals: the m-value of a plan
-        self.requestable = frozenset(lits["requestable"])  # request.lp
+        self.maintain = facts_of(facts).strings("mGoal")  # maintenance goals: a plan's m-value
         if self.schedule == SHORTEST and not shortest_applies(facts):
             # requestable actions: their bound depends on the horizon itself, so the
             # lengths one by one
@@ -151,7 +149,6 @@ class OnlineController:
         self.rolling_ok = rolling
         self.updater: RollingUpdate | None = None
         self.update_ms: list[float] = []  # every state update of the lived path (ms)
-        self.events: list[Event] = []
         # the lived path's state per step: the last REDERIVE + 1 of them, or all of them
         # with keep_history (tests judge every state; a lifelong run must not grow)
         self.keep_history = keep_history
@@ -161,49 +158,32 @@ class OnlineController:
         # (hint.lp; the relaxation does not see what doing one again cannot tell)
         self.done: set[str] = set()
         self.plan: PathPlan | None = None
-        self.replan_ms: list[float] = []  # planning time of every re-plan
-        self.decision_ms: list[float] = []  # from the world's answer to the next action
+        self.state: KnowledgeState | None = None  # the lived path's, at the present step
         self.step_ms: list[float] = []  # every step: the world's answer to the next action
-        self.reported: set[str] = set()  # postdicted literals already reported
+        self.answered = 0.0  # when the world last answered (perf_counter)
         self.explained: list[tuple[str, int]] = []  # abduced exogenous actions, in order
         self.exo_forgotten = 0  # how many of them lie before the window (and were dropped)
         self.requested: list[tuple[str, int]] = []  # requests the world carried out
-        self.last_report: set[str] = set()
-        self.start = time.perf_counter()
-        # planning while acting (prepare): per acted step, "step", "outcomes" (how many
-        # outcomes other than the path's were foreseen), "prepared" (how many got a
-        # plan before the answer), "interrupted" (the answer cancelled one), "adopted"
-        self.thinking: list[dict] = []
+        # planning while acting (prepare): per acted step (self.thinking), "step",
+        # "outcomes" (how many outcomes other than the path's were foreseen), "prepared"
+        # (how many got a plan before the answer), "interrupted" (the answer cancelled
+        # one), "adopted"
         self.sensors = _sensors(facts)  # action -> the fluents it senses (hasKP/2)
-        self.abnormal = abnormal_fluents(facts)  # abnormal/1: what a postdiction is about
         # monitors/2: the monitoring pseudo-fluent -> the fluent the world then reports
         self.monitors = {str(m): str(f) for m, f in facts_of(facts).args("monitors", 2)}
 
-    # -- events ---------------------------------------------------------------------
-    def emit(self, event: Event) -> None:
-        self.events.append(event)
-        self.on_event(event)
+    # -- the narrative (RunCore) ----------------------------------------------------------
+    def feed(self, atoms: Iterable[clingo.Symbol]) -> None:
+        self.narrative.extend(atoms)
 
-    def _fail(self, reason: str) -> Event:
-        event = {"event": "failed", "reason": reason}
-        self.emit(event)
-        return event
-
-    def _remaining(self) -> float:
-        return self.s.budget - (time.perf_counter() - self.start)
+    def forget(self, atoms: set[clingo.Symbol]) -> list[clingo.Symbol]:
+        self.narrative = [a for a in self.narrative if a not in atoms]
+        return self.narrative
 
     # -- the loop -------------------------------------------------------------------
-    def run(self) -> Event:
-        """Act until the goal (the ``goal`` event) or a failure (``failed``; a fault of
-        the world, ``WorldError``, is one: its message is the reason)."""
-        try:
-            return self._run()
-        except WorldError as fault:
-            return self._fail(f"world fault: {fault}")
-
     def _run(self) -> Event:
         began = time.perf_counter()
-        self._monitor(0)
+        self.monitor(0)
         first = self._update(0)
         if first is None:
             return self.events[-1]
@@ -225,32 +205,14 @@ class OnlineController:
                 if plan is None:
                     return self.events[-1]
             actions = plan.actions_at(step)
-            for action in actions:
-                self.narrative.append(clingo.Function("exec", [_term(action), _num(step), _num(0)]))
-                self.done.add(action)
-                kind = "request" if action in self.requestable else "exec"
-                self.emit({"event": kind, "action": action, "step": step, "branch": 0})
-            if not actions:
-                self.narrative.append(clingo.Function("idle", [_num(step), _num(0)]))
-            prepared: dict = {}
-            reports = None
-            # asked at every step: a world process tells with its first answers
-            if thinks(self.s.think, self.world):  # plan for the other outcomes meanwhile
-                outcome, reports, prepared = self._act_and_prepare(plan, state, step, actions)
-            else:
-                outcome = self.world.execute(step, actions)
-            answered = time.perf_counter()
-            refused = [a for a in outcome.failed if a in self.requestable]
-            if refused:  # not done: no narrative, and not requested again in this run
-                self._refused(step, refused)
-            self.requested += [
-                (a, step) for a in actions if a in self.requestable and a not in refused
-            ]
-            for lit in outcome.sensed:
-                self.narrative.append(clingo.Function("sensed", [_term(lit), _num(step)]))
-                self.emit({"event": "sensed", "literal": lit, "step": step})
+            self.done.update(actions)
+            self.plan, self.state = plan, state
+            requests = [a for a in actions if a in self.requestable]
+            outcome, (reports, prepared), refused = self.act(step, 0, actions)
+            answered = self.answered
+            self.requested += [(a, step) for a in requests if a not in refused]
             step += 1
-            self._monitor(step, reports)
+            self.monitor(step, reports)
             new = self._update(step)
             if new is None:
                 return self.events[-1]
@@ -268,36 +230,33 @@ class OnlineController:
             self.step_ms.append((time.perf_counter() - answered) * 1000)
             if self._goal_known(state):
                 continue
-            if self._remaining() <= 0:
-                return self._fail("time budget exhausted")
+            if self.remaining() <= 0:
+                return self.fail("time budget exhausted")
             if self.s.max_steps and step >= self.s.max_steps:
-                return self._fail(f"step limit {self.s.max_steps} reached without the goal")
+                return self.fail(f"step limit {self.s.max_steps} reached without the goal")
 
-    def _refused(self, step: int, refused: list[str]) -> None:
-        """Requests the world did not carry out: they leave the narrative (the step is
-        idle if nothing else was done), and the plans of the rest of the run do not
-        count on them (their requestable/1 facts go; the rolling program is rebuilt)."""
-        gone = {clingo.Function("exec", [_term(a), _num(step), _num(0)]) for a in refused}
-        self.narrative = [a for a in self.narrative if a not in gone]
-        if not any(a.match("exec", 3) and _step_of(a) == step for a in self.narrative):
-            self.narrative.append(clingo.Function("idle", [_num(step), _num(0)]))
-        for action in refused:
-            self.emit({"event": "refused", "action": action, "step": step})
-            for attr in ("facts", "goalless"):
-                setattr(self, attr, getattr(self, attr).replace(f"requestable({action}).", ""))
+    def execute(self, step: int, branch: int, actions: list[str]) -> tuple[Outcome, Any]:
+        """The world's answer; meanwhile (when the world takes time) the plans for the
+        outcomes the path does not assume (``_act_and_prepare``).  Besides the outcome:
+        the monitoring reports of the next step when the worker asked for them, and the
+        prepared plans."""
+        # asked at every step: a world process tells with its first answers
+        if thinks(self.s.think, self.world):  # plan for the other outcomes meanwhile
+            assert self.plan is not None and self.state is not None
+            outcome, reports, prepared = self._act_and_prepare(
+                self.plan, self.state, step, actions)
+        else:
+            outcome, reports, prepared = self.world.execute(step, actions), None, {}
+        self.answered = time.perf_counter()
+        return outcome, (reports, prepared)
+
+    def refuse(self, step: int, branch: int, refused: list[str]) -> None:
+        """RunCore.refuse; the goal-less programs do not count on them either, and the
+        rolling programs are made anew."""
+        super().refuse(step, branch, refused)
+        self.goalless += "".join(f"refused({a}).\n" for a in refused)
         self.rolling = None
         self.updater = None
-
-    def _monitor(self, step: int, reports: list[str] | None = None) -> None:
-        """Feed the monitoring reports of ``step`` (asked for now, unless given: the
-        worker of hapx.control.acting asked already)."""
-        if reports is None:
-            reports = self.world.monitor(step)
-        for lit in reports:
-            self.narrative.append(clingo.Function("sensed", [_term(lit), _num(step)]))
-            if lit not in self.last_report:
-                self.emit({"event": "sensed", "literal": lit, "step": step})
-        self.last_report = set(reports)
 
     # -- knowledge ------------------------------------------------------------------
     def _exo_bound(self) -> int:
@@ -344,7 +303,7 @@ class OnlineController:
         if (result is None or result.state is None) and step > 0:
             result = self._believe_observations(step, result)
         if result is None or result.state is None:
-            self._fail(
+            self.fail(
                 f"contradiction at step {step}: the observations contradict what is known"
                 " and no exogenous action within the bound explains them"
             )
@@ -361,22 +320,13 @@ class OnlineController:
         for action, at in result.explained:
             if (action, at) not in self.explained:
                 self.explained.append((action, at))
-                self.emit({"event": "explained", "action": action, "step": at})
+                self.report_explained((action, at), action, at)
         # what is known of the abnormalities: about the steps of the window, and about
         # step 0 (knowsInit/3: a fluent no applied EP may have changed since holds its
         # initial value, so the earliest step is 0, as the tree controller, which keeps
         # the whole past, derives by backward inertia)
-        known = {
-            (lit, t, 0)
-            for lit, t in [*result.state.knows, *((lit, 0) for lit in result.state.initial)]
-            if is_abnormality(lit, self.abnormal)
-        }
-        if step == 0:  # what the initial state knows is no postdiction
-            self.reported |= {lit for lit, _, _ in known}
-        for (lit, _), earliest in sorted(earliest_steps(known).items()):
-            if earliest < step and lit not in self.reported:
-                self.reported.add(lit)
-                self.emit({"event": "postdicted", "literal": lit, "step": earliest})
+        self.report_postdicted(
+            [*result.state.knows, *((lit, 0) for lit in result.state.initial)], step)
         return result.state
 
     def _update_from(
@@ -509,7 +459,8 @@ class OnlineController:
             return event
         self.goal_index += 1
         goal = self.goal_queue.pop(0)
-        self.facts = _with_goal(self.base_facts, goal)
+        self.facts = _with_goal(self.base_facts, goal) + "".join(
+            f"refused({a}).\n" for a in self.refused)
         self.goal_lits = _goal_literals(self.facts)
         self.done = set()
         # the same ground programs: the state update has no goal, and the rolling
@@ -672,7 +623,7 @@ class OnlineController:
 
     def _search(self, state: KnowledgeState, stop: threading.Event | None = None) -> PathResult:
         """A path from ``state`` to the goal (the rolling program, or one per state)."""
-        remaining = max(self._remaining(), 0.0)
+        remaining = max(self.remaining(), 0.0)
         if self.rolling_ok:
             if self.rolling is None:  # one ground program for the rest of this goal
                 self.rolling = RollingPlanner(
@@ -710,14 +661,14 @@ class OnlineController:
             self.replan_ms.append(ms)
         if res.plan is None:
             if res.status == "timeout":
-                self._fail("time budget exhausted while planning")
+                self.fail("time budget exhausted while planning")
             elif res.bound is None:
-                self._fail(
+                self.fail(
                     f"no plan from step {state.step}: the goal cannot become known"
                     " (relaxed reachability)"
                 )
             else:
-                self._fail(
+                self.fail(
                     f"no plan from step {state.step} up to horizon"
                     f" {state.step + self.s.max_horizon}"
                 )
@@ -809,8 +760,8 @@ def make_controller(
     settings = settings or Settings()
     tree = settings.optimize or settings.from_scratch or settings.paths is False
     if not tree and settings.timed is not False:
-        _, deadlines, durations = Controller._read_problem(facts)
-        tree = bool(deadlines or durations)
+        read = facts_of(facts)
+        tree = bool(read.atoms("deadline", 2) or read.atoms("duration", 3))
     if tree:
         if goals:
             raise ValueError("goals that arrive while running need the path controller")

@@ -22,66 +22,25 @@ simulator.  Events (SPEC §3) go to a callback as dictionaries.
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from collections.abc import Callable, Iterable
+from typing import Any
 
 import clingo
 
 from hapx.control.acting import Acting, thinks
+from hapx.control.core import Event, RunCore, sensed_atom
 from hapx.control.deadlines import Deadlines
+from hapx.control.settings import Settings
 from hapx.control.tree_solver import Model, TreeSolver, follow
-from hapx.planning.explain import (
-    abnormal_fluents,
-    abnormality_knowledge,
-    earliest_steps,
-    explain,
-    initial_abnormalities,
-)
+from hapx.planning.explain import abnormality_knowledge, explain
 from hapx.solver.multishot import Planner
 from hapx.solver.solve import facts_of
-from hapx.worlds.world import World, WorldError
-
-Event = dict
+from hapx.worlds.world import Outcome, World
 
 
-@dataclass
-class Settings:
-    max_horizon: int = 20
-    max_branch: int = 4  # weak plans are paths: ids for the splits on one path suffice
-    max_actions: int = 0
-    optimize: bool = False
-    opt_budget: float = 1.0  # seconds of optimisation per re-plan after the first model
-    budget: float = 120.0  # wall clock for the whole run
-    # Planning while acting (hapx.control.acting): while the world executes a step, the tree
-    # controller extends the horizon (the seed's extension) and keeps a stronger plan,
-    # the path controller prepares the plan for the sensing outcome its path does not
-    # assume.  None: when the world takes time (act_seconds, a world process that
-    # reports took > 0); True / False: always / never.
-    think: bool | None = None
-    from_scratch: bool = False
-    exo_mod: int = 10
-    max_exo: int = -1
-    # Durations and deadlines (encodings/time.lp, clingo-dl): None = when the problem
-    # has duration/3 or deadline/2 facts.  Planning uses the longest durations.
-    timed: bool | None = None
-    # Knowledge about at most past_window steps back (hapx_base.lp); -1: no bound.
-    past_window: int = -1
-    options: Sequence[str] = ()
-    # Path plans from the knowledge state (hapx.control.path_control, the default for weak online
-    # planning); False: the tree controller below.  optimize, time and from_scratch
-    # always use the tree controller.
-    paths: bool | None = None
-    # The path controller: at most this many steps in the whole run (0: no limit; the
-    # budget still ends it).  max_horizon bounds each path (steps ahead of the state).
-    max_steps: int = 0
-    # The path controller: merge the steps over which the world stood still (sensing
-    # and idle steps of a problem without exogenous actions) with the step after them,
-    # so that the window counts only the steps at which something may have changed
-    # (hapx.planning.state.KnowledgeState.still).  False: the window counts every step.
-    merge_still: bool = True
+class Controller(RunCore):
+    """The tree strategy: one multi-shot solver over the whole narrative."""
 
-
-class Controller:
     def __init__(
         self,
         facts: str,
@@ -89,41 +48,25 @@ class Controller:
         settings: Settings | None = None,
         on_event: Callable[[Event], None] | None = None,
     ) -> None:
-        self.world = world
-        self.s = settings or Settings()
-        self.on_event = on_event or (lambda e: None)
-        self.exogenous, self.deadlines, has_durations = self._read_problem(facts)
-        self.abnormal = abnormal_fluents(facts)  # abnormal/1: what a postdiction is about
+        super().__init__(facts, world, settings, on_event)
+        read = facts_of(facts)
+        self.deadlines = sorted((lit, s.number) for lit, s in read.args("deadline", 2))
+        has_durations = bool(read.atoms("duration", 3))
         self.timed = bool(self.deadlines or has_durations) if self.s.timed is None else self.s.timed
         # the robot's clock, the start of every lived node, what each took (deadlines)
         self.timeline = Deadlines(self.deadlines)
-        self.start = time.perf_counter()
-        self.solver = TreeSolver(facts, self.s, self.timed, self.timeline.took, self._remaining)
-        self.replan_ms: list[float] = []  # solve time of every re-plan after an event
-        self.decision_ms: list[float] = []  # time from every event to the next decision
+        self.solver = TreeSolver(facts, self.s, self.timed, self.timeline.took, self.remaining)
         self.pending: list[clingo.Symbol] = []  # narrative since the last solve
-        self.events: list[Event] = []
         self.model: Model | None = None  # the plan the controller acts on
         self.path: list[tuple[int, int]] = []  # the nodes (step, branch) really lived
-        self.last_report: set[str] = set()
-        # planning while acting: one record per step that was thought over ("step",
-        # "horizons" searched, "interrupted" by the world's answer, "found": the
-        # horizon of a stronger plan, "adopted": whether it was kept, "replan": the
-        # answer needed a re-plan); think_next: the horizon the extension goes on from
-        self.thinking: list[dict] = []
+        # planning while acting: per step thought over (self.thinking), "step",
+        # "horizons" searched, "interrupted" by the world's answer, "found": the horizon
+        # of a stronger plan, "adopted": whether it was kept, "replan": the answer
+        # needed a re-plan; think_next: the horizon the extension goes on from
         self.think_next = 0
         self.must_replan = False  # the narrative lost something the plan counted on
 
-    # -- the problem and the solver (hapx.control.tree_solver) -------------------------------
-    @staticmethod
-    def _read_problem(facts: str) -> tuple[set[str], list[tuple[clingo.Symbol, int]], bool]:
-        """Exogenous actions, deadlines (literal, seconds), whether there are durations."""
-        read = facts_of(facts)
-        # the exogenous actions the agent does not send: all but the requestable ones
-        exo = set(read.strings("ea")) - set(read.strings("requestable"))
-        deadlines = sorted((lit, s.number) for lit, s in read.args("deadline", 2))
-        return exo, deadlines, bool(read.atoms("duration", 3))
-
+    # -- the problem and the solver (hapx.control.tree_solver) --------------------------
     @property
     def facts(self) -> str:
         return self.solver.facts
@@ -148,9 +91,6 @@ class Controller:
     def consts(self) -> dict[str, object]:
         return self.solver.consts
 
-    def _remaining(self) -> float:
-        return self.s.budget - (time.perf_counter() - self.start)
-
     def _solve(self, horizon: int, relax: bool = False) -> tuple[str, Model | None]:
         return self.solver.solve(horizon, relax)
 
@@ -160,130 +100,89 @@ class Controller:
     def _plan_growing(self, low: int, retry_low: int) -> tuple[str, Model | None, int]:
         return self.solver.plan_growing(low, retry_low)
 
-    # -- events ---------------------------------------------------------------------
-    def emit(self, event: Event) -> None:
-        self.events.append(event)
-        self.on_event(event)
+    # -- the narrative (RunCore) ----------------------------------------------------------
+    def feed(self, atoms: Iterable[clingo.Symbol]) -> None:
+        for atom in atoms:
+            self.solver.feed(atom)
+            self.pending.append(atom)
 
-    def _feed(self, atom: clingo.Symbol) -> None:
-        self.solver.feed(atom)
-        self.pending.append(atom)
+    def forget(self, atoms: set[clingo.Symbol]) -> list[clingo.Symbol]:
+        self.narrative = [a for a in self.narrative if a not in atoms]
+        self.pending = [a for a in self.pending if a not in atoms]
+        return self.narrative
 
     # -- the loop -------------------------------------------------------------------
-    def run(self) -> Event:
-        """Act until the goal (the ``goal`` event) or a failure (``failed``; a fault of
-        the world, ``WorldError``, is one: its message is the reason)."""
-        try:
-            return self._run()
-        except WorldError as fault:
-            return self._fail(f"world fault: {fault}")
-
     def _run(self) -> Event:
         t0 = time.perf_counter()
-        self._monitor(0)
+        self.monitor(0)
         status, model, horizon = self._plan_growing(0, 0)
         if model is None:
             if status != "no-plan":
-                return self._fail("time budget exhausted while planning")
-            return self._fail(
+                return self.fail("time budget exhausted while planning")
+            return self.fail(
                 self._deadline_reason(0, 0, 0) or f"no plan up to horizon {self.s.max_horizon}"
             )
         self._plan_event(model, (time.perf_counter() - t0) * 1000)
         self.model = model
         step, branch = 0, 0
         # what the initial state knows (the first plan's knowledge at step 0 about step
-        # 0) is no postdiction: counted as reported, once
-
-        reported = initial_abnormalities(model.atoms, self.abnormal)
+        # 0) is no postdiction
+        self.report_postdicted(self._abnormality_knowledge(model, 0, 0), 0)
         while True:
             self.path.append((step, branch))
             if model.has("wGoal", step, branch):
                 goal: Event = {"event": "goal", "step": step}
                 if self.timed:
                     goal["start"] = self.clock
-                return self._finish(goal)
+                self.emit(goal)
+                return goal
             if step >= model.horizon:
-                return self._fail(f"horizon {model.horizon} reached without the goal")
+                return self.fail(f"horizon {model.horizon} reached without the goal")
             actions = model.actions_at(step, branch, self.exogenous)
             self.timeline.begin(step, branch)
-            for action in actions:
-                self._feed(
-                    clingo.Function(
-                        "exec",
-                        [clingo.parse_term(action), clingo.Number(step), clingo.Number(branch)],
-                    )
-                )
-                kind = "request" if f"requestable({action})." in self.facts else "exec"
-                event = {"event": kind, "action": action, "step": step, "branch": branch}
-                if self.timed:
-                    event["start"] = self.clock
-                self.emit(event)
-            if not actions:
-                self._feed(clingo.Function("idle", [clingo.Number(step), clingo.Number(branch)]))
-            stronger = None
-            # asked at every step: a world process tells with its first answers
-            if thinks(self.s.think, self.world):  # the world acts in a worker thread
-                acting = Acting(self.world, step, actions)
-                stronger = self._think(model, step, branch, acting)
-                outcome, _ = acting.result()
-            else:
-                outcome = self.world.execute(step, actions)
-            seconds = max(outcome.took.values(), default=0)
-            self.timeline.took_seconds(step, branch, seconds)  # time.lp's took(t,b,d)
-            if self.timed:
-                planned = model.node_duration(step, branch)
-                if planned != seconds:
-                    self.emit(
-                        {"event": "took", "step": step, "seconds": seconds, "planned": planned}
-                    )
-            refused = [a for a in outcome.failed if f"requestable({a})." in self.facts]
-            if refused:  # not done: out of the narrative, and not requested again
-                self._refused(step, branch, refused)
+            outcome, stronger, refused = self.act(
+                step, branch, actions, self.clock if self.timed else None)
+            if refused:
                 stronger = None  # found with the request in the narrative
-            sensed = []
-            for lit in outcome.sensed:
-                atom = clingo.Function("sensed", [clingo.parse_term(lit), clingo.Number(step)])
-                sensed.append(atom)
-                self._feed(atom)
-                self.emit({"event": "sensed", "literal": lit, "step": step})
             if stronger is not None:
+                sensed = [sensed_atom(lit, step) for lit in outcome.sensed]
                 model = self._adopt(model, stronger, step, branch, outcome.sensed, sensed)
             # follow the real sensing result into the child branch, if it was negative
             branch = follow(model, step, branch, outcome.sensed)
             step += 1
-            self._monitor(step)
+            self.monitor(step)
             model = self._replan(model, step, branch)
             if model is None:
                 return self.events[-1]
             self.model = model
-            self._report(model, step, branch, reported)
+            self._report(model, step, branch)
 
-    def _refused(self, step: int, branch: int, refused: list[str]) -> None:
-        """Requests the world did not carry out (it lists them in ``failed``): their
-        exec/3 leaves the narrative (idle/2 takes its place if nothing else was done at
-        the node), their requestable/1 facts go (a new solver: the plans of the rest of
-        the run do not count on them), and the plan is solved anew (``_replan``)."""
-        here = (clingo.Number(step), clingo.Number(branch))
-        gone = {clingo.Function("exec", [clingo.parse_term(a), *here]) for a in refused}
-        self.narrative = [a for a in self.narrative if a not in gone]
-        self.pending = [a for a in self.pending if a not in gone]
-        for action in refused:
-            self.emit({"event": "refused", "action": action, "step": step})
-            self.facts = self.facts.replace(f"requestable({action}).", "")
-            self.exogenous.add(action)  # an exogenous action like any other now
-        if not any(a.match("exec", 3) and tuple(a.arguments[1:]) == here for a in self.narrative):
-            self._feed(clingo.Function("idle", list(here)))
+    def execute(self, step: int, branch: int, actions: list[str]) -> tuple[Outcome, Any]:
+        """The world's answer; meanwhile (when the world takes time) the seed's horizon
+        extension looks for a stronger plan (``_think``), returned beside the outcome."""
+        model = self.model  # the plan being acted on
+        assert model is not None
+        stronger = None
+        # asked at every step: a world process tells with its first answers
+        if thinks(self.s.think, self.world):  # the world acts in a worker thread
+            acting = Acting(self.world, step, actions)
+            stronger = self._think(model, step, branch, acting)
+            outcome, _ = acting.result()
+        else:
+            outcome = self.world.execute(step, actions)
+        seconds = max(outcome.took.values(), default=0)
+        self.timeline.took_seconds(step, branch, seconds)  # time.lp's took(t,b,d)
+        if self.timed:
+            planned = model.node_duration(step, branch)
+            if planned != seconds:
+                self.emit({"event": "took", "step": step, "seconds": seconds, "planned": planned})
+        return outcome, stronger
+
+    def refuse(self, step: int, branch: int, refused: list[str]) -> None:
+        """RunCore.refuse, then a new solver (its facts changed) and a re-plan."""
+        super().refuse(step, branch, refused)
         self.solver.reset()
         self.must_replan = True
-
-    def _monitor(self, step: int) -> None:
-        """Feed the monitoring reports of the state at ``step``; an event when one changed."""
-        reports = self.world.monitor(step)
-        for lit in reports:
-            self._feed(clingo.Function("sensed", [clingo.parse_term(lit), clingo.Number(step)]))
-            if lit not in self.last_report:
-                self.emit({"event": "sensed", "literal": lit, "step": step})
-        self.last_report = set(reports)
 
     def _replan(self, old: Model, step: int, branch: int) -> Model | None:
         """Keep the plan if the world did what it projected; otherwise re-solve with the
@@ -293,7 +192,7 @@ class Controller:
         missed = self._missed(old, step)
         if missed:
             self.decision_ms.append((time.perf_counter() - start) * 1000)
-            self._fail(missed)
+            self.fail(missed)
             return None
         must, self.must_replan = self.must_replan, False
         if not must and self._agrees(old, step, branch, pending):
@@ -317,7 +216,7 @@ class Controller:
                 reason = self._deadline_reason(step, branch, old.horizon) or (
                     f"no plan from step {step} up to horizon {self.s.max_horizon}"
                 )
-            self._fail(reason)
+            self.fail(reason)
             return None
         if horizon != old.horizon or model.path_actions(step, branch) != old.path_actions(
             step, branch
@@ -343,7 +242,7 @@ class Controller:
         best: Model | None = None
         bar: tuple | None = None  # the key to beat
         for horizon in range(max(model.horizon + 1, self.think_next), self.s.max_horizon + 1):
-            if acting.done.is_set() or self._remaining() <= 0:
+            if acting.done.is_set() or self.remaining() <= 0:
                 record["interrupted"] = acting.done.is_set()
                 break
             self.think_next = horizon
@@ -462,25 +361,19 @@ class Controller:
             event["acting"] = acting
         self.emit(event)
 
-    def _report(self, model: Model, step: int, branch: int, reported: set[str]) -> None:
+    def _abnormality_knowledge(self, model: Model, step: int,
+                               branch: int) -> list[tuple[str, int]]:
+        """``(literal, step)`` of what the plan knows at ``step`` in ``branch``."""
+        return [(lit, t) for lit, t, _ in
+                abnormality_knowledge(model.atoms, step, {branch}, self.postdictions.abnormal)]
+
+    def _report(self, model: Model, step: int, branch: int) -> None:
         """Postdicted abnormalities and abduced exogenous actions, once each."""
-        known = abnormality_knowledge(model.atoms, step, {branch}, self.abnormal)
-        for (lit, _), earliest in sorted(earliest_steps(known).items()):
-            if earliest < step and lit not in reported:
-                reported.add(lit)
-                self.emit({"event": "postdicted", "literal": lit, "step": earliest})
+        self.report_postdicted(self._abnormality_knowledge(model, step, branch), step)
         for atom in model.atoms:
             if atom.match("exoHappened", 3):
-                key = f"exo:{atom}"
-                if key not in reported:
-                    reported.add(key)
-                    self.emit(
-                        {
-                            "event": "explained",
-                            "action": str(atom.arguments[0]),
-                            "step": atom.arguments[1].number,
-                        }
-                    )
+                self.report_explained(str(atom), str(atom.arguments[0]),
+                                      atom.arguments[1].number)
 
     def _explain_failure(self, step: int, branch: int) -> None:
         """No plan: still say what the narrative tells (postdictions, explanations)."""
@@ -494,10 +387,3 @@ class Controller:
         for e in result["explanations"][:1]:
             for x in e:
                 self.emit({"event": "explained", "action": x["action"], "step": x["step"]})
-
-    def _finish(self, event: Event) -> Event:
-        self.emit(event)
-        return event
-
-    def _fail(self, reason: str) -> Event:
-        return self._finish({"event": "failed", "reason": reason})

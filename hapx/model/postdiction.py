@@ -54,11 +54,20 @@ class Postdictions:
 def postdicted_in(plan: dict[str, Any], branch: int,
                   abnormal: Collection[str]) -> list[tuple[str, int, int]]:
     """``(literal, step, at)`` of what the plan's ``branch`` postdicts, in the order
-    learnt: ``Postdictions`` over the branch's knowledge (``knowledge`` rows of the
-    SPEC §3 plan), step ``at`` by step."""
+    learnt: ``Postdictions`` over the knowledge (``knowledge`` rows of the SPEC §3 plan)
+    of the nodes on the way to the branch's leaf, step ``at`` by step.  Up to the step
+    where a branch split off, its nodes are its parent's."""
+    parent = {b["child"]: (b["parent"], b["step"]) for b in plan.get("branches", [])}
+
+    def owner(at: int) -> int:  # the branch whose node (at, ...) lies on the way
+        b = branch
+        while b in parent and at <= parent[b][1]:
+            b = parent[b][0]
+        return b
+
     by_at: dict[int, list[tuple[str, int]]] = defaultdict(list)
     for k in plan.get("knowledge", []):
-        if k["branch"] == branch:
+        if k["branch"] == owner(k["at"]):
             by_at[k["at"]].append((k["literal"], k["step"]))
     seen = Postdictions(abnormal)
     found = []

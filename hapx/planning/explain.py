@@ -18,7 +18,6 @@ from collections.abc import Collection
 import clingo
 from clingo import ast
 
-from hapx.model.literal import fluent_of
 from hapx.solver.encodings import encoding_files
 from hapx.solver.multishot import solve_raw
 from hapx.solver.solve import derive_facts, facts_of
@@ -85,18 +84,6 @@ def abnormality_knowledge(
             if str(fluent) in abnormal:
                 found.add((str(lit), a.arguments[1].number, a.arguments[3].number))
     return found
-
-
-def initial_abnormalities(atoms: list[clingo.Symbol], abnormal: Collection[str]) -> set[str]:
-    """The abnormality literals known at step 0 about step 0 (knows(L,0,0,0)): what the
-    initial state says, before anything was done or sensed.  Knowing them later is no
-    postdiction."""
-    return {lit for lit, _, _ in abnormality_knowledge(atoms, 0, {0}, abnormal)}
-
-
-def is_abnormality(lit: str, abnormal: Collection[str]) -> bool:
-    """Whether ``lit`` is a literal of an abnormal fluent (``abnormal``)."""
-    return fluent_of(lit) in abnormal
 
 
 def earliest_steps(known: set[tuple[str, int, int]]) -> dict[tuple[str, int], int]:
