@@ -84,7 +84,7 @@ def test_without_the_concurrency_limit_mary_closes_d3_as_it_opens(tmp_path) -> N
     # Without one action a step the plan from step 2 is shorter (horizon 10); Mary
     # closes d3 at the very step the chair's plan opens it: the concurrency rule forbids
     # abducing exoclosed(d3) beside doopen(d3), so the closed door is read as a broken
-    # one (README, "Closed at the very step it is opened"); with d1 broken too, no plan.
+    # one (docs/ONLINE.md, "Closed at the very step it is opened"); with d1 broken too, no plan.
     # Horizon 10 has several plans, and which one the solver takes (the step at which it
     # opens d3) is the search's choice, so the world is made to fit it: a run without
     # Mary finds that step, and in the second run Mary closes d3 then.  The controller
