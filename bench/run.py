@@ -123,13 +123,11 @@ def one_shot_size(facts: str, horizon: int, consts: dict[str, int]) -> dict:
 
     Counted by an observer: clasp's lp statistics are not reliable here (0 atoms once the
     program is found inconsistent while it is read in, and inflated near that point)."""
-    import clingo
-
     from hapx.solver import encodings
+    from hapx.solver.solve import Solver
 
     start = time.perf_counter()
-    args = [f"-c{k}={v}" for k, v in {"horizon": horizon, **consts}.items()]
-    ctl = clingo.Control(args, logger=lambda code, msg: None)
+    ctl = Solver({"horizon": horizon, **consts}, defaults=False).ctl
     count = GroundCount()
     ctl.register_observer(count)
     ctl.load(str(encodings.BASE))
@@ -515,19 +513,18 @@ def run_child(job: dict, timeout: float) -> dict:
 def sample_states(facts: str, count: int) -> list[list[str]]:
     """Up to ``count`` distinct true initial states allowed by init/oneof/orClause:
     random models of STATE_PROGRAM (clasp with random decisions and signs)."""
-    import clingo
+    from hapx.solver.solve import Solver
 
     states: list[list[str]] = []
     for seed in range(1, 10 * count + 1):
-        opts = ["1", f"--seed={seed}", "--rand-freq=1", "--sign-def=rnd"]
-        ctl = clingo.Control(opts, logger=lambda code, msg: None)
-        ctl.add("base", [], facts + STATE_PROGRAM)
-        ctl.ground([("base", [])])
-        with ctl.solve(yield_=True) as handle:
-            model = next(iter(handle), None)
-            state = sorted(str(s.arguments[0]) for s in model.symbols(shown=True)) if model else []
-        if model is None:
+        opts = [f"--seed={seed}", "--rand-freq=1", "--sign-def=rnd"]
+        solver = Solver(given_options=opts, models=1, defaults=False)
+        solver.add(facts + STATE_PROGRAM)
+        solver.ground()
+        res = solver.solve()
+        if not res.found:
             break
+        state = sorted(str(s.arguments[0]) for s in res.atoms)
         if state not in states:
             states.append(state)
         if len(states) == count:

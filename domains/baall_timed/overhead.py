@@ -18,12 +18,10 @@ import sys
 import time
 from pathlib import Path
 
-import clingo
-
 from hapx.api import plan_facts, translate
 from hapx.planning.timed import TimedSolver
 from hapx.solver.encodings import encoding_files
-from hapx.solver.solve import DEFAULT_OPTIONS
+from hapx.solver.solve import Solver
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -47,18 +45,14 @@ def cli(horizon: int, extra: list[str]) -> tuple[float, float]:
 def one_shot_plain(facts: str, horizon: int) -> tuple[float, float, int]:
     """(ground, solve, rules) of the one-shot program on plain clingo."""
     t0 = time.process_time()
-    args = ["1", "-c", f"horizon={horizon}"]
-    for key, value in CONSTS.items():
-        args += ["-c", f"{key}={value}"]
-    ctl = clingo.Control([*args, *DEFAULT_OPTIONS], logger=lambda code, msg: None)
-    for path in encoding_files(["hapx_base"]):
-        ctl.load(path)
-    ctl.add("base", [], facts)
-    ctl.ground([("base", [])])
+    solver = Solver({"horizon": horizon, **CONSTS}, models=1)
+    solver.load(encoding_files(["hapx_base"]))
+    solver.add(facts)
+    solver.ground()
     t1 = time.process_time()
-    ctl.solve()
+    solver.solve(read=None)
     t2 = time.process_time()
-    return t1 - t0, t2 - t1, int(ctl.statistics["problem"]["lp"]["rules"])
+    return t1 - t0, t2 - t1, int(solver.ctl.statistics["problem"]["lp"]["rules"])
 
 
 def one_shot_timed(facts: str, horizon: int) -> tuple[float, float, int]:

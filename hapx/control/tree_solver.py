@@ -30,6 +30,7 @@ from typing import Any
 import clingo
 
 from hapx.model.plan import Plan, maintenance_goals, plan_from_atoms
+from hapx.planning.deepen import deepen
 from hapx.solver.encodings import encoding_files
 from hapx.solver.multishot import Planner
 
@@ -194,11 +195,11 @@ class TreeSolver:
 
     def plan_from(self, low: int, relax: bool = False) -> tuple[str, Model | None, int]:
         """The first horizon >= low with a plan, as in iterative deepening."""
-        for horizon in range(low, self.s.max_horizon + 1):
-            status, model = self.solve(horizon, relax)
-            if status != "no-plan":
-                return status, model, horizon
-        return "no-plan", None, self.s.max_horizon
+        found = deepen(range(low, self.s.max_horizon + 1),
+                       lambda h, _: self.solve(h, relax), lambda res: res[0])
+        if found.status == "no-plan" or found.result is None or found.horizon is None:
+            return "no-plan", None, self.s.max_horizon
+        return found.status, found.result[1], found.horizon
 
     def spare_ids(self, branch: int) -> None:
         """Keep SPARE_IDS branch ids free for the splits still to come.  Child ids grow

@@ -15,6 +15,7 @@ from collections.abc import Mapping
 import clingo
 
 from hapx.solver.encodings import encoding_files
+from hapx.solver.solve import Solver
 from translator import InputError
 
 
@@ -32,14 +33,11 @@ class FactError(InputError):
 def error_atoms(facts: str, consts: Mapping[str, object] | None = None) -> list[clingo.Symbol]:
     """The error/1 atoms of ``facts`` with ``consts`` (encodings/errors.lp alone: every
     rule reads facts and constants, so the grounder decides them)."""
-    args = ["--warn=none", *(f"-c{k}={v}" for k, v in (consts or {}).items())]
-    ctl = clingo.Control(args)
-    ctl.load(encoding_files(["errors"])[0])
-    ctl.add("base", [], facts)
-    ctl.ground([("base", [])])
-    found: list[clingo.Symbol] = []
-    ctl.solve(on_model=lambda m: found.extend(m.symbols(shown=True)))
-    return sorted(s for s in found if s.match("error", 1))
+    solver = Solver(dict(consts or {}), ["--warn=none"], defaults=False)
+    solver.load(encoding_files(["errors"]))
+    solver.add(facts)
+    solver.ground()
+    return sorted(s for s in solver.solve().atoms if s.match("error", 1))
 
 
 def _where(facts: str, term: clingo.Symbol, source: str) -> tuple[str, int, int]:

@@ -34,7 +34,7 @@ from typing import Any
 
 import clingo
 
-from hapx.model.literal import complement, fluent_of  # noqa: F401 (re-exported)
+from hapx.model.literal import complement
 from hapx.model.postdiction import postdicted_in
 from hapx.solver.atoms import shown_atoms
 from hapx.solver.solve import facts_of

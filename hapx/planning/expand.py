@@ -54,7 +54,8 @@ from dataclasses import dataclass, field
 
 import clingo
 
-from hapx.model.plan import complement, fluent_of, no_plan, plan_from_atoms
+from hapx.model.literal import complement, fluent_of
+from hapx.model.plan import no_plan, plan_from_atoms
 from hapx.planning.paths import PathPlan, plan_path
 from hapx.planning.state import KnowledgeState, update
 from hapx.planning.window import postdiction_window
@@ -394,9 +395,10 @@ def assemble(tree: Subtree) -> tuple[list[tuple[str, int, int]], list[tuple[int,
 def _restricted(facts: str, used: set[str]) -> str:
     """The facts without the actions the plan never uses (they cannot occur in the
     check, so the knowledge it derives is the same; the grounding is much smaller)."""
-    ctl = clingo.Control(["--warn=none"])
-    ctl.add("base", [], facts)
-    ctl.ground([("base", [])])
+    solver = Solver(given_options=["--warn=none"], defaults=False)
+    solver.add(facts)
+    solver.ground()
+    ctl = solver.ctl
     ep_of: dict[str, str] = {}
     for sa in ctl.symbolic_atoms.by_signature("hasEP", 2):
         ep_of[str(sa.symbol.arguments[1])] = str(sa.symbol.arguments[0])

@@ -18,8 +18,9 @@ import time
 from collections.abc import Callable, Sequence
 
 from hapx.model.plan import no_plan, plan_from_atoms
+from hapx.planning.deepen import deepen
 from hapx.solver.encodings import encoding_files
-from hapx.solver.multishot import Planner, solve_raw
+from hapx.solver.multishot import Planner, SolveResult, solve_raw
 
 
 def solve_models(
@@ -50,23 +51,17 @@ def plan(
     start = time.perf_counter()
     planner = Planner(facts, encodings, consts, options)
     horizons = [horizon] if horizon is not None else range(min_horizon, max_horizon + 1)
-    last = None
-    for h in horizons:
-        remaining = None
-        if time_limit is not None:
-            remaining = time_limit - (time.perf_counter() - start)
-            if remaining <= 0:
-                return no_plan("timeout", h)
-        res = planner.solve(h, timeout=remaining)
-        elapsed = time.perf_counter() - start
+
+    def told(h: int, res: SolveResult, _seconds: float) -> None:
         if progress:
-            progress(f"horizon {h}: {res.status} ({elapsed:.2f} s)")
-        if res.status == "plan":
-            return res.plan
-        if res.status == "timeout":
-            return no_plan("timeout", h)
-        last = h
-    return no_plan("no-plan", last)
+            progress(f"horizon {h}: {res.status} ({time.perf_counter() - start:.2f} s)")
+
+    left = None if time_limit is None else time_limit - (time.perf_counter() - start)
+    found = deepen(horizons, lambda h, remaining: planner.solve(h, timeout=remaining),
+                   lambda res: res.status, left, told)
+    if found.status == "plan" and found.result is not None:
+        return found.result.plan
+    return no_plan(found.status, found.horizon)
 
 
 def stderr_progress(message: str) -> None:

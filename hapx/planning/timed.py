@@ -40,6 +40,7 @@ from dataclasses import dataclass, field
 import clingo
 
 from hapx.model.plan import Plan, no_plan, plan_from_atoms
+from hapx.planning.deepen import deepen
 from hapx.solver.encodings import encoding_files
 from hapx.solver.solve import PLAN, Solver, facts_of
 
@@ -215,25 +216,28 @@ def plan_timed(
     start = time.perf_counter()
     deadline = None if time_limit is None else start + time_limit
     horizons = [horizon] if horizon is not None else list(range(min_horizon, max_horizon + 1))
-    last = None
-    for h in horizons:
-        if deadline is not None and time.perf_counter() >= deadline:
-            return {**no_plan("timeout", h), "reason": f"time limit reached before horizon {h}"}
-        t0 = time.perf_counter()
-        res = TimedSolver(facts, h, encodings, consts, options).solve(minimize_makespan, deadline)
-        ms = (time.perf_counter() - t0) * 1000
+
+    def told(h: int, res: TimedResult, seconds: float) -> None:
         if progress:
             progress(
-                f"horizon {h}: {res.status} ({ms / 1000:.2f} s, {res.solves} solve"
+                f"horizon {h}: {res.status} ({seconds:.2f} s, {res.solves} solve"
                 f"{'s' if res.solves != 1 else ''}, timed)"
             )
-        if res.status == "plan":
-            plan = timed_plan_object(res, h, time_bound)
-            plan["ms"] = round((time.perf_counter() - start) * 1000, 1)
-            return plan
-        if res.status == "timeout":
-            return {**no_plan("timeout", h), "reason": f"time limit reached at horizon {h}"}
-        last = h
+
+    found = deepen(
+        horizons,
+        lambda h, _: TimedSolver(facts, h, encodings, consts, options).solve(
+            minimize_makespan, deadline),
+        lambda res: res.status, time_limit, told)
+    h = found.horizon
+    if found.status == "timeout":
+        when = "before" if found.before else "at"
+        return {**no_plan("timeout", h), "reason": f"time limit reached {when} horizon {h}"}
+    if found.status == "plan" and found.result is not None and h is not None:
+        plan = timed_plan_object(found.result, h, time_bound)
+        plan["ms"] = round((time.perf_counter() - start) * 1000, 1)
+        return plan
+    last = h
     span = f"horizon {last}" if len(horizons) == 1 else f"horizons {horizons[0]}..{last}"
     result = {**no_plan("no-plan", last), "reason": f"no plan at {span}"}
     deadlines = _deadline_facts(facts)
