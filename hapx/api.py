@@ -16,6 +16,7 @@ from collections.abc import Callable, Sequence
 from typing import Any
 
 from hapx.model.errors import check_facts
+from hapx.model.problem import problem_of
 from hapx.planning import expand, oneshot
 from hapx.solver.encodings import encoding_files
 from translator import translate_files
@@ -87,7 +88,7 @@ def plan_facts(
     if past_window > 0:
         options = [*options, "-c", f"past_window={past_window}"]
     names = ["hapx_base"]
-    if "requestable(" in facts:  # exogenous actions a plan may request, with their bound
+    if problem_of(facts).requestable:  # exogenous actions a plan may request, with their bound
         names += ["explain", "request"]
     if optimize:
         names.append("quality")
@@ -116,17 +117,13 @@ def plan_facts(
 ONE_SHOT_MAX_ACTIONS = 60
 
 
-def _count(facts: str, name: str) -> int:
-    return sum(1 for line in facts.splitlines() if line.startswith(name + "("))
-
-
 def has_strong_goals(facts: str) -> bool:
-    return _count(facts, "sGoal") > 0
+    return bool(problem_of(facts).strong_goals)
 
 
 def one_shot_fits(facts: str) -> tuple[bool, str]:
     """Whether the one-shot planner is worth trying (for ``--optimize``), and why not."""
-    actions = _count(facts, "a")
+    actions = len(problem_of(facts).all_actions)
     if actions <= ONE_SHOT_MAX_ACTIONS:
         return True, ""
     return False, (

@@ -22,8 +22,8 @@ from hypothesis import strategies as st
 
 from hapx.api import translate
 from hapx.control.path_control import OnlineController, make_controller
-from hapx.control.path_control import _goal_literals as goal_literals
 from hapx.control.tree_control import Controller, Settings
+from hapx.model.problem import problem_of
 from hapx.worlds.world import SimulatedWorld
 from tests.recorder import Recorder
 from tests.reference import Problem, check_plan, failure_message
@@ -301,7 +301,7 @@ def judge_run(facts: str, true: str, window: int, rolling: bool, exogenous: bool
         COUNTS["unknowable"] += len(literals - knowable)
     if final["event"] == "goal":
         COUNTS["goal"] += 1
-        for lit in goal_literals(facts):
+        for lit in problem_of(facts).goal_literals:
             assert judge.holds(lit, final["step"]), (lit, final, facts, true)
     return ctl
 

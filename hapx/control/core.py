@@ -31,7 +31,7 @@ import clingo
 
 from hapx.control.settings import Settings
 from hapx.model.postdiction import Postdictions
-from hapx.solver.solve import facts_of
+from hapx.model.problem import problem_of
 from hapx.worlds.world import Outcome, World, WorldError
 
 Event = dict
@@ -62,12 +62,11 @@ class RunCore:
         self.on_event = on_event or (lambda e: None)
         self.events: list[Event] = []
         self.start = time.perf_counter()
-        read = facts_of(facts)
-        self.requestable = set(read.strings("requestable"))  # request.lp: sent, not awaited
-        # the exogenous actions the agent does not send: all but the requestable ones
-        self.exogenous = set(read.strings("ea")) - self.requestable
+        self.problem = problem_of(facts)
+        self.requestable = set(self.problem.requestable)  # request.lp: sent, not awaited
+        self.exogenous = set(self.problem.exogenous)  # the ones the agent does not send
         self.refused: list[str] = []  # requests the world did not carry out, in order
-        self.postdictions = Postdictions(read.strings("abnormal"))
+        self.postdictions = Postdictions(self.problem.abnormal)
         self._explained: set[Hashable] = set()
         self.last_report: set[str] = set()  # the monitoring reports of the last step
         self.replan_ms: list[float] = []  # solve time of every re-plan

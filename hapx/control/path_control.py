@@ -38,6 +38,7 @@ from hapx.control.core import Event, RunCore
 from hapx.control.settings import Settings
 from hapx.control.tree_control import Controller
 from hapx.model.literal import complement, fluent_of
+from hapx.model.problem import problem_of
 from hapx.planning.explain import without_goals
 from hapx.planning.paths import (
     SHORTEST,
@@ -56,7 +57,6 @@ from hapx.planning.state import (
     update,
 )
 from hapx.planning.window import DEFAULT_WINDOW, postdiction_window
-from hapx.solver.solve import facts_of
 from hapx.worlds.world import Outcome, World
 
 #: The past window of the rolling path planner when the caller does not choose one:
@@ -110,7 +110,7 @@ class OnlineController(RunCore):
         self.changing = still_steps(facts) if self.s.merge_still else None
         # an update re-derives REDERIVE steps back only to place an exogenous action
         # there: without any (ea/1), the state one step before is all the past says
-        self.rederive = REDERIVE if facts_of(facts).atoms("ea", 1) else 0
+        self.rederive = REDERIVE if self.problem.all_exogenous else 0
         self.window = (
             self.s.past_window
             if self.s.past_window > 0
@@ -134,8 +134,8 @@ class OnlineController(RunCore):
         self.goal_queue = list(goals)
         self.goal_index = 0
         self.facts = facts
-        self.goal_lits = _goal_literals(facts)
-        self.maintain = facts_of(facts).strings("mGoal")  # maintenance goals: a plan's m-value
+        self.goal_lits = self.problem.goal_literals
+        self.maintain = list(self.problem.maintenance)  # maintenance goals: a plan's m-value
         if self.schedule == SHORTEST and not shortest_applies(facts):
             # requestable actions: their bound depends on the horizon itself, so the
             # lengths one by one
@@ -168,9 +168,9 @@ class OnlineController(RunCore):
         # "outcomes" (how many outcomes other than the path's were foreseen), "prepared"
         # (how many got a plan before the answer), "interrupted" (the answer cancelled
         # one), "adopted"
-        self.sensors = _sensors(facts)  # action -> the fluents it senses (hasKP/2)
+        self.sensors = self.problem.sensors  # action -> the fluents it senses (hasKP/2)
         # monitors/2: the monitoring pseudo-fluent -> the fluent the world then reports
-        self.monitors = {str(m): str(f) for m, f in facts_of(facts).args("monitors", 2)}
+        self.monitors = self.problem.monitors
 
     # -- the narrative (RunCore) ----------------------------------------------------------
     def feed(self, atoms: Iterable[clingo.Symbol]) -> None:
@@ -461,7 +461,7 @@ class OnlineController(RunCore):
         goal = self.goal_queue.pop(0)
         self.facts = _with_goal(self.base_facts, goal) + "".join(
             f"refused({a}).\n" for a in self.refused)
-        self.goal_lits = _goal_literals(self.facts)
+        self.goal_lits = problem_of(self.facts).goal_literals
         self.done = set()
         # the same ground programs: the state update has no goal, and the rolling
         # planner switches its goal/1 externals
@@ -716,30 +716,10 @@ def _observed(outcome: Outcome, reports: list[str] | None) -> tuple | None:
     return frozenset(outcome.sensed), frozenset(reports or ())
 
 
-def _sensors(facts: str) -> dict[str, list[str]]:
-    """action -> the fluents it senses (hasKP/2 of the facts)."""
-    out: dict[str, list[str]] = {}
-    for action, fluent in facts_of(facts).args("hasKP", 2):
-        out.setdefault(str(action), []).append(str(fluent))
-    return out
-
-
 def _step_of(atom: clingo.Symbol) -> int:
     if atom.match("idle", 2):
         return atom.arguments[0].number
     return atom.arguments[1].number
-
-
-def _goal_literals(facts: str) -> list[str]:
-    lits = _literals(facts, "goal", "sGoal")
-    return sorted({*lits["goal"], *lits["sGoal"]})
-
-
-def _literals(facts: str, *names: str) -> dict[str, list[str]]:
-    """The arguments of the facts' ``name/1`` atoms, for each name (goal/1, sGoal/1,
-    mGoal/1, requestable/1), from one grounding of the facts."""
-    read = facts_of(facts)
-    return {name: read.strings(name) for name in names}
 
 
 def _with_goal(facts: str, goal: str) -> str:
@@ -760,8 +740,7 @@ def make_controller(
     settings = settings or Settings()
     tree = settings.optimize or settings.from_scratch or settings.paths is False
     if not tree and settings.timed is not False:
-        read = facts_of(facts)
-        tree = bool(read.atoms("deadline", 2) or read.atoms("duration", 3))
+        tree = problem_of(facts).timed
     if tree:
         if goals:
             raise ValueError("goals that arrive while running need the path controller")

@@ -34,7 +34,6 @@ from hapx.control.settings import Settings
 from hapx.control.tree_solver import Model, TreeSolver, follow
 from hapx.planning.explain import abnormality_knowledge, explain
 from hapx.solver.multishot import Planner
-from hapx.solver.solve import facts_of
 from hapx.worlds.world import Outcome, World
 
 
@@ -49,10 +48,8 @@ class Controller(RunCore):
         on_event: Callable[[Event], None] | None = None,
     ) -> None:
         super().__init__(facts, world, settings, on_event)
-        read = facts_of(facts)
-        self.deadlines = sorted((lit, s.number) for lit, s in read.args("deadline", 2))
-        has_durations = bool(read.atoms("duration", 3))
-        self.timed = bool(self.deadlines or has_durations) if self.s.timed is None else self.s.timed
+        self.deadlines = sorted(self.problem.deadlines)
+        self.timed = self.problem.timed if self.s.timed is None else self.s.timed
         # the robot's clock, the start of every lived node, what each took (deadlines)
         self.timeline = Deadlines(self.deadlines)
         self.solver = TreeSolver(facts, self.s, self.timed, self.timeline.took, self.remaining)

@@ -11,13 +11,12 @@ allowed number of exogenous actions.
 
 from __future__ import annotations
 
-import functools
-import re
 from collections.abc import Collection
 
 import clingo
 from clingo import ast
 
+from hapx.model.problem import facts_without
 from hapx.solver.encodings import encoding_files
 from hapx.solver.multishot import solve_raw
 from hapx.solver.solve import derive_facts, facts_of
@@ -95,89 +94,23 @@ def earliest_steps(known: set[tuple[str, int, int]]) -> dict[tuple[str, int], in
     return earliest
 
 
-_FACT_LINE = re.compile(r"\s*([a-z_][A-Za-z0-9_']*)\s*(\(.*\))?\s*\.\s*")
+#: The signatures of the goals (SPEC §2): what a program that plans nothing leaves out.
+GOALS = (("goal", 1), ("sGoal", 1))
 
 
 def without_goals(facts: str) -> str:
-    """The facts without goal/1 and sGoal/1: nothing needs to be planned.  The
-    translator writes one fact per line, and those are filtered line by line (far
-    cheaper than parsing them); anything else goes through clingo's parser."""
-    lines = []
-    for line in facts.splitlines():
-        if not line.strip() or line.lstrip().startswith("%"):
-            continue
-        m = _fact_line(line)
-        if m is None:
-            break
-        name, args = m.group(1), m.group(2)
-        if name in ("goal", "sGoal") and args and _top_level_args(args[1:-1]) == 1:
-            continue
-        lines.append(line)
-    else:
-        goalless = "\n".join(lines) + "\n"
-        # every line a fact: the same facts but goal/1 and sGoal/1 (no rule reads them)
-        derive_facts(goalless, facts, (("goal", 1), ("sGoal", 1)))
-        return goalless
-    return _without_goals_ast(facts)
+    """The facts without goal/1 and sGoal/1: nothing needs to be planned
+    (hapx.model.problem.facts_without)."""
+    goalless = facts_without(facts, GOALS)
+    if facts_of(facts).plain:  # the same facts but goal/1 and sGoal/1
+        derive_facts(goalless, facts, GOALS)
+    return goalless
 
 
-def _fact_line(line: str) -> re.Match | None:
-    """The match of a line that is one plain fact (``name(args).``), else None."""
-    m = _FACT_LINE.fullmatch(line)
-    if (m is None or any(c in line for c in ':;%"') or ".." in line
-            or (m.group(2) and not _one_term(m.group(2)))):
-        return None
-    return m
-
-
-@functools.lru_cache(maxsize=16)
 def plain_facts(text: str) -> bool:
-    """Every line of ``text`` is a plain fact, a comment or empty (as the translator
-    writes them): no rule, choice, external or directive."""
-    return all(_fact_line(line) is not None for line in text.splitlines()
-               if line.strip() and not line.lstrip().startswith("%"))
-
-
-def _one_term(args: str) -> bool:
-    """``args`` is one parenthesised argument list: its first "(" closes at its end."""
-    depth = 0
-    for i, c in enumerate(args):
-        depth += (c == "(") - (c == ")")
-        if depth == 0:
-            return i == len(args) - 1
-    return False
-
-
-def _top_level_args(text: str) -> int:
-    depth, count = 0, 1
-    for c in text:
-        if c == "(":
-            depth += 1
-        elif c == ")":
-            depth -= 1
-        elif c == "," and depth == 0:
-            count += 1
-    return count
-
-
-def _without_goals_ast(facts: str) -> str:
-    kept: list[str] = []
-
-    def on_statement(stm: ast.AST) -> None:
-        if stm.ast_type == ast.ASTType.Program:
-            return
-        head = getattr(stm, "head", None)
-        sym = getattr(getattr(head, "atom", None), "symbol", None)
-        if (
-            sym is not None
-            and sym.ast_type == ast.ASTType.Function
-            and (sym.name, len(sym.arguments)) in (("goal", 1), ("sGoal", 1))
-        ):
-            return
-        kept.append(str(stm))
-
-    ast.parse_string(facts, on_statement)
-    return "\n".join(kept) + "\n"
+    """Every atom of ``text`` is a fact (no rule leaves one open: no choice, external
+    or disjunction)."""
+    return facts_of(text).plain
 
 
 def explain(

@@ -34,7 +34,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass, field
 
 from hapx.model.literal import complement, fluent_of
-from hapx.solver.solve import facts_of
+from hapx.model.problem import problem_of
 
 #: How relaxed_plan's layers reached a literal: the actions that gave it (none: a
 #: oneof/or group gave it) and the literals they needed for it.
@@ -60,43 +60,32 @@ class Reachability:
     """The domain of a problem's facts, indexed once for many bounds."""
 
     def __init__(self, facts: str) -> None:
-        read = facts_of(facts)
-
-        def pairs(name: str) -> list[tuple[str, str]]:
-            return [(str(a), str(b)) for a, b in read.args(name, 2)]
-
-        def singles(name: str) -> list[str]:
-            return read.strings(name)
-
+        problem = problem_of(facts)
         # the agent's actions, and the exogenous ones a plan may request (request.lp)
-        exogenous = set(singles("ea")) - set(singles("requestable"))
-        self.actions = sorted(set(singles("a")) - exogenous)
+        self.actions = sorted(problem.actions)
         # the others: what an explanation may abduce (knowable, not bound)
-        self.exogenous = sorted(exogenous & set(singles("a")))
+        self.exogenous = sorted(problem.exogenous & problem.all_actions)
         every = [*self.actions, *self.exogenous]
         self.pre: dict[str, list[str]] = defaultdict(list)
-        for a, lit in pairs("hasPre"):
-            self.pre[a].append(lit)
-        eps: dict[str, list[str]] = defaultdict(list)
-        for a, e in pairs("hasEP"):
-            eps[a].append(e)
-        cond: dict[str, list[str]] = defaultdict(list)
-        for e, lit in pairs("hasCond"):
-            cond[e].append(lit)
-        eff = dict(pairs("hasEff"))
+        for a, lits in problem.preconditions.items():
+            self.pre[a].extend(lits)
         # the fluents no effect proposition of any action (the agent's or exogenous)
         # changes: a value known of one of them is its value at every step
-        self.changed = {fluent_of(lit) for lit in eff.values()}
+        self.changed = {fluent_of(ep.effect) for eps in problem.effect_propositions.values()
+                        for ep in eps if ep.effect is not None}
         # per action: (conditions, effect) of each EP, the sensed fluents' literals,
         # and the literals postdiction may give (both signs of every condition)
         self.effects: dict[str, list[tuple[list[str], str]]] = {
-            a: [(cond[e], eff[e]) for e in eps[a] if e in eff] for a in every
+            a: [(list(ep.conditions), ep.effect)
+                for ep in problem.effect_propositions.get(a, ()) if ep.effect is not None]
+            for a in every
         }
         self.senses: dict[str, set[str]] = {a: set() for a in every}
         self.postdicts: dict[str, set[str]] = {a: set() for a in every}
-        for a, f in pairs("hasKP"):
+        for a, fluents in problem.sensors.items():
             if a in self.senses:
-                self.senses[a] |= set(_both(f))
+                for f in fluents:
+                    self.senses[a] |= set(_both(f))
         for a in every:
             for conds, _ in self.effects[a]:
                 for c in conds:
@@ -105,10 +94,10 @@ class Reachability:
         # holds when every other member is known false; in a oneof, a member known
         # true makes every other one false
         groups: dict[tuple[bool, str], set[str]] = defaultdict(set)
-        for g, lit in pairs("oneof"):
-            groups[(True, g)].add(lit)
-        for g, lit in pairs("orClause"):
-            groups[(False, g)].add(lit)
+        for g, lits in problem.oneof.items():
+            groups[(True, g)].update(lits)
+        for g, lits in problem.or_clauses.items():
+            groups[(False, g)].update(lits)
         self.member_of: dict[str, list[tuple[bool, list[str]]]] = defaultdict(list)
         self.negated_in: dict[str, list[list[str]]] = defaultdict(list)
         for (oneof, _), members in groups.items():
@@ -116,7 +105,7 @@ class Reachability:
             for lit in group:
                 self.member_of[lit].append((oneof, group))
                 self.negated_in[complement(lit)].append(group)
-        self.goal = sorted(set(singles("goal")) | set(singles("sGoal")))
+        self.goal = problem.goal_literals
 
     def _close(self, reached: set[str], new: Iterable[str],
                never: frozenset[str] = frozenset(),

@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 import clingo
 
 from hapx.model.literal import complement
+from hapx.model.problem import problem_of
 from hapx.planning.explain import plain_facts
 from hapx.solver.atoms import shown_atoms
 from hapx.solver.encodings import encoding_files
@@ -134,10 +135,10 @@ def still_steps(facts: str) -> frozenset[str] | None:
     """The actions that may change the world (those with an effect proposition), or
     None when the world may change at any step (the problem has exogenous actions,
     ea/1, or requestable ones): then no step is still."""
-    f = facts_of(facts)
-    if f.atoms("ea", 1) or f.atoms("requestable", 1):
+    problem = problem_of(facts)
+    if problem.all_exogenous or problem.requestable:
         return None
-    return frozenset(str(a[0]) for a in f.args("hasEP", 2))
+    return frozenset(problem.effect_propositions)
 
 
 @dataclass

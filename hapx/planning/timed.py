@@ -32,7 +32,6 @@ they configure the theory, the rest goes to clingo.
 
 from __future__ import annotations
 
-import re
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -40,6 +39,7 @@ from dataclasses import dataclass, field
 import clingo
 
 from hapx.model.plan import Plan, no_plan, plan_from_atoms
+from hapx.model.problem import facts_without, problem_of
 from hapx.planning.deepen import deepen
 from hapx.solver.encodings import encoding_files
 from hapx.solver.solve import PLAN, Solver, facts_of
@@ -168,12 +168,9 @@ def timed_plan_object(res: TimedResult, horizon: int, time_bound: str) -> dict:
     return plan
 
 
-_DEADLINE_FACT = re.compile(r"^[ \t]*deadline\((.*),([0-9]+)\)\.[ \t]*$", re.MULTILINE)
-
-
 def _deadline_facts(facts: str) -> list[str]:
-    """``"L within S s"`` for each deadline(L,S) fact (one fact a line, as translated)."""
-    return [f"{m.group(1)} within {m.group(2)} s" for m in _DEADLINE_FACT.finditer(facts)]
+    """``"L within S s"`` for each deadline(L,S) fact."""
+    return [f"{lit} within {seconds} s" for lit, seconds in problem_of(facts).deadlines]
 
 
 def plan_timed(
@@ -247,7 +244,7 @@ def plan_timed(
             f"{', '.join(deadlines)} (durations: {time_bound})"
         )
         if diagnose and last is not None:
-            free = _DEADLINE_FACT.sub("", facts)
+            free = facts_without(facts, [("deadline", 2)])
             plain = encoding_files(["hapx_base", "time"])  # the fastest, quality aside
             check = TimedSolver(free, last, plain, consts, options).solve(True, deadline)
             if check.status == "plan":

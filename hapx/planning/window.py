@@ -9,7 +9,7 @@ a narrower one knows less about the past and costs less at every decision.
 from __future__ import annotations
 
 from hapx.model.literal import fluent_of
-from hapx.solver.solve import facts_of
+from hapx.model.problem import problem_of
 
 #: The past window of the path controller when Settings.past_window is -1 and the
 #: problem needs no more (``postdiction_window``): the smallest that the case study
@@ -41,29 +41,20 @@ def postdiction_window(facts: str, merged: bool = False) -> int:
     NARROW_WINDOW, the one step that a sensing result about the step before needs
     (a smaller state and a smaller planning program than with DEFAULT_WINDOW).
     A heuristic of the window's size only: every window is sound."""
-    read = facts_of(facts)
-    if not read.atoms("hasCond", 2) and not read.atoms("ea", 1):
+    problem = problem_of(facts)
+    if not problem.conditional and not problem.all_exogenous:
         return NARROW_WINDOW
-    def pairs(name: str) -> list[tuple[str, str]]:
-        return [(str(x), str(y)) for x, y in read.args(name, 2)]
-
     sensed: dict[str, set[str]] = {}  # fluent -> the actions that sense it
-    for action, f in pairs("hasKP"):
-        sensed.setdefault(f, set()).add(action)
-    changing = {action for action, _ in pairs("hasEP")}  # actions with an EP
-    effect = {ep: fluent_of(lit) for ep, lit in pairs("hasEff")}
-    conditions: dict[str, set[str]] = {}
-    for ep, lit in pairs("hasCond"):
-        conditions.setdefault(ep, set()).add(fluent_of(lit))
-    groups: dict[str, set[str]] = {}
-    for group, lit in pairs("oneof"):
-        groups.setdefault(group, set()).add(fluent_of(lit))
+    for action, fluents in problem.sensors.items():
+        for f in fluents:
+            sensed.setdefault(f, set()).add(action)
+    changing = set(problem.effect_propositions)  # actions with an EP
     indirect = set()
-    for ep, f in effect.items():
-        if f in sensed and not (merged and not sensed[f] & changing):
-            indirect |= conditions.get(ep, set())
-    size = max(
-        (len(m) for m in groups.values() if m & indirect and not m & sensed.keys()),
-        default=0,
-    )
+    for eps in problem.effect_propositions.values():
+        for ep in eps:
+            f = fluent_of(ep.effect) if ep.effect is not None else None
+            if f in sensed and not (merged and not sensed[f] & changing):
+                indirect |= {fluent_of(c) for c in ep.conditions}
+    groups = [{fluent_of(lit) for lit in members} for members in problem.oneof.values()]
+    size = max((len(m) for m in groups if m & indirect and not m & sensed.keys()), default=0)
     return max(DEFAULT_WINDOW, size + 1 if size else 0)

@@ -301,6 +301,8 @@ class Facts:
         ctl = clingo.Control(["--warn=none"], logger=quiet)
         ctl.add("base", [], text)
         ctl.ground([("base", [])])
+        self._ctl: clingo.Control | None = ctl  # for ``plain``, asked of few texts
+        self._plain: bool | None = None
         self.by_signature: dict[tuple[str, int], list[clingo.Symbol]] = {}
         # one look-up per signature, not a name and an arity per atom (each a call
         # into clingo, a large part of reading many facts)
@@ -324,7 +326,26 @@ class Facts:
         out = Facts.__new__(Facts)
         drop = set(signatures)
         out.by_signature = {k: v for k, v in self.by_signature.items() if k not in drop}
+        out._ctl, out._plain = None, self.plain
         return out
+
+    @property
+    def plain(self) -> bool:
+        """Every ground atom is a fact: the text means exactly its set of facts (no
+        choice, external or disjunction leaves an atom open), so ``text()`` can stand
+        for it."""
+        if self._plain is None:
+            assert self._ctl is not None
+            self._plain = all(atom.is_fact for atom in self._ctl.symbolic_atoms)
+            self._ctl = None
+        return self._plain
+
+    def text(self, without: Iterable[tuple[str, int]] = ()) -> str:
+        """The facts as ASP text, one a line, less the atoms of ``without``; only for
+        ``plain`` facts, which the text then means."""
+        drop = set(without)
+        return "".join(f"{atom}.\n" for signature, atoms in self.by_signature.items()
+                       if signature not in drop for atom in atoms)
 
 
 #: text -> (source text, signatures): ``text`` holds exactly the facts of the source

@@ -33,7 +33,7 @@ from collections.abc import Sequence
 
 import clingo
 
-from hapx.solver.solve import facts_of
+from hapx.model.problem import problem_of
 from hapx.worlds.world import Outcome, World, WorldError
 
 __all__ = ["ProcessWorld", "WorldFault", "fluents_of"]
@@ -65,7 +65,7 @@ def _quiet(_code: clingo.MessageCode, _message: str) -> None:
 
 def fluents_of(facts: str) -> set[str]:
     """The fluents (printed) of the problem's facts: what a world may report."""
-    return set(facts_of(facts).strings("fl"))
+    return set(problem_of(facts).fluents)
 
 
 def _is_neg(term: clingo.Symbol) -> bool:
