@@ -9,7 +9,7 @@ from pathlib import Path
 
 import clingo
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from hapx import api
@@ -22,32 +22,27 @@ BENCH = Path(__file__).resolve().parents[2] / "shared" / "benchmarks" / "conting
 BAALL = Path(__file__).resolve().parents[1] / "domains" / "baall"
 
 
-def _both(facts: str, narrative: list[clingo.Symbol], monkeypatch) -> tuple:
+def _both(facts: str, narrative: list[clingo.Symbol]) -> tuple:
     """(the update with INITIAL_ENCODINGS, the update with UPDATE_ENCODINGS), both by
-    the program (not read off the facts: hapx.planning.state.DIRECT_INITIAL off)."""
-    with monkeypatch.context() as m:
-        m.setattr(state, "DIRECT_INITIAL", False)
-        small = state.update(facts, None, narrative, 0, {})
-        m.setattr(state, "INITIAL_ENCODINGS", state.UPDATE_ENCODINGS)
-        full = state.update(facts, None, narrative, 0, {})
+    the program (not read off the facts: ``direct_initial=False``)."""
+    small = state.update(facts, None, narrative, 0, {}, direct_initial=False)
+    full = state.update(facts, None, narrative, 0, {}, direct_initial=False,
+                        initial_encodings=state.UPDATE_ENCODINGS)
     return small, full
 
 
-def _program(facts: str, monkeypatch) -> state.Update:
+def _program(facts: str) -> state.Update:
     """The initial state's update by the program."""
-    with monkeypatch.context() as m:
-        m.setattr(state, "DIRECT_INITIAL", False)
-        return state.update(facts, None, [], 0, {})
+    return state.update(facts, None, [], 0, {}, direct_initial=False)
 
 
 def _sensed(lit: str) -> clingo.Symbol:
     return clingo.Function("sensed", [clingo.parse_term(lit), clingo.Number(0)])
 
 
-@settings(max_examples=80, deadline=None, database=None,
-          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=80, deadline=None, database=None)
 @given(problems(), st.data())
-def test_initial_update_same_state_as_full_program(monkeypatch, gp: GenProblem, data) -> None:
+def test_initial_update_same_state_as_full_program(gp: GenProblem, data) -> None:
     facts = without_goals(gp.facts)
     narrative = []
     sensed = sorted({split_atom(line[:-1], 2)[1][1] for line in gp.facts.splitlines()
@@ -55,26 +50,26 @@ def test_initial_update_same_state_as_full_program(monkeypatch, gp: GenProblem, 
     if sensed and data.draw(st.booleans()):  # a report at step 0, of either value
         fl = data.draw(st.sampled_from(sensed))
         narrative.append(_sensed(data.draw(st.sampled_from([fl, neg(fl)]))))
-    small, full = _both(facts, narrative, monkeypatch)
+    small, full = _both(facts, narrative)
     assert small.state == full.state
     assert small.explained == full.explained == []
 
 
 @pytest.mark.parametrize("name", ["wumpus05", "doors5", "medpks010", "unix1", "colorballs2-2",
                                   "blocks2", "localize5", "doors15", "wumpus10"])
-def test_initial_update_same_state_on_benchmarks(name: str, monkeypatch) -> None:
+def test_initial_update_same_state_on_benchmarks(name: str) -> None:
     d = BENCH / name
     if not d.is_dir():  # the shared benchmarks sit beside the clone (README)
         pytest.fail(f"benchmark {d} missing")
     facts = without_goals(api.translate(str(d / "domain.pddl"), str(d / "problem.pddl")))
-    small, full = _both(facts, [], monkeypatch)
+    small, full = _both(facts, [])
     assert small.state is not None
     assert small.state == full.state
 
 
-def test_initial_update_same_state_case_study(monkeypatch) -> None:
+def test_initial_update_same_state_case_study() -> None:
     facts = without_goals(api.translate(str(BAALL / "domain.pddl"), str(BAALL / "problem.pddl")))
-    small, full = _both(facts, [], monkeypatch)
+    small, full = _both(facts, [])
     assert small.state is not None and small.state.knows
     assert small.state == full.state
 
@@ -85,10 +80,9 @@ def test_initial_update_same_state_case_study(monkeypatch) -> None:
 DIRECT = {"direct": 0, "program": 0}
 
 
-@settings(max_examples=80, deadline=None, database=None,
-          suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=80, deadline=None, database=None)
 @given(problems())
-def test_direct_initial_state_is_the_programs(monkeypatch, gp: GenProblem) -> None:
+def test_direct_initial_state_is_the_programs(gp: GenProblem) -> None:
     """When the facts decide the initial state, it is the state the program derives,
     and update() returns it."""
     facts = without_goals(gp.facts)
@@ -97,7 +91,7 @@ def test_direct_initial_state_is_the_programs(monkeypatch, gp: GenProblem) -> No
         DIRECT["program"] += 1
         return
     DIRECT["direct"] += 1
-    assert direct == _program(facts, monkeypatch).state
+    assert direct == _program(facts).state
     assert state.update(facts, None, [], 0, {}).state == direct
 
 
@@ -126,11 +120,11 @@ def _facts(extra: str) -> str:
     ("oneof(0,r).", "r"),
 ])
 def test_initial_state_left_to_the_program_when_groups_tell_more(
-        monkeypatch, extra: str, derived: str) -> None:
+        extra: str, derived: str) -> None:
     facts = _facts(extra)
     assert plain_facts(facts)  # left to the program for what the groups tell
     assert state.initial_state(facts) is None
-    program = _program(facts, monkeypatch).state
+    program = _program(facts).state
     assert program is not None and (derived, 0) in program.knows
     assert state.update(facts, None, [], 0, {}).state == program
 
@@ -140,39 +134,38 @@ def test_initial_state_left_to_the_program_when_groups_tell_more(
     "{ init(p) }.",  # a choice: init(p) may be false
     "#external init(p).",
 ])
-def test_initial_state_left_to_the_program_for_rules(monkeypatch, extra: str) -> None:
+def test_initial_state_left_to_the_program_for_rules(extra: str) -> None:
     facts = _BASE + extra + "\n"
     assert not plain_facts(facts)
     assert state.initial_state(facts) is None
-    assert state.update(facts, None, [], 0, {}).state == _program(facts, monkeypatch).state
+    assert state.update(facts, None, [], 0, {}).state == _program(facts).state
 
 
-def test_initial_state_left_to_the_program_for_a_contradiction(monkeypatch) -> None:
+def test_initial_state_left_to_the_program_for_a_contradiction() -> None:
     facts = _facts("init(p). init(neg(p)).")
     assert plain_facts(facts)
     assert state.initial_state(facts) is None
-    assert _program(facts, monkeypatch).state is None
+    assert _program(facts).state is None
     assert state.update(facts, None, [], 0, {}).state is None
 
 
-def test_initial_state_left_to_the_program_for_an_empty_window(monkeypatch) -> None:
+def test_initial_state_left_to_the_program_for_an_empty_window() -> None:
     """past_window = 0 makes hapx_base.lp inconsistent: update() says so, as the
     program does."""
     facts = _facts("init(p).")
     assert state.initial_state(facts) is not None
-    with monkeypatch.context() as m:
-        m.setattr(state, "DIRECT_INITIAL", False)
-        assert state.update(facts, None, [], 0, {"past_window": 0}).state is None
+    assert state.update(facts, None, [], 0, {"past_window": 0},
+                        direct_initial=False).state is None
     assert state.update(facts, None, [], 0, {"past_window": 0}).state is None
     assert state.update(facts, None, [], 0, {"past_window": 1}).state is not None
 
 
-def test_initial_state_read_off_facts_beside_groups(monkeypatch) -> None:
+def test_initial_state_read_off_facts_beside_groups() -> None:
     """Groups that no init/1 literal touches: the state is read off the facts."""
     facts = _facts("oneof(0,p). oneof(0,q). init(neg(r)).")
     direct = state.initial_state(facts)
     assert direct is not None and direct.knows == {("neg(r)", 0)}
-    assert direct == _program(facts, monkeypatch).state
+    assert direct == _program(facts).state
 
 
 def test_initial_state_left_to_the_program_with_a_report() -> None:
@@ -184,18 +177,18 @@ def test_initial_state_left_to_the_program_with_a_report() -> None:
 
 @pytest.mark.parametrize("name", ["wumpus05", "doors5", "medpks010", "unix1", "colorballs2-2",
                                   "blocks2", "localize5", "doors15", "wumpus10"])
-def test_direct_initial_state_on_benchmarks(name: str, monkeypatch) -> None:
+def test_direct_initial_state_on_benchmarks(name: str) -> None:
     d = BENCH / name
     if not d.is_dir():
         pytest.fail(f"benchmark {d} missing")
     facts = without_goals(api.translate(str(d / "domain.pddl"), str(d / "problem.pddl")))
     direct = state.initial_state(facts)
     assert direct is not None
-    assert direct == _program(facts, monkeypatch).state
+    assert direct == _program(facts).state
 
 
-def test_direct_initial_state_case_study(monkeypatch) -> None:
+def test_direct_initial_state_case_study() -> None:
     facts = without_goals(api.translate(str(BAALL / "domain.pddl"), str(BAALL / "problem.pddl")))
     direct = state.initial_state(facts)
     assert direct is not None and direct.knows
-    assert direct == _program(facts, monkeypatch).state
+    assert direct == _program(facts).state

@@ -43,11 +43,6 @@ ROLLING_UPDATE = (*UPDATE_ENCODINGS, "rolling")
 #: as UPDATE_ENCODINGS give (tests/test_initial_update.py), in less time (fewer rules
 #: to ground and solve).
 INITIAL_ENCODINGS = ("hapx_base", "online", "update")
-#: Whether the initial state is read off the facts when they decide it without any
-#: reasoning (``initial_state``), instead of by the update program: the same state
-#: (tests/test_initial_update.py), without a program of its own to ground and solve
-#: before the first plan.  False: always the program.
-DIRECT_INITIAL = True
 
 
 @dataclass(frozen=True)
@@ -190,6 +185,9 @@ def update(
     consts: dict[str, object],
     exo_allowed: int | None = None,
     still: Iterable[int] = (),
+    *,
+    direct_initial: bool = True,
+    initial_encodings: Sequence[str] = INITIAL_ENCODINGS,
 ) -> Update:
     """The state at step ``upto``, from ``state`` (None: the initial state, step 0)
     and the narrative (``exec(A,T,0)``, ``idle(T,0)``, ``sensed(L,T)``) of the steps
@@ -198,11 +196,16 @@ def update(
     abduced in these steps (the seed's bound, rules (7a)-(7c), less those abduced
     before them): the update prefers the fewest (update.lp), so when even those are
     too many, no explanation within the bound exists.  ``still``: the steps from the
-    state's step on over which the world stood still (KnowledgeState.still).  The
-    initial state is read off the facts when they decide it (``initial_state``)."""
+    state's step on over which the world stood still (KnowledgeState.still).
+
+    The initial state is read off the facts when they decide it without reasoning
+    (``initial_state``), unless ``direct_initial`` is False: the same state, without
+    a program to ground and solve before the first plan.  Otherwise its program loads
+    ``initial_encodings`` (UPDATE_ENCODINGS give the same state, in more time).
+    tests/test_initial_update.py compares these ways."""
     began = time.perf_counter()
     # (past_window = 0 makes hapx_base.lp inconsistent: the program says so)
-    if (state is None and upto == 0 and not narrative and DIRECT_INITIAL
+    if (state is None and upto == 0 and not narrative and direct_initial
             and consts.get("past_window", -1) != 0):
         direct = initial_state(facts)
         if direct is not None:
@@ -212,7 +215,7 @@ def update(
     if state is not None:
         consts["initial"] = initial_const(state)
     program = "" if state is None else state.facts()
-    files = INITIAL_ENCODINGS if state is None and upto == 0 else UPDATE_ENCODINGS
+    files = initial_encodings if state is None and upto == 0 else UPDATE_ENCODINGS
     planner = Planner(facts, encoding_files(files), consts, (), extra_program=program)
     planner.extend(upto)
     for atom in narrative:
