@@ -10,7 +10,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import pytest
 from hypothesis import HealthCheck, given, settings
 
 from hapx import api
@@ -28,19 +27,18 @@ COMPARED = {"programs": 0, "with_models": 0}
 
 
 def _program(facts: str, files: list[str], consts: dict, horizon: int, eliminate: bool,
-             monkeypatch: pytest.MonkeyPatch, extra: str = ""):
+             extra: str = ""):
     """The atoms and the brave and cautious consequences at ``horizon``."""
-    monkeypatch.setattr(incremental, "ELIMINATE", eliminate)
-    planner = Planner(facts, files, dict(consts), ["--heuristic=Domain"], extra)
+    planner = Planner(facts, files, dict(consts), ["--heuristic=Domain"], extra,
+                      eliminate=eliminate)
     planner.extend(horizon)
     atoms = {str(a.symbol) for a in planner.ctl.symbolic_atoms}
     return atoms, consequences(planner, horizon)
 
 
-def _same(facts: str, files: list[str], consts: dict, horizon: int,
-          monkeypatch: pytest.MonkeyPatch, extra: str = ""):
-    kept = _program(facts, files, consts, horizon, False, monkeypatch, extra)
-    left_out = _program(facts, files, consts, horizon, True, monkeypatch, extra)
+def _same(facts: str, files: list[str], consts: dict, horizon: int, extra: str = ""):
+    kept = _program(facts, files, consts, horizon, False, extra)
+    left_out = _program(facts, files, consts, horizon, True, extra)
     assert left_out[1] == kept[1]  # the same union and intersection of the answer sets
     # no atom more; fewer where the grounder kept atoms that the rules left out could
     # have derived (splitAt/2, read by idsUsed/3 under "not"): none of them is true in
@@ -106,16 +104,16 @@ def test_the_facts_decide_what_is_absent() -> None:
     assert "stateLit(L) :- knowable(L)." in _incremental(rolling, (without,), ("knowable",))
 
 
-def test_the_case_study_rolling_programs(monkeypatch: pytest.MonkeyPatch) -> None:
+def test_the_case_study_rolling_programs() -> None:
     facts = without_goals(api.translate(str(ROOT / "domains/baall/domain.pddl"),
                                         str(ROOT / "domains/baall/problem.pddl")))
     consts = {**rolling_consts({"past_window": 2, "max_actions": 1}, 2), "show_past": 0}
-    atoms, _ = _same(facts, encoding_files(ROLLING_ENCODINGS), consts, 9, monkeypatch)
+    atoms, _ = _same(facts, encoding_files(ROLLING_ENCODINGS), consts, 9)
     assert any(a.startswith("occ(") for a in atoms)
-    _same(facts, encoding_files(ROLLING_UPDATE), {**consts, "show_past": -1}, 4, monkeypatch)
+    _same(facts, encoding_files(ROLLING_UPDATE), {**consts, "show_past": -1}, 4)
 
 
-def test_the_case_study_first_path(monkeypatch: pytest.MonkeyPatch) -> None:
+def test_the_case_study_first_path() -> None:
     """From the initial state: a plan of 7 steps, the same with and without."""
     facts = api.translate(str(ROOT / "domains/baall/domain.pddl"),
                           str(ROOT / "domains/baall/problem.pddl"))
@@ -123,16 +121,14 @@ def test_the_case_study_first_path(monkeypatch: pytest.MonkeyPatch) -> None:
     state = update(without_goals(facts), None, [], 0, consts).state
     path = {**consts, "start": 0, "max_branch": 0, "strong_goals": 0, "weak_path": 0,
             "show_past": 0}
-    _, (brave, _) = _same(facts, encoding_files(PATH_ENCODINGS), path, 7, monkeypatch,
-                          state.facts())
+    _, (brave, _) = _same(facts, encoding_files(PATH_ENCODINGS), path, 7, state.facts())
     assert brave is not None and any(a.startswith("occ(") for a in brave)
 
 
 @settings(max_examples=30, deadline=None, database=None, derandomize=True,
-          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much,
-                                 HealthCheck.function_scoped_fixture])
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 @given(problems())
-def test_random_problems_path_programs(monkeypatch: pytest.MonkeyPatch, gp: GenProblem) -> None:
+def test_random_problems_path_programs(gp: GenProblem) -> None:
     """The path program from the initial state (path.lp, state.lp, ...) at horizon 3,
     and the rolling update program (online.lp, explain.lp, update.lp, ...)."""
     consts = {"past_window": 2, "exo_mod": 10, "max_exo": -1, "max_actions": 0}
@@ -141,9 +137,9 @@ def test_random_problems_path_programs(monkeypatch: pytest.MonkeyPatch, gp: GenP
     if state is not None:
         path = {**consts, "start": 0, "max_branch": 0, "strong_goals": 0, "weak_path": 0,
                 "show_past": 0}
-        _same(gp.facts, encoding_files(PATH_ENCODINGS), path, 3, monkeypatch, state.facts())
+        _same(gp.facts, encoding_files(PATH_ENCODINGS), path, 3, state.facts())
     rolling = {**rolling_consts(consts, 2), "show_past": -1}
-    _same(goalless, encoding_files(ROLLING_UPDATE), rolling, 4, monkeypatch)
+    _same(goalless, encoding_files(ROLLING_UPDATE), rolling, 4)
 
 
 def test_programs_compared_were_not_vacuous() -> None:

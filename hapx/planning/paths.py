@@ -36,7 +36,7 @@ from hapx.planning.state import (
 )
 from hapx.solver.atoms import shown_atoms
 from hapx.solver.encodings import encoding_files
-from hapx.solver.multishot import NO_CLEANUP, Planner, SolveResult
+from hapx.solver.multishot import Planner, SolveResult
 from hapx.solver.solve import facts_of
 
 PATH_ENCODINGS = ("hapx_base", "path", "state", "request", "pathexo")
@@ -501,10 +501,12 @@ class RollingPlanner:
         files, consts, options = self._program
         self.planner = Planner(self.facts, files, consts, options, late=("knowable",))
         self.planner.idle_beyond = True  # rolling.lp's beyond/1
-        # no clean-up of the grounder's atoms after each solve (clingo's default): it
-        # visits every atom of the program at each decision, for a program that is
-        # ground again seldom (hapx.solver.multishot.NO_CLEANUP)
-        self.planner.ctl.enable_cleanup = not NO_CLEANUP
+        # no clean-up of the grounder's atoms after each solve (clingo's default): at
+        # the next change of an external it goes over every atom of the grounder to
+        # drop those the solver fixed, which serves a later grounding; this program is
+        # ground once and solved at every decision, and switching the externals costs
+        # much less without it
+        self.planner.ctl.enable_cleanup = False
         self.on: set[clingo.Symbol] = set()  # the state externals now true
         self.literals: dict[clingo.Symbol, int] = {}  # switch_externals' look-ups
 

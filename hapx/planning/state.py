@@ -31,7 +31,7 @@ from hapx.model.literal import complement
 from hapx.planning.explain import plain_facts
 from hapx.solver.atoms import shown_atoms
 from hapx.solver.encodings import encoding_files
-from hapx.solver.multishot import NO_CLEANUP, Planner
+from hapx.solver.multishot import Planner
 from hapx.solver.solve import TOTALS, facts_of
 
 #: The encodings of a state update.
@@ -438,7 +438,7 @@ class RollingUpdate:
         self.window, self.steps = window, steps
         all_consts = {**rolling_consts(consts, window), "show_past": -1}
         self.planner = Planner(facts, encoding_files(ROLLING_UPDATE), all_consts, ())
-        self.planner.ctl.enable_cleanup = not NO_CLEANUP  # as hapx.planning.paths.RollingPlanner
+        self.planner.ctl.enable_cleanup = False  # as hapx.planning.paths.RollingPlanner
         self.planner.extend(window + steps)
         self.on: set[clingo.Symbol] = set()
         self.literals: dict[clingo.Symbol, int] = {}  # switch_externals' look-ups

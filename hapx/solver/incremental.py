@@ -135,17 +135,16 @@ def split_parts(files: Sequence[str]) -> tuple[list[str], list[str], list[str]]:
 
 
 def _split(
-    files: Sequence[str], eliminate: bool | None = None, absent: frozenset[str] = frozenset(),
+    files: Sequence[str], eliminate: bool = True, absent: frozenset[str] = frozenset(),
 ) -> tuple[list[str], list[str], list[str], list[str], list[str], list[str]]:
     """base, step(t), check(t), the files' own parts (with their #program lines),
-    start and upto(hi); without the dead rules (dead_rules) when ``eliminate`` (None:
-    ELIMINATE) says so."""
+    start and upto(hi); without the rules that can never fire (dead_rules) when
+    ``eliminate`` (the ground program is the same; tests/test_incremental.py compares
+    the answer sets)."""
     parts = [_file_parts(path, _content(path)) for path in files]
     step_heads = set().union(*(part.step_heads for part in parts))
     for part in parts:  # a rule of one file may read what a slice of another defines
         _check_keys(part.base_reads, step_heads)
-    if eliminate is None:
-        eliminate = ELIMINATE
     dead = dead_rules([part.rules for part in parts], absent) if eliminate else set()
 
     def joined(field: str) -> list[str]:
@@ -195,11 +194,6 @@ class RuleFacts(NamedTuple):
     needs_false: dict[int, frozenset[str]]
     facts: frozenset[str]
     declared: frozenset[Signature]
-
-
-#: Leave out the rules that can never fire (dead_rules); False: keep every rule (the
-#: ground program is the same; tests/test_incremental.py compares the answer sets).
-ELIMINATE = True
 
 
 def dead_rules(files: Sequence[RuleFacts], absent: frozenset[str] = frozenset()
@@ -461,13 +455,13 @@ def _check_keys(
 
 
 def incremental_program(files: Sequence[str], incmode: bool = False,
-                        eliminate: bool | None = None,
+                        eliminate: bool = True,
                         absent: frozenset[str] = frozenset()) -> str:
     """The multi-shot program: parts base, upto(hi) (the slices from the first one to
     hi at once; upto(start) is the first slice alone), step(t) (a slice after the
     first) and check(t); with ``incmode`` (for clingo's incmode, which grounds base
     and step(t)): base with the first slice, step(t) and check(t).  ``eliminate``:
-    leave out the dead rules (None: ELIMINATE)."""
+    leave out the dead rules (dead_rules)."""
     base, step, check, own, start, upto = _split(files, eliminate, absent)
     out = []
     if incmode:

@@ -49,17 +49,17 @@ def solve_raw(
 
 
 def _incremental(files: tuple[str, ...], texts: Sequence[str] = (),
-                 late: Iterable[str] = ()) -> str:
-    """The multi-shot form of the encodings (hapx/solver/incremental.py), with or without its
-    dead rules as ``hapx.solver.incremental.ELIMINATE`` says.  ``texts``: the rest of the
-    program (facts, a state); a predicate the encodings read that no identifier of
-    them names, and that is not in ``late`` (added after the program is made), has no
-    atoms from outside (hapx.solver.incremental.dead_rules' ``absent``)."""
+                 late: Iterable[str] = (), eliminate: bool = True) -> str:
+    """The multi-shot form of the encodings (hapx/solver/incremental.py), without its
+    dead rules when ``eliminate`` (hapx.solver.incremental.dead_rules).  ``texts``: the
+    rest of the program (facts, a state); a predicate the encodings read that no
+    identifier of them names, and that is not in ``late`` (added after the program is
+    made), has no atoms from outside (dead_rules' ``absent``)."""
     absent: frozenset[str] = frozenset()
-    if incremental.ELIMINATE and texts and not any("#include" in t for t in texts):
+    if eliminate and texts and not any("#include" in t for t in texts):
         named = set().union(*(_names(t) for t in texts))
         absent = _input_names(files) - named - set(late)
-    return _incremental_text(files, incremental.ELIMINATE, absent)
+    return _incremental_text(files, eliminate, absent)
 
 
 _IDENTIFIER = re.compile(r"[A-Za-z_'][A-Za-z0-9_']*")
@@ -147,15 +147,6 @@ class SolveResult:
     ms: float = 0.0
 
 
-#: The rolling programs (hapx.planning.paths.RollingPlanner, hapx.planning.state.RollingUpdate) turn
-#: off clingo's clean-up (``Control.enable_cleanup``): after every solve, at the next
-#: change of an external, it goes over every atom of the grounder to drop those the
-#: solver fixed, which serves a later grounding; these programs are ground once and
-#: solved at every decision, and switching the externals costs much less without the
-#: clean-up (though switching is a small part of a whole run).  False: clingo's default.
-NO_CLEANUP = True
-
-
 class Planner:
     """One multi-shot clingo solver, extended one time slice at a time.
 
@@ -163,6 +154,10 @@ class Planner:
     encodings): the program goes through ``ClingoDLTheory.rewrite_ast``, the theory
     is prepared before every solve, and ``values`` holds the difference-logic
     assignment (``str(variable) -> int``) of the last model.
+
+    ``eliminate``: the multi-shot form leaves out the rules that can never fire
+    (hapx.solver.incremental.dead_rules), the same program in less time; False:
+    every rule, for tests/test_incremental.py to compare.
     """
 
     def __init__(
@@ -174,6 +169,7 @@ class Planner:
         extra_program: str = "",
         theory: bool = False,
         late: Iterable[str] = (),
+        eliminate: bool = True,
     ) -> None:
         """``late``: the names of the predicates whose facts may be added after this
         (hapx.planning.paths.RollingPlanner: knowable/1); the rules that read a predicate that
@@ -186,7 +182,7 @@ class Planner:
         self.ctl = self.solver.ctl
         self.theory = self.solver.theory
         self.solver.add(_incremental(tuple(encodings or encoding_files()),
-                                     (facts, extra_program), late))
+                                     (facts, extra_program), late, eliminate))
         self.solver.add(facts)
         if extra_program:
             self.solver.add(extra_program)
