@@ -306,20 +306,13 @@ def job_path_online(
 ) -> None:
     """One run of the path controller (hapx.control.path_control) against a simulated world
     (``act_seconds``: each step takes that long; the controller plans while acting;
-    ``ahead``: hapx.planning.paths.AHEAD; ``merge_still``: Settings.merge_still; ``hints``:
-    hapx.planning.paths.HINTS)."""
+    ``spans``, ``ahead`` (None: the default), ``merge_still``, ``hints``: Settings')."""
     from hapx import api
     from hapx.control.path_control import OnlineController
     from hapx.control.settings import Settings
-    from hapx.planning import paths
-    from hapx.solver import multishot
     from hapx.solver.solve import TOTALS
     from hapx.worlds.world import SimulatedWorld
 
-    multishot.SPANS = spans
-    paths.HINTS = hints
-    if ahead is not None:
-        paths.AHEAD = ahead
     facts = api.translate(domain, problem)
     settings = Settings(
         max_horizon=max_horizon,
@@ -329,6 +322,9 @@ def job_path_online(
         max_steps=max_steps,
         options=options or (),
         merge_still=merge_still,
+        hints=hints,
+        spans=spans,
+        **({} if ahead is None else {"ahead": ahead}),
     )
     TOTALS.reset()
     start = time.perf_counter()
@@ -413,15 +409,16 @@ def job_ground(domain: str, problem: str, max_actions: int) -> None:
     def cpu() -> float:
         return time.process_time() * 1000
 
-    one_by_one = Planner(goalless, encoding_files(ROLLING_ENCODINGS), all_consts, ())
-    one_by_one.spans = False
+    one_by_one = Planner(goalless, encoding_files(ROLLING_ENCODINGS), all_consts, (),
+                         spans=False)
     slices = []
     for t in range(2, horizon + 1):  # the first slice is the present, step 2
         began = cpu()
         one_by_one.extend(t)
         slices.append(cpu() - began)
-    together = Planner(goalless, encoding_files(ROLLING_ENCODINGS), all_consts, ())
-    together.spans = False  # the first slice and a step(t) instance each, in one call
+    # the first slice and a step(t) instance each, in one call
+    together = Planner(goalless, encoding_files(ROLLING_ENCODINGS), all_consts, (),
+                       spans=False)
     began = cpu()
     together.extend(horizon)
     one_call = cpu() - began
@@ -1105,16 +1102,16 @@ def section_paths(args: argparse.Namespace) -> str:
         f"paths (default), median of {CASE_REPEATS} runs": _median_run(repeats),
         "paths, 0.5 s a step (planning while acting)": run_child(
             case_job(act_seconds=0.5), 420),
-        "paths, a step instance per slice (no spans)": run_child(
+        "paths, a step instance per slice (Settings(spans=False))": run_child(
             case_job(spans=False), 420),
-        "paths, no slices ground ahead (AHEAD = 0)": run_child(case_job(ahead=0), 420),
+        "paths, no slices ground ahead (Settings(ahead=0))": run_child(case_job(ahead=0), 420),
         "paths, a solve per length, the hint first (hinted, the schedule before)": run_child(
             case_job(schedule="hinted"), 420),
         "paths, linear horizons (no hint)": run_child(
             case_job(schedule="linear"), 420),
         "paths, geometric horizons": run_child(
             case_job(schedule="geometric"), 420),
-        "paths, no relaxed-plan hint (HINTS = False)": run_child(
+        "paths, no relaxed-plan hint (Settings(hints=False))": run_child(
             case_job(hints=False), 420),
         "paths, no domain heuristic": run_child(
             case_job(options=["--heuristic=Vsids"]), 420),
@@ -1235,7 +1232,7 @@ def section_paths(args: argparse.Namespace) -> str:
         "as before merging); the rows *hinted* have the schedule "
         "before `shortest`: a solve per length from the bound, a re-plan first trying the "
         "length the last path had left); the rows *no relaxed-plan hint* have "
-        "`hapx.planning.paths.HINTS = False` (encodings/hint.lp's actions not hinted). *wall* is "
+        "`Settings(hints=False)` (encodings/hint.lp's actions not hinted). *wall* is "
         "the child process from "
         "start to exit (Python start, imports and translation included; it exits as the "
         "`hapx` command does, hapx.cli.exit_now, without tearing the solvers down), "

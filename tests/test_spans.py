@@ -30,8 +30,8 @@ def _program(facts: str, encodings: list[str], consts: dict, horizon: int, spans
     """Ground to ``horizon`` in the calls ``steps`` (each grounds up to that step): the
     atoms, the number of rules, and the brave and cautious consequences at
     ``horizon``."""
-    planner = Planner(facts, encodings, {**consts}, ["--heuristic=Domain"], extra)
-    planner.spans = spans
+    planner = Planner(facts, encodings, {**consts}, ["--heuristic=Domain"], extra,
+                      spans=spans)
     for upto in steps:
         planner.extend(upto)
     planner.extend(horizon)

@@ -344,10 +344,11 @@ class OnlineController(RunCore):
         allowed = self._exo_allowed(step, since)
         still = self._still(narrative, since, step)
         if base is None or not self.rolling_ok:
-            return update(self.goalless, base, narrative, step, self.consts, allowed, still)
+            return update(self.goalless, base, narrative, step, self.consts, allowed, still,
+                          spans=self.s.spans)
         if self.updater is None:
             self.updater = RollingUpdate(
-                self.goalless, self.window, self.consts, self.rederive + 1
+                self.goalless, self.window, self.consts, self.rederive + 1, spans=self.s.spans
             )
         return self.updater.update(base, narrative, step, allowed, still)
 
@@ -415,7 +416,8 @@ class OnlineController(RunCore):
         narrative = [a for a in self.narrative if _step_of(a) >= since]
         allowed = self._exo_allowed(step, since)
         doubted = set(observed)
-        result = update(self.goalless + changes, base, narrative, step, self.consts, allowed)
+        result = update(self.goalless + changes, base, narrative, step, self.consts, allowed,
+                        spans=self.s.spans)
         if result.state is None:  # forget the doubted fluents instead
             base = self.states.get(step - 1)
             if base is None:
@@ -429,7 +431,7 @@ class OnlineController(RunCore):
             )
             narrative = [a for a in self.narrative if _step_of(a) >= step - 1]
             result = update(self.goalless, forgetful, narrative, step, self.consts,
-                            self._exo_allowed(step, step - 1))
+                            self._exo_allowed(step, step - 1), spans=self.s.spans)
             if result.state is None:
                 return result
         st = result.state
@@ -629,6 +631,7 @@ class OnlineController(RunCore):
                 self.rolling = RollingPlanner(
                     self.goalless, self.plan_window, self.consts, self.s.options,
                     shortest=self.schedule == SHORTEST,
+                    hints=self.s.hints, ahead=self.s.ahead, spans=self.s.spans,
                 )
             return self.rolling.plan(
                 state,
@@ -651,6 +654,7 @@ class OnlineController(RunCore):
             schedule=self.schedule,
             stop=stop,
             exo_used=self._exo_used(),
+            spans=self.s.spans,
         )
 
     def _new_plan(self, state: KnowledgeState, since: float) -> PathPlan | None:

@@ -5,6 +5,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from hapx.planning.paths import AHEAD
+
 
 @dataclass
 class Settings:
@@ -41,3 +43,14 @@ class Settings:
     # so that the window counts only the steps at which something may have changed
     # (hapx.planning.state.KnowledgeState.still).  False: the window counts every step.
     merge_still: bool = True
+    # How the programs are ground and searched: each default is the faster way, the
+    # other kept for bench/run.py to compare whole runs.  The path controller: hint
+    # the actions of a relaxed plan to the solver (encodings/hint.lp; False:
+    # hapx_base.lp's heuristic alone), and ground ``ahead`` slices beyond the length a
+    # search tries next (hapx.planning.paths.AHEAD; 0: only the slices it needs).
+    hints: bool = True
+    ahead: int = AHEAD
+    # Both strategies: a program's first slices ground as one upto(hi) instance; False:
+    # the first slice alone and a step(t) instance per slice after it
+    # (hapx.solver.multishot.Planner).
+    spans: bool = True

@@ -155,7 +155,8 @@ class TreeSolver:
 
     def _new_planner(self) -> Planner:
         self.took_grounded = 0
-        return Planner(self.facts, self.encodings, self.consts, self.s.options, theory=self.timed)
+        return Planner(self.facts, self.encodings, self.consts, self.s.options, theory=self.timed,
+                       spans=self.s.spans)
 
     def prepare(self, horizon: int, relax: bool = False) -> Planner:
         """The solver at ``horizon`` with the narrative so far (``relax``: ignore

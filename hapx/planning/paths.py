@@ -41,9 +41,6 @@ from hapx.solver.solve import facts_of
 
 PATH_ENCODINGS = ("hapx_base", "path", "state", "request", "pathexo")
 ROLLING_ENCODINGS = (*PATH_ENCODINGS, "rolling", "hint")
-#: Whether the rolling planner hints the actions of a relaxed plan to the solver
-#: (encodings/hint.lp); False: hapx_base.lp's heuristic alone (bench/run.py compares).
-HINTS = True
 #: A solve that follows the hints for this many conflicts without ending goes on
 #: without them (hint.lp's hinting/0 off; what it learnt is kept): a relaxed plan can
 #: mislead a long search, above all the proof that a length has no path.
@@ -74,8 +71,7 @@ def _check_shortest(facts: str) -> None:
 #: it (each new instance of a step rule indexes the whole domain of every predicate it
 #: reads), and the relaxed bound is often a few steps short, so the next lengths come
 #: for little.  rolling.lp's beyond/1 keeps them from slowing down shorter solves.
-#: 0: only the slices the next length needs (bench/run.py runs the case study with
-#: AHEAD = 0 as a row of its own).
+#: The default of RollingPlanner's ``ahead``; 0: only the slices the next length needs.
 AHEAD = 2
 
 
@@ -177,10 +173,11 @@ def state_planner(
     exo_used: int = 0,
     extra: str = "",
     shortest: bool = False,
+    spans: bool = True,
 ) -> Planner:
     """The path program of one state (encodings/state.lp with the state as facts, its
     first step the state's), nothing ground yet: plan_path's.  ``shortest``: with
-    encodings/goalstep.lp (the schedule ``shortest``)."""
+    encodings/goalstep.lp (the schedule ``shortest``); ``spans``: Planner's."""
     all_consts = {
         **(consts or {}),
         "start": state.step,
@@ -197,6 +194,7 @@ def state_planner(
         all_consts,
         options,
         extra_program=f"{state.facts()}{exo_used_atom(consts, exo_used)}.\n{extra}",
+        spans=spans,
     )
 
 
@@ -212,13 +210,15 @@ def plan_path(
     extra: str = "",
     stop: threading.Event | None = None,
     exo_used: int = 0,
+    spans: bool = True,
 ) -> PathResult:
     """A path plan from ``state`` reaching the goal within ``max_horizon`` steps of it
     (the longest path tried; horizons are absolute in the plan).  ``extra``: more rules
     for the program (hapx.planning.expand forbids paths it has found wanting with them).
     ``stop``: give up (a time-out) as soon as it is set (hapx.control.acting).  ``exo_used``:
     the exogenous actions of the lived path so far, abduced or requested: with the
-    path's requests at most the seed's bound (7a)-(7c) at the horizon (pathexo.lp)."""
+    path's requests at most the seed's bound (7a)-(7c) at the horizon (pathexo.lp).
+    ``spans``: hapx.solver.multishot.Planner's."""
     began = time.perf_counter()
     if schedule == SHORTEST:
         _check_shortest(facts)
@@ -226,7 +226,7 @@ def plan_path(
     if bound is None:
         return PathResult("no-plan", None, None, None, (time.perf_counter() - began) * 1000)
     planner = state_planner(facts, state, consts, options, exo_used, extra,
-                            shortest=schedule == SHORTEST)
+                            shortest=schedule == SHORTEST, spans=spans)
     # one program for one state: no slices ahead (without rolling.lp's beyond/1 they
     # would leave a shorter length's solve their choices to search)
     return search(planner, state.step, 0, bound, max_horizon, schedule, began, timeout,
@@ -466,7 +466,12 @@ class RollingPlanner:
     """Path plans from any state with one ground program (encodings/rolling.lp):
     the steps are shifted so that the present is step ``window``; the state is
     switched in as externals; slices are ground once, up to the longest horizon
-    asked for.  The cost of a decision is a solve."""
+    asked for.  The cost of a decision is a solve.
+
+    ``hints``: hint the actions of a relaxed plan to the solver (encodings/hint.lp);
+    False: hapx_base.lp's heuristic alone (bench/run.py compares the two).  ``ahead``:
+    the slices ground beyond a length that needs grounding, when ``plan`` is not told
+    (AHEAD).  ``spans``: hapx.solver.multishot.Planner's."""
 
     def __init__(
         self,
@@ -475,9 +480,13 @@ class RollingPlanner:
         consts: dict[str, object] | None = None,
         options: Sequence[str] = (),
         shortest: bool | None = None,
+        hints: bool = True,
+        ahead: int = AHEAD,
+        spans: bool = True,
     ) -> None:
         self.facts = facts
         self.window = window
+        self.hints, self.ahead, self.spans = hints, ahead, spans
         # encodings/goalstep.lp: plan() takes the schedule "shortest" (None: when
         # shortest_applies); False: the others, which solve one length after the other
         if shortest is None:
@@ -499,7 +508,8 @@ class RollingPlanner:
 
     def _new_program(self) -> None:
         files, consts, options = self._program
-        self.planner = Planner(self.facts, files, consts, options, late=("knowable",))
+        self.planner = Planner(self.facts, files, consts, options, late=("knowable",),
+                               spans=self.spans)
         self.planner.idle_beyond = True  # rolling.lp's beyond/1
         # no clean-up of the grounder's atoms after each solve (clingo's default): at
         # the next change of an external it goes over every atom of the grounder to
@@ -565,10 +575,13 @@ class RollingPlanner:
     ) -> PathResult:
         """A path from ``state`` to ``goal`` (literals, weak: the goal/1 externals of
         rolling.lp; the facts' own goals when empty); ``stop``, ``exo_used``: as
-        plan_path's; ``ahead``: as search's.  ``schedule``: ``shortest`` when the
-        program has goalstep.lp (None: that one, or else ``linear``)."""
+        plan_path's; ``ahead``: as search's (None: the planner's).  ``schedule``:
+        ``shortest`` when the program has goalstep.lp (None: that one, or else
+        ``linear``)."""
         if schedule is None:
             schedule = SHORTEST if self.shortest else "linear"
+        if ahead is None:
+            ahead = self.ahead
         if (schedule == SHORTEST) != self.shortest:
             raise ValueError(f"schedule {schedule!r} with a RollingPlanner(shortest="
                              f"{self.shortest}): the program decides whether solves "
@@ -576,7 +589,7 @@ class RollingPlanner:
         began = time.perf_counter()
         goal = list(goal) or reachability(self.facts).goal
         relaxed: frozenset[str] = frozenset()
-        if HINTS:
+        if self.hints:
             bound, relaxed = reachability(self.facts).relaxed_plan(
                 state.literals, goal, max_horizon, state.now())
         else:
@@ -588,8 +601,7 @@ class RollingPlanner:
             # the first plan: the window's slices (the externals exist from there on) and
             # those of the first lengths to try, in one call to the grounder
             first = next(horizons(bound, max_horizon, schedule, hint), bound)
-            more = AHEAD if ahead is None else ahead
-            self.planner.extend(_extent(self.planner, self.window, first, max_horizon, more))
+            self.planner.extend(_extent(self.planner, self.window, first, max_horizon, ahead))
         hinted = relaxed.difference(done)
         self.planner.hinted = bool(hinted)  # search follows them first (_solve)
         offset = self._switch(state, goal, exo_used, hinted)

@@ -188,6 +188,7 @@ def update(
     *,
     direct_initial: bool = True,
     initial_encodings: Sequence[str] = INITIAL_ENCODINGS,
+    spans: bool = True,
 ) -> Update:
     """The state at step ``upto``, from ``state`` (None: the initial state, step 0)
     and the narrative (``exec(A,T,0)``, ``idle(T,0)``, ``sensed(L,T)``) of the steps
@@ -202,7 +203,8 @@ def update(
     (``initial_state``), unless ``direct_initial`` is False: the same state, without
     a program to ground and solve before the first plan.  Otherwise its program loads
     ``initial_encodings`` (UPDATE_ENCODINGS give the same state, in more time).
-    tests/test_initial_update.py compares these ways."""
+    tests/test_initial_update.py compares these ways.  ``spans``:
+    hapx.solver.multishot.Planner's."""
     began = time.perf_counter()
     # (past_window = 0 makes hapx_base.lp inconsistent: the program says so)
     if (state is None and upto == 0 and not narrative and direct_initial
@@ -216,7 +218,8 @@ def update(
         consts["initial"] = initial_const(state)
     program = "" if state is None else state.facts()
     files = initial_encodings if state is None and upto == 0 else UPDATE_ENCODINGS
-    planner = Planner(facts, encoding_files(files), consts, (), extra_program=program)
+    planner = Planner(facts, encoding_files(files), consts, (), extra_program=program,
+                      spans=spans)
     planner.extend(upto)
     for atom in narrative:
         planner.ctl.assign_external(atom, True)
@@ -432,12 +435,15 @@ def rolling_consts(consts: dict[str, object] | None, window: int) -> dict[str, o
 class RollingUpdate:
     """State updates with one ground program (rolling.lp's shifted steps): the base
     state at step ``window``, the ``steps`` slices after it for the narrative; each
-    update switches externals and solves, so its cost does not grow with the run."""
+    update switches externals and solves, so its cost does not grow with the run.
+    ``spans``: hapx.solver.multishot.Planner's."""
 
-    def __init__(self, facts: str, window: int, consts: dict[str, object], steps: int) -> None:
+    def __init__(self, facts: str, window: int, consts: dict[str, object], steps: int,
+                 spans: bool = True) -> None:
         self.window, self.steps = window, steps
         all_consts = {**rolling_consts(consts, window), "show_past": -1}
-        self.planner = Planner(facts, encoding_files(ROLLING_UPDATE), all_consts, ())
+        self.planner = Planner(facts, encoding_files(ROLLING_UPDATE), all_consts, (),
+                               spans=spans)
         self.planner.ctl.enable_cleanup = False  # as hapx.planning.paths.RollingPlanner
         self.planner.extend(window + steps)
         self.on: set[clingo.Symbol] = set()

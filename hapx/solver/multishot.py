@@ -133,12 +133,6 @@ def _incremental_text(files: tuple[str, ...], eliminate: bool,
         list(files), eliminate=eliminate, absent=absent))
 
 
-#: Planner.extend grounds the first slices as one upto(hi) instance (see extend);
-#: False: the first slice alone (upto(start)) and a step(t) instance per slice after
-#: it (bench/run.py and tests/test_spans.py compare the two).
-SPANS = True
-
-
 @dataclass
 class SolveResult:
     status: str  # "plan" | "no-plan" | "timeout"
@@ -155,9 +149,13 @@ class Planner:
     is prepared before every solve, and ``values`` holds the difference-logic
     assignment (``str(variable) -> int``) of the last model.
 
-    ``eliminate``: the multi-shot form leaves out the rules that can never fire
-    (hapx.solver.incremental.dead_rules), the same program in less time; False:
-    every rule, for tests/test_incremental.py to compare.
+    Two choices give the same program in two ways, the default the faster; the other
+    is kept for the tests that compare them (and bench/run.py): ``spans`` (``extend``'s
+    first call grounds the first slices as one ``upto(hi)`` instance; False: the first
+    slice alone, ``upto(start)``, and a ``step(t)`` instance per slice after it;
+    tests/test_spans.py) and ``eliminate`` (the multi-shot form leaves out the rules
+    that can never fire, hapx.solver.incremental.dead_rules; False: every rule;
+    tests/test_incremental.py).
     """
 
     def __init__(
@@ -169,6 +167,7 @@ class Planner:
         extra_program: str = "",
         theory: bool = False,
         late: Iterable[str] = (),
+        spans: bool = True,
         eliminate: bool = True,
     ) -> None:
         """``late``: the names of the predicates whose facts may be added after this
@@ -199,9 +198,7 @@ class Planner:
         self.hinted = False
         self.unhinted = 0
         self._beyond: set[int] = set()  # the steps whose beyond/1 is now true
-        # the first slices in one instance of each time-indexed rule (incremental.py's
-        # upto(hi)); False: the first slice and a step(t) instance per slice after it
-        self.spans = SPANS
+        self.spans = spans  # extend: the first slices as one upto(hi) instance
 
     def ground_part(self, name: str, args: Sequence[int]) -> None:
         """Ground a part of the encodings' own (e.g. time.lp's ``took(t,b,d)``)."""
