@@ -32,7 +32,7 @@ from hapx.model.problem import problem_of
 from hapx.planning.explain import plain_facts
 from hapx.solver.atoms import shown_atoms
 from hapx.solver.encodings import encoding_files
-from hapx.solver.multishot import NO_CLEANUP, Planner
+from hapx.solver.multishot import Planner
 from hapx.solver.solve import TOTALS, facts_of
 
 #: The encodings of a state update.
@@ -44,11 +44,6 @@ ROLLING_UPDATE = (*UPDATE_ENCODINGS, "rolling")
 #: as UPDATE_ENCODINGS give (tests/test_initial_update.py), in less time (fewer rules
 #: to ground and solve).
 INITIAL_ENCODINGS = ("hapx_base", "online", "update")
-#: Whether the initial state is read off the facts when they decide it without any
-#: reasoning (``initial_state``), instead of by the update program: the same state
-#: (tests/test_initial_update.py), without a program of its own to ground and solve
-#: before the first plan.  False: always the program.
-DIRECT_INITIAL = True
 
 
 @dataclass(frozen=True)
@@ -191,6 +186,10 @@ def update(
     consts: dict[str, object],
     exo_allowed: int | None = None,
     still: Iterable[int] = (),
+    *,
+    direct_initial: bool = True,
+    initial_encodings: Sequence[str] = INITIAL_ENCODINGS,
+    spans: bool = True,
 ) -> Update:
     """The state at step ``upto``, from ``state`` (None: the initial state, step 0)
     and the narrative (``exec(A,T,0)``, ``idle(T,0)``, ``sensed(L,T)``) of the steps
@@ -199,11 +198,17 @@ def update(
     abduced in these steps (the seed's bound, rules (7a)-(7c), less those abduced
     before them): the update prefers the fewest (update.lp), so when even those are
     too many, no explanation within the bound exists.  ``still``: the steps from the
-    state's step on over which the world stood still (KnowledgeState.still).  The
-    initial state is read off the facts when they decide it (``initial_state``)."""
+    state's step on over which the world stood still (KnowledgeState.still).
+
+    The initial state is read off the facts when they decide it without reasoning
+    (``initial_state``), unless ``direct_initial`` is False: the same state, without
+    a program to ground and solve before the first plan.  Otherwise its program loads
+    ``initial_encodings`` (UPDATE_ENCODINGS give the same state, in more time).
+    tests/test_initial_update.py compares these ways.  ``spans``:
+    hapx.solver.multishot.Planner's."""
     began = time.perf_counter()
     # (past_window = 0 makes hapx_base.lp inconsistent: the program says so)
-    if (state is None and upto == 0 and not narrative and DIRECT_INITIAL
+    if (state is None and upto == 0 and not narrative and direct_initial
             and consts.get("past_window", -1) != 0):
         direct = initial_state(facts)
         if direct is not None:
@@ -213,8 +218,9 @@ def update(
     if state is not None:
         consts["initial"] = initial_const(state)
     program = "" if state is None else state.facts()
-    files = INITIAL_ENCODINGS if state is None and upto == 0 else UPDATE_ENCODINGS
-    planner = Planner(facts, encoding_files(files), consts, (), extra_program=program)
+    files = initial_encodings if state is None and upto == 0 else UPDATE_ENCODINGS
+    planner = Planner(facts, encoding_files(files), consts, (), extra_program=program,
+                      spans=spans)
     planner.extend(upto)
     for atom in narrative:
         planner.ctl.assign_external(atom, True)
@@ -430,13 +436,16 @@ def rolling_consts(consts: dict[str, object] | None, window: int) -> dict[str, o
 class RollingUpdate:
     """State updates with one ground program (rolling.lp's shifted steps): the base
     state at step ``window``, the ``steps`` slices after it for the narrative; each
-    update switches externals and solves, so its cost does not grow with the run."""
+    update switches externals and solves, so its cost does not grow with the run.
+    ``spans``: hapx.solver.multishot.Planner's."""
 
-    def __init__(self, facts: str, window: int, consts: dict[str, object], steps: int) -> None:
+    def __init__(self, facts: str, window: int, consts: dict[str, object], steps: int,
+                 spans: bool = True) -> None:
         self.window, self.steps = window, steps
         all_consts = {**rolling_consts(consts, window), "show_past": -1}
-        self.planner = Planner(facts, encoding_files(ROLLING_UPDATE), all_consts, ())
-        self.planner.ctl.enable_cleanup = not NO_CLEANUP  # as hapx.planning.paths.RollingPlanner
+        self.planner = Planner(facts, encoding_files(ROLLING_UPDATE), all_consts, (),
+                               spans=spans)
+        self.planner.ctl.enable_cleanup = False  # as hapx.planning.paths.RollingPlanner
         self.planner.extend(window + steps)
         self.on: set[clingo.Symbol] = set()
         self.literals: dict[clingo.Symbol, int] = {}  # switch_externals' look-ups

@@ -49,17 +49,17 @@ def solve_raw(
 
 
 def _incremental(files: tuple[str, ...], texts: Sequence[str] = (),
-                 late: Iterable[str] = ()) -> str:
-    """The multi-shot form of the encodings (hapx/solver/incremental.py), with or without its
-    dead rules as ``hapx.solver.incremental.ELIMINATE`` says.  ``texts``: the rest of the
-    program (facts, a state); a predicate the encodings read that no identifier of
-    them names, and that is not in ``late`` (added after the program is made), has no
-    atoms from outside (hapx.solver.incremental.dead_rules' ``absent``)."""
+                 late: Iterable[str] = (), eliminate: bool = True) -> str:
+    """The multi-shot form of the encodings (hapx/solver/incremental.py), without its
+    dead rules when ``eliminate`` (hapx.solver.incremental.dead_rules).  ``texts``: the
+    rest of the program (facts, a state); a predicate the encodings read that no
+    identifier of them names, and that is not in ``late`` (added after the program is
+    made), has no atoms from outside (dead_rules' ``absent``)."""
     absent: frozenset[str] = frozenset()
-    if incremental.ELIMINATE and texts and not any("#include" in t for t in texts):
+    if eliminate and texts and not any("#include" in t for t in texts):
         named = set().union(*(_names(t) for t in texts))
         absent = _input_names(files) - named - set(late)
-    return _incremental_text(files, incremental.ELIMINATE, absent)
+    return _incremental_text(files, eliminate, absent)
 
 
 _IDENTIFIER = re.compile(r"[A-Za-z_'][A-Za-z0-9_']*")
@@ -133,27 +133,12 @@ def _incremental_text(files: tuple[str, ...], eliminate: bool,
         list(files), eliminate=eliminate, absent=absent))
 
 
-#: Planner.extend grounds the first slices as one upto(hi) instance (see extend);
-#: False: the first slice alone (upto(start)) and a step(t) instance per slice after
-#: it (bench/run.py and tests/test_spans.py compare the two).
-SPANS = True
-
-
 @dataclass
 class SolveResult:
     status: str  # "plan" | "no-plan" | "timeout"
     horizon: int | None
     plan: dict = field(default_factory=dict)
     ms: float = 0.0
-
-
-#: The rolling programs (hapx.planning.paths.RollingPlanner, hapx.planning.state.RollingUpdate) turn
-#: off clingo's clean-up (``Control.enable_cleanup``): after every solve, at the next
-#: change of an external, it goes over every atom of the grounder to drop those the
-#: solver fixed, which serves a later grounding; these programs are ground once and
-#: solved at every decision, and switching the externals costs much less without the
-#: clean-up (though switching is a small part of a whole run).  False: clingo's default.
-NO_CLEANUP = True
 
 
 class Planner:
@@ -163,6 +148,14 @@ class Planner:
     encodings): the program goes through ``ClingoDLTheory.rewrite_ast``, the theory
     is prepared before every solve, and ``values`` holds the difference-logic
     assignment (``str(variable) -> int``) of the last model.
+
+    Two choices give the same program in two ways, the default the faster; the other
+    is kept for the tests that compare them (and bench/run.py): ``spans`` (``extend``'s
+    first call grounds the first slices as one ``upto(hi)`` instance; False: the first
+    slice alone, ``upto(start)``, and a ``step(t)`` instance per slice after it;
+    tests/test_spans.py) and ``eliminate`` (the multi-shot form leaves out the rules
+    that can never fire, hapx.solver.incremental.dead_rules; False: every rule;
+    tests/test_incremental.py).
     """
 
     def __init__(
@@ -174,6 +167,8 @@ class Planner:
         extra_program: str = "",
         theory: bool = False,
         late: Iterable[str] = (),
+        spans: bool = True,
+        eliminate: bool = True,
     ) -> None:
         """``late``: the names of the predicates whose facts may be added after this
         (hapx.planning.paths.RollingPlanner: knowable/1); the rules that read a predicate that
@@ -186,7 +181,7 @@ class Planner:
         self.ctl = self.solver.ctl
         self.theory = self.solver.theory
         self.solver.add(_incremental(tuple(encodings or encoding_files()),
-                                     (facts, extra_program), late))
+                                     (facts, extra_program), late, eliminate))
         self.solver.add(facts)
         if extra_program:
             self.solver.add(extra_program)
@@ -203,9 +198,7 @@ class Planner:
         self.hinted = False
         self.unhinted = 0
         self._beyond: set[int] = set()  # the steps whose beyond/1 is now true
-        # the first slices in one instance of each time-indexed rule (incremental.py's
-        # upto(hi)); False: the first slice and a step(t) instance per slice after it
-        self.spans = SPANS
+        self.spans = spans  # extend: the first slices as one upto(hi) instance
 
     def ground_part(self, name: str, args: Sequence[int]) -> None:
         """Ground a part of the encodings' own (e.g. time.lp's ``took(t,b,d)``)."""
