@@ -143,8 +143,10 @@ def one_shot_size(facts: str, horizon: int, consts: dict[str, int]) -> dict:
 
 @contextmanager
 def planners_made() -> Iterator[list]:
-    """Record the ``hapx.solver.multishot.Planner`` objects that ``plan()`` creates meanwhile."""
-    from hapx.solver import multishot
+    """Record the ``hapx.solver.multishot.Planner`` objects that the one-shot planner's
+    ``plan()`` (hapx.planning.oneshot, which looks the class up in its own module)
+    creates meanwhile."""
+    from hapx.planning import oneshot as multishot
 
     made: list = []
     original = multishot.Planner
