@@ -36,8 +36,8 @@ import clingo
 
 from hapx.model.literal import complement
 from hapx.model.postdiction import postdicted_in
+from hapx.model.problem import problem_of
 from hapx.solver.atoms import shown_atoms
-from hapx.solver.solve import facts_of
 
 
 @dataclass
@@ -202,7 +202,7 @@ _PLAN_ATOMS = {
 @functools.lru_cache(maxsize=16)
 def maintenance_goals(facts: str) -> frozenset[str]:
     """The maintenance goal literals of the facts (mGoal/1)."""
-    return frozenset(facts_of(facts).strings("mGoal"))
+    return frozenset(problem_of(facts).maintenance)
 
 
 def plan_from_atoms(atoms: Iterable[clingo.Symbol], horizon: int, status: str = "plan",

@@ -16,7 +16,7 @@ from collections.abc import Collection
 import clingo
 from clingo import ast
 
-from hapx.model.problem import facts_without
+from hapx.model.problem import facts_without, problem_of
 from hapx.solver.encodings import encoding_files
 from hapx.solver.multishot import solve_raw
 from hapx.solver.solve import derive_facts, facts_of
@@ -63,7 +63,7 @@ def read_narrative(text: str, name: str = "<narrative>") -> tuple[str, int]:
 def abnormal_fluents(facts: str) -> frozenset[str]:
     """The fluents the facts declare abnormalities (abnormal/1: the translator says so
     of the predicates named ab_..., SPEC §1)."""
-    return frozenset(facts_of(facts).strings("abnormal"))
+    return problem_of(facts).abnormal
 
 
 def abnormality_knowledge(

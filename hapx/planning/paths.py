@@ -25,6 +25,7 @@ from dataclasses import dataclass, field, replace
 
 import clingo
 
+from hapx.model.problem import problem_of
 from hapx.planning.reach import Reachability
 from hapx.planning.state import (
     KnowledgeState,
@@ -37,7 +38,6 @@ from hapx.planning.state import (
 from hapx.solver.atoms import shown_atoms
 from hapx.solver.encodings import encoding_files
 from hapx.solver.multishot import Planner, SolveResult
-from hapx.solver.solve import facts_of
 
 PATH_ENCODINGS = ("hapx_base", "path", "state", "request", "pathexo")
 ROLLING_ENCODINGS = (*PATH_ENCODINGS, "rolling", "hint")
@@ -55,7 +55,7 @@ def shortest_applies(facts: str) -> bool:
     exogenous actions (request.lp): the seed's bound (7a)-(7c) allows  H mod exo_mod
     of them at the horizon H itself (pathexo.lp), which is not monotone in H (with
     exo_mod = 3, horizon 5 allows two requests, horizon 6 none)."""
-    return not facts_of(facts).atoms("requestable", 1)
+    return not problem_of(facts).requestable
 
 
 def _check_shortest(facts: str) -> None:

@@ -42,7 +42,7 @@ from hapx.model.plan import Plan, no_plan, plan_from_atoms
 from hapx.model.problem import facts_without, problem_of
 from hapx.planning.deepen import deepen
 from hapx.solver.encodings import encoding_files
-from hapx.solver.solve import PLAN, Solver, facts_of
+from hapx.solver.solve import PLAN, Solver
 
 TIME_BOUNDS = ("max", "min")
 #: clingo-dl's own options (without the leading ``--``); flags take ``no-`` as well.
@@ -87,7 +87,7 @@ class TimedSolver:
         self.solver.add(BOUND_PROGRAM)
         self.solver.ground()
         self.horizon = horizon
-        self.deadlines = [(str(lit), s.number) for lit, s in facts_of(facts).args("deadline", 2)]
+        self.deadlines = [(str(lit), s) for lit, s in problem_of(facts).deadlines]
 
     def _solve(self, deadline: float | None) -> tuple[str, TimedResult | None, list[int]]:
         timeout = None if deadline is None else max(0.0, deadline - time.perf_counter())

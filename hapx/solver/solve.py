@@ -355,7 +355,7 @@ _DERIVED: dict[str, tuple[str, frozenset[tuple[str, int]]]] = {}
 
 def derive_facts(text: str, source: str, dropped: Iterable[tuple[str, int]]) -> None:
     """Say that ``text`` is the facts of ``source`` without the atoms of ``dropped``
-    (hapx.planning.explain.without_goals, when it filtered facts line by line): facts_of(text)
+    (hapx.planning.explain.without_goals, which writes the facts anew): facts_of(text)
     is then read from facts_of(source) instead of being ground again (grounding the
     facts once more is a noticeable part of every controller's start)."""
     if len(_DERIVED) > 64:
