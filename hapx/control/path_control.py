@@ -33,11 +33,13 @@ from typing import Any
 
 import clingo
 
-from hapx.control.acting import Acting, thinks
-from hapx.control.core import Event, RunCore
+from hapx.control.acting import thinks
+from hapx.control.core import Event
+from hapx.control.lived_path import REDERIVE, LivedPathKnowledge
+from hapx.control.prepare import PlanningWhileActing, observations
 from hapx.control.settings import Settings
 from hapx.control.tree_control import Controller
-from hapx.model.literal import complement, fluent_of
+from hapx.model.literal import complement
 from hapx.model.problem import problem_of
 from hapx.planning.explain import without_goals
 from hapx.planning.paths import (
@@ -52,9 +54,7 @@ from hapx.planning.paths import (
 from hapx.planning.state import (
     KnowledgeState,
     RollingUpdate,
-    Update,
     still_steps,
-    update,
 )
 from hapx.planning.window import DEFAULT_WINDOW, postdiction_window
 from hapx.worlds.world import Outcome, World
@@ -63,12 +63,6 @@ from hapx.worlds.world import Outcome, World
 #: the same as DEFAULT_WINDOW (the smallest the case study needs), since a re-plan's
 #: cost grows with the window.
 PLAN_WINDOW = 2
-
-#: How many steps before the last one a state update re-derives: an observation
-#: at step N+1 may be explained by an exogenous action at step N-1 as well as N
-#: (a sensing result of step N is about N; what changed it happened before N).
-REDERIVE = 1
-
 
 #: Up to this many ground actions the controller keeps one ground program per run
 #: (rolling.lp: the state as externals, a decision is a solve); beyond, it grounds a
@@ -80,15 +74,7 @@ REDERIVE = 1
 ROLLING_MAX_ACTIONS = 2000
 
 
-def _term(text: str) -> clingo.Symbol:
-    return clingo.parse_term(text)
-
-
-def _num(n: int) -> clingo.Symbol:
-    return clingo.Number(n)
-
-
-class OnlineController(RunCore):
+class OnlineController(LivedPathKnowledge, PlanningWhileActing):
     """The path strategy: plan a path, act, update the knowledge state, re-plan when the
     world disagrees."""
 
@@ -218,7 +204,7 @@ class OnlineController(RunCore):
                 return self.events[-1]
             state = new
             if not self._agrees(plan, state):
-                ready = prepared.get(_observed(outcome, reports))
+                ready = prepared.get(observations(outcome, reports))
                 if ready is not None and ready[0] == state:  # planned while acting
                     plan = self._adopt(ready[1], state, answered, step - 1)
                 else:
@@ -257,195 +243,6 @@ class OnlineController(RunCore):
         self.goalless += "".join(f"refused({a}).\n" for a in refused)
         self.rolling = None
         self.updater = None
-
-    # -- knowledge ------------------------------------------------------------------
-    def _exo_bound(self) -> int:
-        """The most exogenous actions the lived path may have.  The
-        seed's bound (rules (7a)-(7c)) is one of a plan's horizon H: at most
-        H mod exo_mod (or max_exo) in the lived path and the plan together.  The lived
-        path at step s belongs to plans of every horizon H >= s, and among
-        s..s+exo_mod-1 one has the bound exo_mod-1; the tree controller, which
-        deepens the horizon, finds its plan at such an H when the rest of the horizon
-        allows.  So an explanation is admitted when some horizon admits it, and the
-        path plan's own requests are bounded at its horizon (pathexo.lp).  The bound
-        at s itself would refuse every explanation at step 10 with exo_mod 10."""
-        return self.s.max_exo if self.s.max_exo >= 0 else self.s.exo_mod - 1
-
-    def _exo_allowed(self, step: int, since: int) -> int:
-        """How many exogenous actions an update of the steps from ``since`` to ``step``
-        may abduce: the bound less those abduced before ``since``."""
-        before = self.exo_forgotten + sum(
-            1 for _, at in [*self.explained, *self.requested] if at < since
-        )
-        return self._exo_bound() - before
-
-    def _exo_used(self) -> int:
-        """The exogenous actions of the lived path so far, abduced or requested: a path
-        plan's requests come on top of them within the seed's bound (pathexo.lp)."""
-        return self.exo_forgotten + len(self.explained) + len(self.requested)
-
-    def _update(self, step: int) -> KnowledgeState | None:
-        """The state at ``step`` from the state one step before (or REDERIVE steps
-        before, when the last step alone cannot explain what was observed and the
-        problem has exogenous actions) and the narrative since; events for what was
-        explained and postdicted.  None (and a
-        failed event): a contradiction no exogenous action within the bound explains."""
-        result = None
-        for back in range(1, self.rederive + 2) if step > 0 else [0]:
-            since = max(step - back, 0)
-            base = self.states.get(since) if step > 0 else None
-            if step > 0 and base is None:
-                break
-            result = self._update_from(base, self.narrative, since, step)
-            self.update_ms.append(result.ms)
-            if result.state is not None or since == 0:
-                break
-        if (result is None or result.state is None) and step > 0:
-            result = self._believe_observations(step, result)
-        if result is None or result.state is None:
-            self.fail(
-                f"contradiction at step {step}: the observations contradict what is known"
-                " and no exogenous action within the bound explains them"
-            )
-            return None
-        self.states[step] = result.state
-        if not self.keep_history:  # a lifelong run keeps what the next update needs
-            for old in [t for t in self.states if t < step - REDERIVE]:
-                del self.states[old]
-            # abduced exogenous actions before the window are only counted
-            old_exo = [x for x in self.explained if x[1] < step - self.window]
-            self.exo_forgotten += len(old_exo)
-            self.explained = [x for x in self.explained if x not in old_exo]
-            self.narrative = [a for a in self.narrative if _step_of(a) >= step - REDERIVE]
-        for action, at in result.explained:
-            if (action, at) not in self.explained:
-                self.explained.append((action, at))
-                self.report_explained((action, at), action, at)
-        # what is known of the abnormalities: about the steps of the window, and about
-        # step 0 (knowsInit/3: a fluent no applied EP may have changed since holds its
-        # initial value, so the earliest step is 0, as the tree controller, which keeps
-        # the whole past, derives by backward inertia)
-        self.report_postdicted(
-            [*result.state.knows, *((lit, 0) for lit in result.state.initial)], step)
-        return result.state
-
-    def _update_from(
-        self,
-        base: KnowledgeState | None,
-        narrative: list[clingo.Symbol],
-        since: int,
-        step: int,
-    ) -> Update:
-        """The update from ``base`` (the state at ``since``; None: the initial state)
-        to ``step`` with the narrative from ``since`` on: by the rolling update program
-        (made at its first use), or by a program of its own for the initial state and
-        when the controller grounds a program per decision."""
-        narrative = [a for a in narrative if _step_of(a) >= since]
-        allowed = self._exo_allowed(step, since)
-        still = self._still(narrative, since, step)
-        if base is None or not self.rolling_ok:
-            return update(self.goalless, base, narrative, step, self.consts, allowed, still,
-                          spans=self.s.spans)
-        if self.updater is None:
-            self.updater = RollingUpdate(
-                self.goalless, self.window, self.consts, self.rederive + 1, spans=self.s.spans
-            )
-        return self.updater.update(base, narrative, step, allowed, still)
-
-    def _still(self, narrative: list[clingo.Symbol], since: int, step: int) -> list[int]:
-        """The steps from ``since`` to ``step - 1`` over which the world stood still:
-        nothing that may change it was executed (KnowledgeState.still)."""
-        if self.changing is None:
-            return []
-        moved = {
-            _step_of(a)
-            for a in narrative
-            if a.match("exec", 3) and str(a.arguments[0]) in self.changing
-        }
-        return [t for t in range(since, step) if t not in moved]
-
-    def _believe_observations(self, step: int, failed: Update | None) -> Update | None:
-        """A contradiction (SPEC §5): the observations of the last step contradict what
-        the lived path knows and no exogenous action within the bound explains them.
-        Print a ``contradiction`` event per observed fluent whose complement was known,
-        and believe the observation (``_believe``)."""
-        base = self.states.get(step - 1)
-        if base is None:
-            return failed
-        # what was observed in the last step, by fluent: the earliest step it is about
-        # (a sensing action's result is about its own step, a report about its step)
-        observed: dict[str, tuple[str, int]] = {}
-        for atom in self.narrative:
-            if atom.match("sensed", 2) and atom.arguments[1].number >= step - 1:
-                lit, at = str(atom.arguments[0]), atom.arguments[1].number
-                fluent = fluent_of(lit)
-                known = min(at, base.step)  # what the state knew of that step, or of now
-                if complement(lit) in {x for x, t in base.knows if t == known}:
-                    if fluent not in observed or at < observed[fluent][1]:
-                        observed[fluent] = (lit, at)
-        if not observed:
-            return failed
-        for _, (lit, at) in sorted(observed.items(), key=lambda x: (x[1][1], x[0])):
-            self.emit({"event": "contradiction", "step": at, "literal": lit,
-                       "known": complement(lit)})
-        return self._believe(step, observed) or failed
-
-    def _believe(self, step: int, observed: dict[str, tuple[str, int]]) -> Update | None:
-        """The state at ``step`` that believes the observations (fluent -> the literal
-        observed and the step it is about): the fluent changed just before that step
-        for a reason the model does not know.  That change is an action of its own,
-        executed the step before (unexplained(F): an effect proposition with the
-        observed literal as effect and no condition), so inertia over that step is
-        blocked, what was known before stays (and with it the executability of what
-        was executed), and the update derives the rest as usual.  It is no
-        explanation and does not count as one.  The state keeps nothing about the
-        doubted fluents before the change: the plans and updates after it do not know
-        the change, and would carry the old value over it.  When even that update has
-        no model (an action of the robot had an effect on the fluent at the step of
-        the change), the doubted fluents are forgotten before the observation."""
-        since = max(min(at for _, at in observed.values()) - 1, 0)
-        base = self.states.get(since)
-        if base is None:
-            return None
-        changes = ""
-        for fluent, (lit, at) in sorted(observed.items()):
-            if at > 0:
-                act = f"unexplained({fluent})"
-                changes += (f"a({act}). ea({act}). hasEP({act},ep({act},0)). "
-                            f"hasEff(ep({act},0),{lit}). exec({act},{at - 1},0).\n")
-        narrative = [a for a in self.narrative if _step_of(a) >= since]
-        allowed = self._exo_allowed(step, since)
-        doubted = set(observed)
-        result = update(self.goalless + changes, base, narrative, step, self.consts, allowed,
-                        spans=self.s.spans)
-        if result.state is None:  # forget the doubted fluents instead
-            base = self.states.get(step - 1)
-            if base is None:
-                return None
-            forgetful = KnowledgeState(
-                base.step,
-                frozenset(k for k in base.knows if fluent_of(k[0]) not in doubted),
-                base.applied,
-                frozenset(lit for lit in base.initial if fluent_of(lit) not in doubted),
-                base.touched | doubted,
-            )
-            narrative = [a for a in self.narrative if _step_of(a) >= step - 1]
-            result = update(self.goalless, forgetful, narrative, step, self.consts,
-                            self._exo_allowed(step, step - 1), spans=self.s.spans)
-            if result.state is None:
-                return result
-        st = result.state
-        result.state = KnowledgeState(
-            st.step,
-            frozenset(
-                (lit, t) for lit, t in st.knows
-                if fluent_of(lit) not in doubted or t >= observed[fluent_of(lit)][1]
-            ),
-            frozenset((e, t) for e, t in st.applied if "unexplained(" not in e),
-            frozenset(lit for lit in st.initial if fluent_of(lit) not in doubted),
-            st.touched | doubted,
-        )
-        return result
 
     def _goal_known(self, state: KnowledgeState) -> bool:
         now = state.now()
@@ -497,118 +294,6 @@ class OnlineController(RunCore):
         if self.plan is None or self.schedule not in ("hinted", SHORTEST):
             return None
         return self.plan.horizon - state.step
-
-    # -- planning while acting -------------------------------------------------------
-    def _act_and_prepare(
-        self, plan: PathPlan, state: KnowledgeState, step: int, actions: list[str]
-    ) -> tuple[Outcome, list[str], dict]:
-        """Execute the step in a worker thread (hapx.control.acting, monitoring the next step
-        too) and meanwhile prepare, for each outcome the path does not assume
-        (``_outcomes``), the state it would give and a path from there.  A plan for an
-        outcome that the world's answer is not is cancelled at once.  The outcome, the
-        reports, and {observations: (state, path)} of the prepared plans."""
-        outcomes = self._outcomes(plan, state, step, actions)
-        record = {"step": step, "outcomes": len(outcomes), "prepared": 0,
-                  "interrupted": False, "adopted": False, "done": False}
-        self.thinking.append(record)
-        stop = threading.Event()  # set by the worker: interrupt the plan being made
-        got = threading.Event()  # the answer is in (real)
-        current: list[tuple | None] = [None]  # the outcome being planned for
-        real: list[tuple | None] = [None]
-
-        def answered(outcome: Outcome, reports: list[str] | None) -> None:  # the worker
-            real[0] = _observed(outcome, reports)
-            got.set()
-            if real[0] != current[0]:
-                stop.set()  # the plan being made is for another outcome: interrupt it
-
-        acting = Acting(self.world, step, actions, monitor=True, on_answer=answered)
-        prepared: dict = {}
-        for observed in outcomes:
-            current[0] = observed
-            stop.clear()
-            if got.is_set() and real[0] != observed:  # answered, and not this outcome
-                record["interrupted"] = bool(prepared) or observed is not outcomes[0]
-                break
-            sensed, reports = observed
-            narrative = [
-                *self.narrative,
-                *(clingo.Function("sensed", [_term(lit), _num(step)]) for lit in sensed),
-                *(clingo.Function("sensed", [_term(lit), _num(step + 1)]) for lit in reports),
-            ]
-            hypothetical = self._hypothetical_update(step + 1, narrative)
-            if hypothetical is None or self._goal_known(hypothetical):
-                continue
-            res = self._search(hypothetical, stop)
-            if res.plan is not None:
-                prepared[observed] = (hypothetical, res.plan)
-                record["prepared"] += 1
-            elif stop.is_set():
-                record["interrupted"] = True
-                break
-        current[0] = None
-        record["done"] = True
-        outcome, reports = acting.result()
-        assert reports is not None
-        return outcome, reports, prepared
-
-    def _outcomes(
-        self, plan: PathPlan, state: KnowledgeState, step: int, actions: list[str]
-    ) -> list[tuple[frozenset[str], frozenset[str]]]:
-        """The observations (sensing results at ``step``, monitoring reports of
-        ``step + 1``) the path expects of this step, with the value of one observed
-        fluent flipped: one outcome per fluent, sensed fluents first.  What the path
-        expects: the result it assumes, else what the state knows; the reports of every
-        fluent whose monitoring fluent (monitors/2) it projects for step + 1, with the
-        value it projects.  Then,
-        for a sensed fluent that is also reported, the outcome where the report alone
-        differs (it changed right after it was sensed).  No outcomes when it cannot
-        tell what the path expects: an outcome not foreseen is planned for after the
-        answer, as without thinking."""
-        now = state.now()
-        sensed: list[str] = []
-        for action in actions:
-            for f in self.sensors.get(action, ()):
-                assumed = plan.assumed.get(step)
-                if assumed in (f, f"neg({f})"):
-                    sensed.append(assumed)
-                elif f in now or f"neg({f})" in now:
-                    sensed.append(f if f in now else f"neg({f})")
-                else:
-                    return []
-        projected = {lit for lit, t in plan.projected.get(step + 1, ()) if t == step + 1}
-        reports: list[str] = []
-        for lit in sorted(projected):
-            if lit in self.monitors:
-                f = self.monitors[lit]
-                if f in projected or f"neg({f})" in projected:
-                    reports.append(f if f in projected else f"neg({f})")
-                else:
-                    return []
-        def flip(lits: list[str], f: str) -> frozenset[str]:
-            return frozenset(
-                (f"neg({f})" if lit == f else f) if fluent_of(lit) == f else lit for lit in lits
-            )
-
-        out = []
-        for f in dict.fromkeys(fluent_of(lit) for lit in [*sensed, *reports]):
-            out.append((flip(sensed, f), flip(reports, f)))
-        # a sensed fluent that changes right after it was sensed (Mary closes the door
-        # the chair has just seen open): the report alone differs
-        for f in dict.fromkeys(fluent_of(lit) for lit in sensed):
-            if any(fluent_of(lit) == f for lit in reports):
-                out.append((frozenset(sensed), flip(reports, f)))
-        return out
-
-    def _hypothetical_update(
-        self, step: int, narrative: list[clingo.Symbol]
-    ) -> KnowledgeState | None:
-        """The state at ``step`` that ``narrative`` would give, by the first update that
-        ``_update`` tries (from the state one step before); no events, nothing kept."""
-        base = self.states.get(step - 1)
-        if base is None:
-            return None
-        return self._update_from(base, narrative, step - 1, step).state
 
     def _adopt(
         self, plan: PathPlan, state: KnowledgeState, since: float, acting: int
@@ -709,21 +394,6 @@ class OnlineController(RunCore):
         if acting is not None:  # prepared while the actions of this step ran
             event["acting"] = acting
         self.emit(event)
-
-
-def _observed(outcome: Outcome, reports: list[str] | None) -> tuple | None:
-    """The observations of one answer of the world, as ``_outcomes`` writes them; None
-    when an action failed (a refused request changes the program: nothing prepared
-    applies)."""
-    if outcome.failed:
-        return None
-    return frozenset(outcome.sensed), frozenset(reports or ())
-
-
-def _step_of(atom: clingo.Symbol) -> int:
-    if atom.match("idle", 2):
-        return atom.arguments[0].number
-    return atom.arguments[1].number
 
 
 def _with_goal(facts: str, goal: str) -> str:
