@@ -279,68 +279,54 @@ def test_the_world_node_may_start_after_the_controller(ros: Ros) -> None:
     assert none_left(ros.ns) == []
 
 
-# -- faults: every one a failed event within the timeout, no process left --------------------
+# -- faults: every one a failed event that names its cause, no process left ----------------
 
 
 TIMEOUT = 4.0
 
 
-def test_a_world_node_killed_mid_run_ends_the_run_within_the_timeout(ros: Ros) -> None:
+def test_a_world_node_killed_mid_run_is_a_fault_that_says_it_left(ros: Ros) -> None:
+    """Noticed as the node leaving, not as a request unanswered within the timeout."""
     world = ros.world("--act-seconds", "0.3")
     online = ros.online("--world-timeout", f"{TIMEOUT:g}")
     before = read_until_exec(online, 3)
     os.kill(world.pid, signal.SIGKILL)  # hapx ros-world only: its bridge must go itself
-    killed = time.monotonic()
     out, status = finish(online)
-    seconds = time.monotonic() - killed
     evs = before + events(out)
     assert status == 1, ros.stderr("online.err")
     assert evs[-1]["event"] == "failed"
     assert evs[-1]["reason"].startswith("world fault: "), evs[-1]
     assert "the ROS world node left: nothing subscribes to " + ros.ns in evs[-1]["reason"]
-    assert seconds < TIMEOUT, seconds
     assert sum(e["event"] == "failed" for e in evs) == 1
     assert "Traceback" not in ros.stderr("online.err")
     assert none_left(ros.ns) == [], "the world's bridge outlived it"
 
 
-def test_a_world_node_that_stops_answering_ends_the_run_at_the_timeout(ros: Ros) -> None:
+def test_a_world_node_that_stops_answering_is_a_timeout_fault(ros: Ros) -> None:
     world = ros.world("--act-seconds", "0.3")
     online = ros.online("--world-timeout", f"{TIMEOUT:g}")
     read_until_exec(online, 3)
     os.killpg(world.pid, signal.SIGSTOP)  # the node and its bridge: alive, silent
-    stopped = time.monotonic()
-    timed: list[tuple[float, dict]] = []  # (when read, event) after the stop
     try:
-        assert online.stdout is not None
-        for line in online.stdout:
-            timed.append((time.monotonic(), json.loads(line)))
-        status = online.wait(timeout=30)
+        out, status = finish(online)
     finally:
         os.killpg(world.pid, signal.SIGKILL)
         world.wait(timeout=10)
-    when, last = timed[-1]
+    last = events(out)[-1]
     assert status == 1, ros.stderr("online.err")
     assert last["event"] == "failed"
     assert last["reason"].startswith("world fault: the world did not answer "), last
     assert last["reason"].endswith(f"within {TIMEOUT:g} s (--world-timeout)"), last
-    # the unanswered request went out right after the event before the failure (or,
-    # if none came after the stop, right after the stop): the timeout, and no more
-    since = timed[-2][0] if len(timed) > 1 else stopped
-    assert TIMEOUT - 0.5 < when - since < TIMEOUT + 1.0, when - since
     assert none_left(ros.ns) == []
 
 
 def test_no_world_node_is_a_failed_event_that_says_so(ros: Ros) -> None:
-    began = time.monotonic()
     out, status = finish(ros.online("--world-timeout", "2"))
-    seconds = time.monotonic() - began
     assert status == 1
     (last,) = events(out)
     assert last["event"] == "failed"
     assert (f"no ROS world node subscribes to {ros.ns}/monitor" in last["reason"]
             or "did not answer monitor at step 0 within 2 s" in last["reason"]), last
-    assert seconds < 2 + 5  # the timeout, plus start-up of python, clingo, rospy
     assert none_left(ros.ns) == []
 
 

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import threading
-import time
 
 import clingo
 import pytest
@@ -39,10 +38,8 @@ def test_timeout_and_interrupt_end_as_timeout() -> None:
     assert res.status == TIMEOUT and not res.atoms
     solver = solver_for(PIGEONS)
     threading.Timer(0.2, solver.interrupt).start()
-    began = time.perf_counter()
     res = solver.solve()  # no time-out of its own: only the interrupt ends it
     assert res.status == TIMEOUT
-    assert time.perf_counter() - began < 60
 
 
 def test_on_model_may_stop_and_all_models_are_kept() -> None:

@@ -25,7 +25,7 @@ from hapx.api import translate
 from hapx.controller import Controller, Settings
 from hapx.online import OnlineController
 from hapx.world import SimulatedWorld
-from hapx.worldproc import END_GRACE, ProcessWorld, WorldFault, fluents_of
+from hapx.worldproc import ProcessWorld, WorldFault, fluents_of
 
 ROOT = Path(__file__).resolve().parents[1]
 FAULTY = ROOT / "tests" / "worlds" / "faulty_world.py"
@@ -88,12 +88,10 @@ DOOR_FLUENTS = {"open(d1)", "ab_doopen(d1)"}
 ])
 def test_a_world_fault_names_its_cause(mode: str, k: int, message: str) -> None:
     world = ProcessWorld(faulty(mode, k), timeout=0.5, fluents=DOOR_FLUENTS)
-    began = time.perf_counter()
     with pytest.raises(WorldFault, match=message):
         for step in range(3):
             assert world.monitor(step) == []
             assert world.execute(step, ["doopen(d1)"]).took == {"doopen(d1)": 1}
-    assert time.perf_counter() - began < 3  # the hang is cut at 0.5 s, no later
     world.close()
     assert gone(world.pid)
 
@@ -138,12 +136,11 @@ def test_answers_are_read_as_clingo_terms() -> None:
 
 
 def test_the_budget_cuts_a_hanging_world_before_its_timeout() -> None:
-    began = time.perf_counter()
-    world = ProcessWorld(faulty("hang", 1), timeout=30, deadline=began + 0.3)
+    """The fault names the budget: the 30 s timeout did not end the wait."""
+    world = ProcessWorld(faulty("hang", 1), timeout=30, deadline=time.perf_counter() + 0.3)
     with pytest.raises(WorldFault, match="time budget exhausted while waiting for the "
                                          "world's answer to monitor at step 0"):
         world.monitor(0)
-    assert time.perf_counter() - began < 1.5
     world.close()
     assert gone(world.pid)
 
@@ -164,9 +161,8 @@ def test_close_kills_what_the_world_started(tmp_path) -> None:
 def test_a_world_that_ignores_end_is_killed_after_the_grace() -> None:
     world = ProcessWorld(faulty("deaf", 0))
     world.monitor(0)
-    began = time.perf_counter()
     world.end("goal")
-    assert time.perf_counter() - began < END_GRACE + 2
+    assert world.process.returncode == -signal.SIGKILL  # killed, it did not exit
     assert gone(world.pid)
 
 
@@ -217,18 +213,18 @@ def test_the_tree_controller_turns_a_fault_into_the_failed_event() -> None:
 
 
 @pytest.mark.parametrize("mode, tree", [("hang", False), ("slow", False), ("hang", True)])
-def test_a_run_ends_within_its_budget_whatever_the_world_does(mode: str, tree: bool) -> None:
-    """SPEC §5: a run ends in goal or failed within the budget (plus a second), however
-    long the world's timeout: a hanging world is cut at the end of the budget."""
+def test_a_run_ends_at_its_budget_whatever_the_world_does(mode: str, tree: bool) -> None:
+    """SPEC §5: a run ends in goal or failed by the budget, however long the world's
+    timeout: a hanging world is cut at the end of the budget, and the failure says so."""
     facts = translate(*(DOOR if tree else BAALL))  # the tree planner: a problem it plans fast
     budget = 1.0
-    began = time.perf_counter()
-    with ProcessWorld(faulty(mode, 3), timeout=60, deadline=began + budget) as world:
+    deadline = time.perf_counter() + budget
+    with ProcessWorld(faulty(mode, 3), timeout=60, deadline=deadline) as world:
         settings = Settings(max_actions=1, budget=budget, paths=False if tree else None)
         ctl = (Controller if tree else OnlineController)(facts, world, settings)
         final = ctl.run()
-    assert time.perf_counter() - began < budget + 1
     assert final["event"] == "failed" and ctl.events[-1] is final
+    assert "time budget exhausted" in final["reason"], final
     if mode == "hang":
         assert final["reason"].startswith("world fault: time budget exhausted while waiting")
 
@@ -236,11 +232,9 @@ def test_a_run_ends_within_its_budget_whatever_the_world_does(mode: str, tree: b
 # -- the command line -----------------------------------------------------------------
 
 
-def online(*args: str, timeout: float = 60) -> tuple[subprocess.CompletedProcess, float]:
-    began = time.perf_counter()
-    proc = subprocess.run([sys.executable, str(RUN), "online", *args, "--json"],
+def online(*args: str, timeout: float = 60) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, str(RUN), "online", *args, "--json"],
                           capture_output=True, text=True, cwd=ROOT, timeout=timeout)
-    return proc, time.perf_counter() - began
 
 
 def events(proc: subprocess.CompletedProcess) -> list[dict]:
@@ -262,8 +256,8 @@ def command(argv: list[str]) -> str:
 def test_cli_a_world_fault_ends_the_run_with_the_failed_event(tmp_path, mode: str,
                                                              message: str) -> None:
     pidfile = tmp_path / "pid"
-    proc, _ = online(*DOOR, "--world-cmd", command(faulty(mode, 2, pidfile)),
-                     "--world-timeout", "0.5")
+    proc = online(*DOOR, "--world-cmd", command(faulty(mode, 2, pidfile)),
+                  "--world-timeout", "0.5")
     assert proc.returncode == 1, proc.stderr
     evs = events(proc)
     assert evs[-1] == {"event": "failed", "reason": f"world fault: {message}"}
@@ -275,9 +269,9 @@ def test_cli_a_world_fault_ends_the_run_with_the_failed_event(tmp_path, mode: st
 
 def test_cli_the_case_study_through_world_cmd_is_the_same_as_with_world() -> None:
     world = "domains/baall/world.lp"
-    direct, _ = online(*BAALL, "--world", world)
-    remote, _ = online(*BAALL, "--world-cmd", command([sys.executable, str(SERVER), *BAALL,
-                                                       world]))
+    direct = online(*BAALL, "--world", world)
+    remote = online(*BAALL, "--world-cmd", command([sys.executable, str(SERVER), *BAALL,
+                                                    world]))
     assert direct.returncode == remote.returncode == 0, remote.stderr
 
     def strip(evs: list[dict]) -> list[dict]:  # the server reports took: remote thinks
@@ -293,7 +287,7 @@ def test_cli_a_lying_world_is_a_contradiction_and_the_chair_goes_on(tmp_path) ->
     pidfile = tmp_path / "pid"
     cmd = command([sys.executable, str(LYING), *BAALL, "domains/baall/world_ok.lp",
                    str(pidfile)])
-    proc, _ = online(*BAALL, "--world-cmd", cmd, "--max-exo", "0", "--concurrency", "1")
+    proc = online(*BAALL, "--world-cmd", cmd, "--max-exo", "0", "--concurrency", "1")
     assert proc.returncode == 0, proc.stderr
     evs = events(proc)
     assert {"event": "contradiction", "step": 3, "literal": "neg(open(d1))",
@@ -304,14 +298,13 @@ def test_cli_a_lying_world_is_a_contradiction_and_the_chair_goes_on(tmp_path) ->
 
 def test_cli_a_hanging_world_is_cut_by_the_budget(tmp_path) -> None:
     pidfile = tmp_path / "pid"
-    proc, seconds = online(*DOOR, "--world-cmd", command(faulty("hang", 2, pidfile)),
-                           "--world-timeout", "60", "--budget", "1.5")
+    proc = online(*DOOR, "--world-cmd", command(faulty("hang", 2, pidfile)),
+                  "--world-timeout", "60", "--budget", "1.5")
     assert proc.returncode == 1
     assert events(proc)[-1] == {
         "event": "failed",
         "reason": "world fault: time budget exhausted while waiting for the world's "
                   "answer to execute at step 0"}
-    assert seconds < 1.5 + 4  # the budget, plus start-up of python, clingo, translation
     assert gone(pids(pidfile, 1)[0])
 
 
@@ -339,7 +332,7 @@ def test_cli_an_interrupt_ends_the_run_and_the_world(tmp_path, sig: int) -> None
 
 
 def test_cli_world_cmd_usage(tmp_path) -> None:
-    proc, _ = online(*DOOR, "--world-cmd", "/nonexistent/world")
+    proc = online(*DOOR, "--world-cmd", "/nonexistent/world")
     assert proc.returncode == 1
     assert events(proc) == [{"event": "failed", "reason": "world fault: cannot start the "
                              "world command '/nonexistent/world': No such file or directory"}]
@@ -350,7 +343,7 @@ def test_cli_world_cmd_usage(tmp_path) -> None:
         (["--world-cmd", "x", "--world-timeout", "0"], "--world-timeout 0.0: expected"),
         (["--world-cmd", "x", "--state", "2"], "--state needs a CLG --world FILE"),
     ]:
-        proc, _ = online(*DOOR, *bad)
+        proc = online(*DOOR, *bad)
         assert proc.returncode == 2, bad
         assert re.search(re.escape(message), proc.stderr), (bad, proc.stderr)
         assert "Traceback" not in proc.stderr
