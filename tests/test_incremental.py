@@ -8,6 +8,7 @@ declares #defined, or that no rule defines, may come from outside and stays."""
 
 from __future__ import annotations
 
+from collections import Counter
 from pathlib import Path
 
 import pytest
@@ -18,25 +19,25 @@ from hapx.explain import without_goals
 from hapx.paths import PATH_ENCODINGS, ROLLING_ENCODINGS
 from hapx.planner import Planner, _incremental, encoding_files
 from hapx.state import ROLLING_UPDATE, rolling_consts, update
-from tests.answers import consequences
+from tests.answers import enumerated
 from tests.strategies import GenProblem, problems
 
 ROOT = Path(__file__).resolve().parents[1]
-COMPARED = {"programs": 0, "with_models": 0}
 
 
 def _program(facts: str, files: list[str], consts: dict, horizon: int, eliminate: bool,
              monkeypatch: pytest.MonkeyPatch, extra: str = ""):
-    """The atoms and the brave and cautious consequences at ``horizon``."""
+    """The atoms, and the union and intersection of the answer sets at ``horizon``
+    (every answer set enumerated: these programs have few)."""
     monkeypatch.setattr(incremental, "ELIMINATE", eliminate)
     planner = Planner(facts, files, dict(consts), ["--heuristic=Domain"], extra)
     planner.extend(horizon)
     atoms = {str(a.symbol) for a in planner.ctl.symbolic_atoms}
-    return atoms, consequences(planner, horizon)
+    return atoms, enumerated(planner, horizon)
 
 
 def _same(facts: str, files: list[str], consts: dict, horizon: int,
-          monkeypatch: pytest.MonkeyPatch, extra: str = ""):
+          monkeypatch: pytest.MonkeyPatch, extra: str = "", seen: Counter | None = None):
     kept = _program(facts, files, consts, horizon, False, monkeypatch, extra)
     left_out = _program(facts, files, consts, horizon, True, monkeypatch, extra)
     assert left_out[1] == kept[1]  # the same union and intersection of the answer sets
@@ -45,8 +46,9 @@ def _same(facts: str, files: list[str], consts: dict, horizon: int,
     # any answer set (brave consequences: the union of them all)
     assert left_out[0] <= kept[0]
     assert not (kept[0] - left_out[0]) & (kept[1][0] or frozenset())
-    COMPARED["programs"] += 1
-    COMPARED["with_models"] += kept[1][0] is not None
+    if seen is not None:
+        seen["programs"] += 1
+        seen["with_models"] += kept[1][0] is not None
     return kept
 
 
@@ -126,25 +128,29 @@ def test_the_case_study_first_path(monkeypatch: pytest.MonkeyPatch) -> None:
     assert brave is not None and any(a.startswith("occ(") for a in brave)
 
 
-@settings(max_examples=30, deadline=None, database=None, derandomize=True,
-          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much,
-                                 HealthCheck.function_scoped_fixture])
-@given(problems())
-def test_random_problems_path_programs(monkeypatch: pytest.MonkeyPatch, gp: GenProblem) -> None:
+def test_random_problems_path_programs(monkeypatch: pytest.MonkeyPatch) -> None:
     """The path program from the initial state (path.lp, state.lp, ...) at horizon 3,
-    and the rolling update program (online.lp, explain.lp, update.lp, ...)."""
-    consts = {"past_window": 2, "exo_mod": 10, "max_exo": -1, "max_actions": 0}
-    goalless = without_goals(gp.facts)
-    state = update(goalless, None, [], 0, consts).state
-    if state is not None:
-        path = {**consts, "start": 0, "max_branch": 0, "strong_goals": 0, "weak_path": 0,
-                "show_past": 0}
-        _same(gp.facts, encoding_files(PATH_ENCODINGS), path, 3, monkeypatch, state.facts())
-    rolling = {**rolling_consts(consts, 2), "show_past": -1}
-    _same(goalless, encoding_files(ROLLING_UPDATE), rolling, 4, monkeypatch)
+    and the rolling update program (online.lp, explain.lp, update.lp, ...); many of
+    the programs compared had answer sets."""
+    seen: Counter[str] = Counter()
+
+    @settings(max_examples=30, deadline=None, database=None, derandomize=True,
+              suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+    @given(problems())
+    def prop(gp: GenProblem) -> None:
+        consts = {"past_window": 2, "exo_mod": 10, "max_exo": -1, "max_actions": 0}
+        goalless = without_goals(gp.facts)
+        state = update(goalless, None, [], 0, consts).state
+        if state is not None:
+            path = {**consts, "start": 0, "max_branch": 0, "strong_goals": 0, "weak_path": 0,
+                    "show_past": 0}
+            _same(gp.facts, encoding_files(PATH_ENCODINGS), path, 3, monkeypatch,
+                  state.facts(), seen)
+        rolling = {**rolling_consts(consts, 2), "show_past": -1}
+        _same(goalless, encoding_files(ROLLING_UPDATE), rolling, 4, monkeypatch, seen=seen)
+
+    prop()
+    assert seen["programs"] >= 40, seen
+    assert seen["with_models"] >= 20, seen
 
 
-def test_programs_compared_were_not_vacuous() -> None:
-    """Runs after the properties above (one worker runs a file in order)."""
-    assert COMPARED["programs"] >= 40, COMPARED
-    assert COMPARED["with_models"] >= 20, COMPARED
