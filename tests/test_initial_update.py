@@ -5,6 +5,7 @@ at step 0 that agrees or disagrees with the initial state."""
 
 from __future__ import annotations
 
+from collections import Counter
 from pathlib import Path
 
 import clingo
@@ -80,30 +81,27 @@ def test_initial_update_same_state_case_study(monkeypatch) -> None:
 
 # -- the initial state read off the facts (hapx.state.initial_state) -------------------
 
-#: random problems whose initial state was read off the facts / left to the program
-DIRECT = {"direct": 0, "program": 0}
-
-
-@settings(max_examples=80, deadline=None, database=None,
-          suppress_health_check=[HealthCheck.function_scoped_fixture])
-@given(problems())
-def test_direct_initial_state_is_the_programs(monkeypatch, gp: GenProblem) -> None:
+def test_direct_initial_state_is_the_programs(monkeypatch) -> None:
     """When the facts decide the initial state, it is the state the program derives,
-    and update() returns it."""
-    facts = without_goals(gp.facts)
-    direct = state.initial_state(facts)
-    if direct is None:
-        DIRECT["program"] += 1
-        return
-    DIRECT["direct"] += 1
-    assert direct == _program(facts, monkeypatch).state
-    assert state.update(facts, None, [], 0, {}).state == direct
+    and update() returns it.  Most random problems' initial states are read off the
+    facts (the generator puts no init/1 literal in a group); the cases the program
+    must decide are below."""
+    seen: Counter[str] = Counter()
 
+    @settings(max_examples=80, deadline=None, database=None)
+    @given(problems())
+    def prop(gp: GenProblem) -> None:
+        facts = without_goals(gp.facts)
+        direct = state.initial_state(facts)
+        if direct is None:
+            seen["program"] += 1
+            return
+        seen["direct"] += 1
+        assert direct == _program(facts, monkeypatch).state
+        assert state.update(facts, None, [], 0, {}).state == direct
 
-def test_direct_initial_state_not_vacuous() -> None:
-    """Most random problems' initial states are read off the facts (the generator puts
-    no init/1 literal in a group); the cases the program must decide are below."""
-    assert DIRECT["direct"] >= 40, DIRECT
+    prop()
+    assert seen["direct"] >= 40, seen
 
 
 _BASE = "fl(p).\nfl(q).\nfl(r).\na(x).\nhasEP(x,ep(x,0)).\nhasEff(ep(x,0),p).\n"

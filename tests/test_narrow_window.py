@@ -17,6 +17,8 @@ it (and the oneof/or groups then tell about other fluents).  So:
 
 from __future__ import annotations
 
+from collections import Counter
+
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -29,7 +31,6 @@ from tests.test_paths import path_as_tree
 
 PATH = encoding_files(["hapx_base", "path"])
 CONSTS = {"max_branch": 0, "strong_goals": 0}
-COUNTS = {"models": 0, "same": 0, "less": 0}
 
 
 def _unconditional(gp: GenProblem) -> str:
@@ -37,37 +38,43 @@ def _unconditional(gp: GenProblem) -> str:
                      if not line.startswith("hasCond(")) + "\n"
 
 
-@settings(max_examples=120, deadline=None, database=None, derandomize=True,
-          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
-@given(problems(), st.integers(1, 3))
-def test_the_narrow_window_knows_no_more_and_stays_sound(gp: GenProblem, horizon: int) -> None:
-    facts = _unconditional(gp)
-    assert postdiction_window(facts) == NARROW_WINDOW
-    problem = Problem.from_facts(facts.replace("sGoal(", "goal("))
-    for atoms, _ in solve_raw(facts, horizon, PATH, {**CONSTS, "past_window": 2}, limit=6):
-        chosen, knows, _ = _parts(atoms)
-        narrow = solve_raw(facts + _forced(chosen), horizon, PATH,
-                           {**CONSTS, "past_window": NARROW_WINDOW}, limit=2)
-        COUNTS["models"] += 1
-        if not narrow:  # the narrow window does not reach the goal with these actions
-            COUNTS["less"] += 1
-            continue
-        assert len(narrow) == 1
-        _, knows1, _ = _parts(narrow[0][0])
-        now2 = {k for k in knows if k[1] == k[2]}
-        now1 = {k for k in knows1 if k[1] == k[2]}
-        assert now1 <= now2, ("the narrow window knows more", facts, sorted(chosen),
-                              sorted(now1 - now2))
-        COUNTS["same" if now1 == now2 else "less"] += 1
-        plan = path_as_tree(narrow[0][0], horizon)
-        report = check_plan(problem, plan)
-        assert not report.violations, failure_message(problem, plan, report, report.violations)
+def test_the_narrow_window_knows_no_more_and_stays_sound() -> None:
+    """Every path plan of the window 2 forced on the window 1: no more knowledge about
+    the present there, and sound.  It compared many plans, most of them knowing the
+    same."""
+    seen: Counter[str] = Counter()
 
+    @settings(max_examples=120, deadline=None, database=None, derandomize=True,
+              suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+    @given(problems(), st.integers(1, 3))
+    def prop(gp: GenProblem, horizon: int) -> None:
+        facts = _unconditional(gp)
+        assert postdiction_window(facts) == NARROW_WINDOW
+        problem = Problem.from_facts(facts.replace("sGoal(", "goal("))
+        for atoms, _ in solve_raw(facts, horizon, PATH, {**CONSTS, "past_window": 2},
+                                  limit=6):
+            chosen, knows, _ = _parts(atoms)
+            narrow = solve_raw(facts + _forced(chosen), horizon, PATH,
+                               {**CONSTS, "past_window": NARROW_WINDOW}, limit=2)
+            seen["models"] += 1
+            if not narrow:  # the narrow window does not reach the goal with these actions
+                seen["less"] += 1
+                continue
+            assert len(narrow) == 1
+            _, knows1, _ = _parts(narrow[0][0])
+            now2 = {k for k in knows if k[1] == k[2]}
+            now1 = {k for k in knows1 if k[1] == k[2]}
+            assert now1 <= now2, ("the narrow window knows more", facts, sorted(chosen),
+                                  sorted(now1 - now2))
+            seen["same" if now1 == now2 else "less"] += 1
+            plan = path_as_tree(narrow[0][0], horizon)
+            report = check_plan(problem, plan)
+            assert not report.violations, failure_message(problem, plan, report,
+                                                           report.violations)
 
-def test_the_narrow_window_cases_were_not_vacuous() -> None:
-    """Runs after the property above: it compared plans, most of them knowing the same."""
-    assert COUNTS["models"] >= 150, COUNTS
-    assert COUNTS["same"] >= 100, COUNTS
+    prop()
+    assert seen["models"] >= 150, seen
+    assert seen["same"] >= 100, seen
 
 
 #: g and h: exactly one holds initially.  flip changes g (to false) and look senses g,

@@ -10,6 +10,8 @@
 
 from __future__ import annotations
 
+from collections import Counter
+
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -63,32 +65,32 @@ def path_as_tree(atoms: list, horizon: int) -> dict:
     }
 
 
-STATS = {"paths": 0, "assumed": 0, "negative": 0}
+def test_path_plans_are_sound_under_their_assumptions() -> None:
+    """Every path plan, judged by the reference as the tree it stands for, is sound;
+    many of them assume sensing results, positive and negative."""
+    seen: Counter[str] = Counter()
 
+    @settings(max_examples=150, deadline=None, database=None,
+              suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+    @given(problems())
+    def prop(gp: GenProblem) -> None:
+        # a path is a weak plan: its leaf reaches the goal, the other sides are not planned
+        problem = Problem.from_facts(gp.facts.replace("sGoal(", "goal("))
+        for h in (1, 2, 3):
+            for atoms, _ in solve_raw(gp.facts, h, PATH, PATH_CONSTS, limit=5):
+                plan = path_as_tree(atoms, h)
+                report = check_plan(problem, plan)
+                assert not report.violations, failure_message(problem, plan, report,
+                                                               report.violations)
+                seen["paths"] += 1
+                assumed = [str(a.arguments[0]) for a in atoms if a.match("assumed", 3)]
+                seen["assumed"] += len(assumed)
+                seen["negative"] += sum(1 for lit in assumed if lit.startswith("neg("))
 
-@settings(max_examples=150, deadline=None, database=None,
-          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
-@given(problems())
-def test_path_plans_are_sound_under_their_assumptions(gp: GenProblem) -> None:
-    # a path is a weak plan: its leaf reaches the goal, the other sides are not planned
-    problem = Problem.from_facts(gp.facts.replace("sGoal(", "goal("))
-    for h in (1, 2, 3):
-        for atoms, _ in solve_raw(gp.facts, h, PATH, PATH_CONSTS, limit=5):
-            plan = path_as_tree(atoms, h)
-            report = check_plan(problem, plan)
-            assert not report.violations, failure_message(problem, plan, report, report.violations)
-            STATS["paths"] += 1
-            assumed = [str(a.arguments[0]) for a in atoms if a.match("assumed", 3)]
-            STATS["assumed"] += len(assumed)
-            STATS["negative"] += sum(1 for lit in assumed if lit.startswith("neg("))
-
-
-def test_path_plans_sampled_were_not_vacuous() -> None:
-    """Runs after the property above (pytest keeps the file's order): it judged paths
-    that assume sensing results, positive and negative."""
-    assert STATS["paths"] >= 50, STATS
-    assert STATS["assumed"] >= 20, STATS
-    assert STATS["negative"] >= 5, STATS
+    prop()
+    assert seen["paths"] >= 50, seen
+    assert seen["assumed"] >= 20, seen
+    assert seen["negative"] >= 5, seen
 
 
 @settings(max_examples=120, deadline=None, database=None,
@@ -146,63 +148,59 @@ def test_horizon_schedules() -> None:
     assert list(horizons(3, 5, "hinted")) == [3, 4, 5]
 
 
-AHEAD_STATS = {"plans": 0, "idle_beyond": 0, "shortest_beyond_goal": 0}
-
-
-@settings(max_examples=40, deadline=None, database=None,
-          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
-@given(problems())
-def test_slices_ahead_change_no_plan_length(gp: GenProblem) -> None:
+def test_slices_ahead_change_no_plan_length() -> None:
     """Slices ground ahead of the length tried (hapx.paths.AHEAD) leave every solve's
     answer as it was: the first path from the initial state of the linear ladder of
     lengths has the same status and length with none, with 2 and with 5 slices ahead,
     nothing is done after the horizon, and the steps after the horizon are the ones
     switched idle (rolling.lp's beyond/1).  The schedule ``shortest`` (one solve a
     few steps beyond the bound, minimising the goal step: encodings/goalstep.lp) finds
-    a path just as short, also when it solves at a length beyond it."""
-    from hapx.paths import RollingPlanner
-    from hapx.state import update
+    a path just as short, also when it solves at a length beyond it.  It compared
+    plans, some with idle slices, and some whose shortest solve was at a length longer
+    than the path it found."""
+    seen: Counter[str] = Counter()
 
-    consts = {"past_window": 2}
-    state = update(gp.facts, None, [], 0, consts).state
-    if state is None:
-        return
-    planners = [RollingPlanner(gp.facts, 2, consts, shortest=False) for _ in range(3)]
-    results = [p.plan(state, max_horizon=5, ahead=a)
-               for p, a in zip(planners, (0, 2, 5), strict=True)]
-    shortest = RollingPlanner(gp.facts, 2, consts, shortest=True).plan(state, max_horizon=5)
-    statuses = [r.status for r in (*results, shortest)]
-    assert len(set(statuses)) == 1, (statuses, gp.facts)
-    if results[0].plan is None:
-        return
-    lengths = [r.plan.goal_at for r in (*results, shortest)]
-    assert len(set(lengths)) == 1, (lengths, gp.facts)
-    # the shortest path ends at its goal step (its solve's length may lie beyond it)
-    assert shortest.plan.horizon == shortest.plan.goal_at
-    assert all(t < shortest.plan.goal_at for t in shortest.plan.actions), shortest.plan
-    # (PathResult.horizon: the length of the last solve, from the path's start)
-    AHEAD_STATS["shortest_beyond_goal"] += (
-        shortest.horizon > shortest.plan.goal_at - shortest.plan.start)
-    AHEAD_STATS["plans"] += 1
-    for p, r in zip(planners[1:], results[1:], strict=True):
-        assert all(t < r.plan.horizon for t in r.plan.actions), (r.plan, gp.facts)
-        # the planner made exactly the steps after the last solve's horizon idle
-        # (beyond/1; what that changes is the search's effort, never its answer: an
-        # action after the horizon is already ruled out once the goal is reached)
-        planner = p.planner
-        assert planner._beyond == set(range(planner.query + 1, planner.grounded + 1))
-        AHEAD_STATS["idle_beyond"] += bool(planner._beyond)
+    @settings(max_examples=40, deadline=None, database=None,
+              suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+    @given(problems())
+    def prop(gp: GenProblem) -> None:
+        from hapx.paths import RollingPlanner
+        from hapx.state import update
 
+        consts = {"past_window": 2}
+        state = update(gp.facts, None, [], 0, consts).state
+        if state is None:
+            return
+        planners = [RollingPlanner(gp.facts, 2, consts, shortest=False) for _ in range(3)]
+        results = [p.plan(state, max_horizon=5, ahead=a)
+                   for p, a in zip(planners, (0, 2, 5), strict=True)]
+        shortest = RollingPlanner(gp.facts, 2, consts, shortest=True).plan(state, max_horizon=5)
+        statuses = [r.status for r in (*results, shortest)]
+        assert len(set(statuses)) == 1, (statuses, gp.facts)
+        if results[0].plan is None:
+            return
+        lengths = [r.plan.goal_at for r in (*results, shortest)]
+        assert len(set(lengths)) == 1, (lengths, gp.facts)
+        # the shortest path ends at its goal step (its solve's length may lie beyond it)
+        assert shortest.plan.horizon == shortest.plan.goal_at
+        assert all(t < shortest.plan.goal_at for t in shortest.plan.actions), shortest.plan
+        # (PathResult.horizon: the length of the last solve, from the path's start)
+        seen["shortest_beyond_goal"] += (
+            shortest.horizon > shortest.plan.goal_at - shortest.plan.start)
+        seen["plans"] += 1
+        for p, r in zip(planners[1:], results[1:], strict=True):
+            assert all(t < r.plan.horizon for t in r.plan.actions), (r.plan, gp.facts)
+            # the planner made exactly the steps after the last solve's horizon idle
+            # (beyond/1; what that changes is the search's effort, never its answer: an
+            # action after the horizon is already ruled out once the goal is reached)
+            planner = p.planner
+            assert planner._beyond == set(range(planner.query + 1, planner.grounded + 1))
+            seen["idle_beyond"] += bool(planner._beyond)
 
-def test_slices_ahead_were_not_vacuous() -> None:
-    """Runs after the property above: it compared plans, some with idle slices, and
-    some whose shortest solve was at a length longer than the path it found."""
-    assert AHEAD_STATS["plans"] >= 10, AHEAD_STATS
-    assert AHEAD_STATS["idle_beyond"] >= 10, AHEAD_STATS
-    assert AHEAD_STATS["shortest_beyond_goal"] >= 5, AHEAD_STATS
-
-
-LATER = {"states": 0, "bounded": 0, "none": 0}
+    prop()
+    assert seen["plans"] >= 10, seen
+    assert seen["idle_beyond"] >= 10, seen
+    assert seen["shortest_beyond_goal"] >= 5, seen
 
 
 def _path_at(facts: str, state, length: int, consts: dict) -> bool:
@@ -217,45 +215,46 @@ def _path_at(facts: str, state, length: int, consts: dict) -> bool:
     return res.plan is not None
 
 
-@settings(max_examples=40, deadline=None, database=None, derandomize=True,
-          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
-@given(problems(), st.integers(0, 1 << 20))
-def test_the_bound_is_a_lower_bound_from_every_lived_state(gp: GenProblem, pick: int) -> None:
+def test_the_bound_is_a_lower_bound_from_every_lived_state() -> None:
     """From every knowledge state of a lived path (the path controller against a
     random true world), no path plan is shorter than hapx.reach says, and none exists
     when it says none can: what the state knows now of a literal it keeps from being
     sensed the other way (until an action may change it), what it knows of a fluent
-    no action changes, for good."""
-    from hapx.controller import Settings
-    from hapx.online import OnlineController
-    from hapx.paths import lower_bound
-    from hapx.world import SimulatedWorld
+    no action changes, for good.  It checked bounds above 0 and claims of no plan at all
+    (what the state knows now rarely raises the bound of these small problems: the
+    case study below is the case in point)."""
+    seen: Counter[str] = Counter()
 
-    picked = true_state(gp, pick)
-    if picked is None:
-        return
-    consts = {"past_window": 2}
-    ctl = OnlineController(gp.facts, SimulatedWorld(gp.facts, picked[1]),
-                           Settings(max_horizon=5, budget=30, past_window=2, max_steps=8),
-                           keep_history=True)
-    ctl.run()
-    for state in ctl.states.values():
-        LATER["states"] += 1
-        bound = lower_bound(gp.facts, state, 6)
-        if bound is None:
-            LATER["none"] += 1
-            assert not _path_at(gp.facts, state, 4, consts), (state, gp.facts)
-        elif bound > 0:
-            LATER["bounded"] += 1
-            assert not _path_at(gp.facts, state, bound - 1, consts), (bound, state, gp.facts)
+    @settings(max_examples=40, deadline=None, database=None, derandomize=True,
+              suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+    @given(problems(), st.integers(0, 1 << 20))
+    def prop(gp: GenProblem, pick: int) -> None:
+        from hapx.controller import Settings
+        from hapx.online import OnlineController
+        from hapx.paths import lower_bound
+        from hapx.world import SimulatedWorld
 
+        picked = true_state(gp, pick)
+        if picked is None:
+            return
+        consts = {"past_window": 2}
+        ctl = OnlineController(gp.facts, SimulatedWorld(gp.facts, picked[1]),
+                               Settings(max_horizon=5, budget=30, past_window=2, max_steps=8),
+                               keep_history=True)
+        ctl.run()
+        for state in ctl.states.values():
+            seen["states"] += 1
+            bound = lower_bound(gp.facts, state, 6)
+            if bound is None:
+                seen["none"] += 1
+                assert not _path_at(gp.facts, state, 4, consts), (state, gp.facts)
+            elif bound > 0:
+                seen["bounded"] += 1
+                assert not _path_at(gp.facts, state, bound - 1, consts), (bound, state, gp.facts)
 
-def test_the_lived_bounds_were_not_vacuous() -> None:
-    """Runs after the property above: it checked bounds above 0 and claims of no
-    plan at all (what the state knows now rarely raises the bound of these small
-    problems: the case study below is the case in point)."""
-    assert LATER["bounded"] >= 10, LATER
-    assert LATER["none"] >= 5, LATER
+    prop()
+    assert seen["bounded"] >= 10, seen
+    assert seen["none"] >= 5, seen
 
 
 def test_the_case_study_bound_knows_the_broken_door() -> None:
@@ -288,36 +287,35 @@ def test_the_case_study_bound_knows_the_broken_door() -> None:
     assert any("d2" in a for a in plan) and not any(a.startswith("drive(d1") for a in plan)
 
 
-HINTED = {"compared": 0, "models": 0}
-
-
-@settings(max_examples=60, deadline=None, database=None, derandomize=True,
-          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
-@given(problems(), st.integers(0, 1 << 10))
-def test_hints_change_no_answer_set(gp: GenProblem, pick: int) -> None:
+def test_hints_change_no_answer_set() -> None:
     """encodings/hint.lp only orders the search: with any actions hinted, the path
     program has exactly the answer sets it has without a hint (all of them
-    enumerated, with --heuristic=Domain)."""
-    hinted = [a for i, a in enumerate(gp.actions) if pick >> i & 1]
-    files = encoding_files(["hapx_base", "path", "hint"])
-    for h in (1, 2):
-        plain = solve_raw(gp.facts, h, files, PATH_CONSTS)
-        facts = gp.facts + "hinting.\n" + "".join(f"hint({a}).\n" for a in hinted)
-        with_hints = solve_raw(facts, h, files, PATH_CONSTS)
+    enumerated, with --heuristic=Domain).  It compared programs with answer sets and
+    hints."""
+    seen: Counter[str] = Counter()
 
-        def drop_hints(atoms: list) -> frozenset[str]:  # hint.lp's own atoms
-            return frozenset(str(a) for a in atoms
-                             if a.name not in ("hint", "hinting", "usedHint", "hintSenses"))
+    @settings(max_examples=60, deadline=None, database=None, derandomize=True,
+              suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+    @given(problems(), st.integers(0, 1 << 10))
+    def prop(gp: GenProblem, pick: int) -> None:
+        hinted = [a for i, a in enumerate(gp.actions) if pick >> i & 1]
+        files = encoding_files(["hapx_base", "path", "hint"])
+        for h in (1, 2):
+            plain = solve_raw(gp.facts, h, files, PATH_CONSTS)
+            facts = gp.facts + "hinting.\n" + "".join(f"hint({a}).\n" for a in hinted)
+            with_hints = solve_raw(facts, h, files, PATH_CONSTS)
 
-        assert {drop_hints(a) for a, _ in plain} == {drop_hints(a) for a, _ in with_hints}
-        HINTED["compared"] += bool(hinted and plain)
-        HINTED["models"] += len(plain)
+            def drop_hints(atoms: list) -> frozenset[str]:  # hint.lp's own atoms
+                return frozenset(str(a) for a in atoms
+                                 if a.name not in ("hint", "hinting", "usedHint", "hintSenses"))
 
+            assert {drop_hints(a) for a, _ in plain} == {drop_hints(a) for a, _ in with_hints}
+            seen["compared"] += bool(hinted and plain)
+            seen["models"] += len(plain)
 
-def test_hints_compared_were_not_vacuous() -> None:
-    """Runs after the property above: it compared programs with answer sets and hints."""
-    assert HINTED["compared"] >= 20, HINTED
-    assert HINTED["models"] >= 100, HINTED
+    prop()
+    assert seen["compared"] >= 20, seen
+    assert seen["models"] >= 100, seen
 
 
 def test_the_rolling_planner_hints_a_relaxed_plan_but_not_what_was_done() -> None:
@@ -340,44 +338,43 @@ def test_the_rolling_planner_hints_a_relaxed_plan_but_not_what_was_done() -> Non
     assert hinted == relaxed - done and len(hinted) >= 3
 
 
-UNHINTED = {"plans": 0, "unhinted": 0}
-
-
-@settings(max_examples=60, deadline=None, database=None, derandomize=True,
-          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
-@given(problems())
-def test_a_search_that_drops_its_hints_finds_the_same_shortest_path(gp: GenProblem) -> None:
+def test_a_search_that_drops_its_hints_finds_the_same_shortest_path() -> None:
     """hapx.paths._solve: a hinted solve that has not ended within HINT_CONFLICTS
     conflicts goes on without the hints, for a better model than its best (or any);
     with a budget of 1 conflict (nearly every solve goes on), the schedule
-    ``shortest`` still finds a path exactly as short as the ladder of lengths."""
-    import hapx.paths as paths
-    from hapx.paths import RollingPlanner
-    from hapx.state import update
+    ``shortest`` still finds a path exactly as short as the ladder of lengths.  Solves
+    did go on without their hints."""
+    seen: Counter[str] = Counter()
 
-    consts = {"past_window": 2}
-    state = update(gp.facts, None, [], 0, consts).state
-    if state is None:
-        return
-    ladder = RollingPlanner(gp.facts, 2, consts, shortest=False).plan(state, max_horizon=5)
-    saved = paths.HINT_CONFLICTS
-    paths.HINT_CONFLICTS = 1
-    try:
-        rolling = RollingPlanner(gp.facts, 2, consts, shortest=True)
-        shortest = rolling.plan(state, max_horizon=5)
-    finally:
-        paths.HINT_CONFLICTS = saved
-    assert shortest.status == ladder.status, (shortest, ladder, gp.facts)
-    if ladder.plan is not None:
-        assert shortest.plan.goal_at == ladder.plan.goal_at, (shortest, ladder, gp.facts)
-        UNHINTED["plans"] += 1
-    UNHINTED["unhinted"] += rolling.planner.unhinted
+    @settings(max_examples=60, deadline=None, database=None, derandomize=True,
+              suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+    @given(problems())
+    def prop(gp: GenProblem) -> None:
+        import hapx.paths as paths
+        from hapx.paths import RollingPlanner
+        from hapx.state import update
 
+        consts = {"past_window": 2}
+        state = update(gp.facts, None, [], 0, consts).state
+        if state is None:
+            return
+        ladder = RollingPlanner(gp.facts, 2, consts, shortest=False).plan(state, max_horizon=5)
+        saved = paths.HINT_CONFLICTS
+        paths.HINT_CONFLICTS = 1
+        try:
+            rolling = RollingPlanner(gp.facts, 2, consts, shortest=True)
+            shortest = rolling.plan(state, max_horizon=5)
+        finally:
+            paths.HINT_CONFLICTS = saved
+        assert shortest.status == ladder.status, (shortest, ladder, gp.facts)
+        if ladder.plan is not None:
+            assert shortest.plan.goal_at == ladder.plan.goal_at, (shortest, ladder, gp.facts)
+            seen["plans"] += 1
+        seen["unhinted"] += rolling.planner.unhinted
 
-def test_the_searches_without_hints_were_not_vacuous() -> None:
-    """Runs after the property above: solves did go on without their hints."""
-    assert UNHINTED["plans"] >= 10, UNHINTED
-    assert UNHINTED["unhinted"] >= 5, UNHINTED
+    prop()
+    assert seen["plans"] >= 10, seen
+    assert seen["unhinted"] >= 5, seen
 
 
 def test_a_goal_outside_knowable_gets_a_program_without_it(monkeypatch) -> None:

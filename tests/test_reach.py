@@ -3,6 +3,8 @@
 
 from __future__ import annotations
 
+from collections import Counter
+
 import clingo
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -31,35 +33,33 @@ def test_sensing_a_condition_and_applying_the_effect_in_one_step(facts: str) -> 
     assert Reachability(facts).bound(["lit"]) == 1
 
 
-RELAXED = {"plans": 0, "actions": 0}
-
-
-@settings(max_examples=150, deadline=None, database=None,
-          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
-@given(problems())
-def test_a_relaxed_plan_reaches_the_goal_by_itself(gp: GenProblem) -> None:
+def test_a_relaxed_plan_reaches_the_goal_by_itself() -> None:
     """relaxed_plan: the same bound as ``bound``, and its actions alone (the others
     taken out of the relaxation) still reach the goal: a relaxed plan, as FF's, not
-    just some of the actions that were possible."""
-    reach = Reachability(gp.facts)
-    init = [str(a.arguments[0]) for a in _atoms(gp.facts) if a.match("init", 1)]
-    bound, plan = reach.relaxed_plan(init, most=8)
-    assert bound == reach.bound(init, most=8)
-    if bound is None:
-        assert not plan
-        return
-    assert plan <= set(reach.actions)
-    alone = Reachability(gp.facts)
-    alone.actions = sorted(plan)
-    assert alone.bound(init, most=8) is not None, (sorted(plan), gp.facts)
-    RELAXED["plans"] += bound > 0
-    RELAXED["actions"] += len(plan)
+    just some of the actions that were possible.  Many of them needed actions."""
+    seen: Counter[str] = Counter()
 
+    @settings(max_examples=150, deadline=None, database=None,
+              suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+    @given(problems())
+    def prop(gp: GenProblem) -> None:
+        reach = Reachability(gp.facts)
+        init = [str(a.arguments[0]) for a in _atoms(gp.facts) if a.match("init", 1)]
+        bound, plan = reach.relaxed_plan(init, most=8)
+        assert bound == reach.bound(init, most=8)
+        if bound is None:
+            assert not plan
+            return
+        assert plan <= set(reach.actions)
+        alone = Reachability(gp.facts)
+        alone.actions = sorted(plan)
+        assert alone.bound(init, most=8) is not None, (sorted(plan), gp.facts)
+        seen["plans"] += bound > 0
+        seen["actions"] += len(plan)
 
-def test_the_relaxed_plans_were_not_vacuous() -> None:
-    """Runs after the property above: it checked relaxed plans that needed actions."""
-    assert RELAXED["plans"] >= 30, RELAXED
-    assert RELAXED["actions"] >= 40, RELAXED
+    prop()
+    assert seen["plans"] >= 30, seen
+    assert seen["actions"] >= 40, seen
 
 
 def _atoms(facts: str) -> list[clingo.Symbol]:

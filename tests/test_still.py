@@ -12,6 +12,8 @@ would have dropped.
 
 from __future__ import annotations
 
+from collections import Counter
+
 import clingo
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -22,71 +24,83 @@ from hapx.world import SimulatedWorld, WorldError
 from tests.strategies import GenProblem, problems
 from tests.test_online_paths import true_state
 
-COUNTS = {"narratives": 0, "states": 0, "merged": 0, "beyond_window": 0, "uncovered": 0}
-
 
 def _f(name: str, *args: object) -> clingo.Symbol:
     return clingo.Function(name, [a if isinstance(a, clingo.Symbol) else clingo.Number(a)
                                   for a in args])
 
 
-@settings(max_examples=60, deadline=None, database=None, derandomize=True,
-          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
-@given(problems(), st.integers(0, 1 << 20), st.sampled_from([1, 2]), st.booleans(),
-       st.lists(st.integers(0, 9), min_size=4, max_size=10))
-def test_merged_states_are_true(gp: GenProblem, pick: int, window: int, rolling: bool,
-                                choices: list[int]) -> None:
-    changing = still_steps(gp.facts)
-    assert changing is not None  # the generated problems have no exogenous actions
-    picked = true_state(gp, pick)
-    if picked is None:
-        return
-    true = picked[1]
-    world = SimulatedWorld(gp.facts, true)
-    facts = facts_of(gp.facts)
-    pre: dict[str, list[str]] = {}
-    for a, lit in facts.args("hasPre", 2):
-        pre.setdefault(str(a), []).append(str(lit))
-    actions = sorted(str(a[0]) for a in facts.args("a", 1))
-    consts = {"past_window": window}
-    state = update(gp.facts, None, [], 0, consts).state
-    if state is None:
-        return
-    updater = RollingUpdate(gp.facts, window, consts, 1) if rolling else None
-    plain = state  # the same narrative, nothing merged
-    COUNTS["narratives"] += 1
-    for step, choice in enumerate(choices):
-        now = state.now()
-        # an action whose preconditions are known, or (choice 0, or none) idle
-        executable = [a for a in actions if all(p in now for p in pre.get(a, []))]
-        action = executable[choice % len(executable)] if executable and choice else None
-        try:
-            outcome = world.execute(step, [action] if action else [])
-        except WorldError:  # complementary effects: the world cannot do it
+def test_merged_states_are_true() -> None:
+    """Every state along random narratives, merged or not, knows only what is true
+    (the property of the module docstring).  Among them, many with merged still steps,
+    with knowledge about steps before the window, and states that no longer cover the
+    initial step (hapx.state.KnowledgeState.initial_step)."""
+    seen: Counter[str] = Counter()
+
+    @settings(max_examples=60, deadline=None, database=None, derandomize=True,
+              suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+    @given(problems(), st.integers(0, 1 << 20), st.sampled_from([1, 2]), st.booleans(),
+           st.lists(st.integers(0, 9), min_size=4, max_size=10))
+    def prop(gp: GenProblem, pick: int, window: int, rolling: bool,
+             choices: list[int]) -> None:
+        changing = still_steps(gp.facts)
+        assert changing is not None  # the generated problems have no exogenous actions
+        picked = true_state(gp, pick)
+        if picked is None:
             return
-        assert not outcome.failed
-        narrative = [_f("exec", clingo.parse_term(action), step, 0)] if action else [
-            _f("idle", step, 0)]
-        # (as the controller writes it: sensed(L,T) for the action of step T)
-        narrative += [_f("sensed", clingo.parse_term(lit), step) for lit in outcome.sensed]
-        still = [] if action in changing else [step]
-        if updater is not None:
-            new = updater.update(state, narrative, step + 1, still=still).state
-        else:
-            new = update(gp.facts, state, narrative, step + 1, consts, still=still).state
-        unmerged = update(gp.facts, plain, narrative, step + 1, consts).state
-        # an executed action the h-approximation does not allow (none the planner
-        # would choose) ends the narrative, merged or not
-        assert (new is None) == (unmerged is None), (gp.facts, true, choices, step)
-        if new is None:
+        true = picked[1]
+        world = SimulatedWorld(gp.facts, true)
+        facts = facts_of(gp.facts)
+        pre: dict[str, list[str]] = {}
+        for a, lit in facts.args("hasPre", 2):
+            pre.setdefault(str(a), []).append(str(lit))
+        actions = sorted(str(a[0]) for a in facts.args("a", 1))
+        consts = {"past_window": window}
+        state = update(gp.facts, None, [], 0, consts).state
+        if state is None:
             return
-        judge(new, world, gp.facts, true, choices)
-        plain = unmerged
-        COUNTS["states"] += 1
-        COUNTS["merged"] += bool(new.still)
-        COUNTS["beyond_window"] += sum(1 for _, t in new.knows if t < new.step - window)
-        COUNTS["uncovered"] += new.initial_step() is None
-        state = new
+        updater = RollingUpdate(gp.facts, window, consts, 1) if rolling else None
+        plain = state  # the same narrative, nothing merged
+        seen["narratives"] += 1
+        for step, choice in enumerate(choices):
+            now = state.now()
+            # an action whose preconditions are known, or (choice 0, or none) idle
+            executable = [a for a in actions if all(p in now for p in pre.get(a, []))]
+            action = executable[choice % len(executable)] if executable and choice else None
+            try:
+                outcome = world.execute(step, [action] if action else [])
+            except WorldError:  # complementary effects: the world cannot do it
+                return
+            assert not outcome.failed
+            narrative = [_f("exec", clingo.parse_term(action), step, 0)] if action else [
+                _f("idle", step, 0)]
+            # (as the controller writes it: sensed(L,T) for the action of step T)
+            narrative += [_f("sensed", clingo.parse_term(lit), step) for lit in outcome.sensed]
+            still = [] if action in changing else [step]
+            if updater is not None:
+                new = updater.update(state, narrative, step + 1, still=still).state
+            else:
+                new = update(gp.facts, state, narrative, step + 1, consts, still=still).state
+            unmerged = update(gp.facts, plain, narrative, step + 1, consts).state
+            # an executed action the h-approximation does not allow (none the planner
+            # would choose) ends the narrative, merged or not
+            assert (new is None) == (unmerged is None), (gp.facts, true, choices, step)
+            if new is None:
+                return
+            judge(new, world, gp.facts, true, choices)
+            plain = unmerged
+            seen["states"] += 1
+            seen["merged"] += bool(new.still)
+            seen["beyond_window"] += sum(1 for _, t in new.knows if t < new.step - window)
+            seen["uncovered"] += new.initial_step() is None
+            state = new
+
+    prop()
+    print(f"\nmerged narratives: {dict(seen)}")
+    assert seen["narratives"] >= 30, seen
+    assert seen["merged"] >= 100, seen
+    assert seen["beyond_window"] >= 100, seen
+    assert seen["uncovered"] >= 10, seen
 
 
 def judge(state: KnowledgeState, world: SimulatedWorld, facts: str, true: str,
@@ -97,17 +111,6 @@ def judge(state: KnowledgeState, world: SimulatedWorld, facts: str, true: str,
             f"{sorted(state.still)} from {state.still_from})\n{facts}\n{true}\n{choices}")
     for lit in state.initial:
         assert world.holds(lit, 0), f"unsound initial {lit} at {state.step}\n{facts}\n{true}"
-
-
-def test_the_merged_narratives_were_not_vacuous() -> None:
-    """Runs after the property above (derandomized: the same counts every run): states
-    with merged still steps, knowledge about steps before the window, and states that
-    no longer cover the initial step (hapx.state.KnowledgeState.initial_step)."""
-    print(f"\nmerged narratives: {COUNTS}")
-    assert COUNTS["narratives"] >= 30, COUNTS
-    assert COUNTS["merged"] >= 100, COUNTS
-    assert COUNTS["beyond_window"] >= 100, COUNTS
-    assert COUNTS["uncovered"] >= 10, COUNTS
 
 
 def test_a_state_without_still_steps_is_its_own_program() -> None:

@@ -371,34 +371,38 @@ ANSWER = st.one_of(
     JSON.map(json.dumps),
     st.dictionaries(st.sampled_from(["literals", "sensed", "took", "failed", "step"]), JSON,
                     min_size=1).map(json.dumps),
-    st.text(alphabet=st.characters(blacklist_categories=["Cs"], blacklist_characters="\n\r"),
+    # the shell world gets its line as an argument, which cannot hold a NUL byte
+    st.text(alphabet=st.characters(blacklist_categories=["Cs"],
+                                   blacklist_characters="\n\r\x00"),
             max_size=40),
 )
-OUTCOMES: Counter[str] = Counter()
 
 
-@settings(max_examples=60, derandomize=True, deadline=None, database=None)
-@given(answer=ANSWER, op=st.sampled_from(["monitor", "execute"]))
-def test_any_answer_is_a_result_or_a_fault(answer: str, op: str) -> None:
+def test_any_answer_is_a_result_or_a_fault() -> None:
     """One answer line, any line: the world call returns what the protocol allows, or
-    raises WorldFault; nothing else escapes."""
-    # a shell world: reads the request, writes the line, then waits for stdin's end
-    argv = ["sh", "-c", 'read -r request; printf "%s\\n" "$1"; cat >/dev/null', "sh", answer]
-    with ProcessWorld(argv, timeout=5, fluents=DOOR_FLUENTS) as world:
-        try:
-            if op == "monitor":
-                result = world.monitor(0)
-                assert all(lit.startswith(("open(", "ab_", "neg(")) for lit in result)
-            else:
-                out = world.execute(0, ["doopen(d1)"])
-                assert set(out.took) | set(out.failed) <= {"doopen(d1)"}
-                assert all(isinstance(s, int) and s >= 0 for s in out.took.values())
-            OUTCOMES["answer"] += 1
-        except WorldFault as fault:
-            assert str(fault)
-            OUTCOMES["fault"] += 1
-    assert gone(world.pid)
+    raises WorldFault; nothing else escapes.  Both happened, many times."""
+    seen: Counter[str] = Counter()
 
+    @settings(max_examples=60, derandomize=True, deadline=None, database=None)
+    @given(answer=ANSWER, op=st.sampled_from(["monitor", "execute"]))
+    def prop(answer: str, op: str) -> None:
+        # a shell world: reads the request, writes the line, then waits for stdin's end
+        argv = ["sh", "-c", 'read -r request; printf "%s\\n" "$1"; cat >/dev/null', "sh",
+                answer]
+        with ProcessWorld(argv, timeout=5, fluents=DOOR_FLUENTS) as world:
+            try:
+                if op == "monitor":
+                    result = world.monitor(0)
+                    assert all(lit.startswith(("open(", "ab_", "neg(")) for lit in result)
+                else:
+                    out = world.execute(0, ["doopen(d1)"])
+                    assert set(out.took) | set(out.failed) <= {"doopen(d1)"}
+                    assert all(isinstance(s, int) and s >= 0 for s in out.took.values())
+                seen["answer"] += 1
+            except WorldFault as fault:
+                assert str(fault)
+                seen["fault"] += 1
+        assert gone(world.pid)
 
-def test_the_answers_were_not_vacuous() -> None:
-    assert OUTCOMES["answer"] >= 3 and OUTCOMES["fault"] >= 20, OUTCOMES
+    prop()
+    assert seen["answer"] >= 3 and seen["fault"] >= 20, seen
