@@ -18,6 +18,8 @@ from the present, and postdiction about it, are exercised (counted below).
 
 from __future__ import annotations
 
+from collections import Counter
+
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -30,9 +32,6 @@ PATH = encoding_files(["hapx_base", "path"])
 TREE = encoding_files(["hapx_base"])
 PATH_CONSTS = {"max_branch": 0, "strong_goals": 0}
 TREE_CONSTS = {"max_branch": 3, "strong_goals": 0}
-
-COUNTS = {"models": 0, "fixed_conditions": 0, "fixed_learnt": 0, "trees": 0}
-
 
 def _parts(atoms: list) -> tuple[set[str], set[tuple[str, int, int, int]], set[str]]:
     """The forced choices (occ/3, assumed/3), knows/4, and every other atom, printed."""
@@ -97,9 +96,12 @@ def _fixed_fluents(facts: str) -> set[str]:
     return fluents - affected
 
 
-def _compare(gp: GenProblem, files: list[str], consts: dict, horizon: int, seed: int) -> None:
+def _compare(gp: GenProblem, files: list[str], consts: dict, horizon: int, seed: int,
+             seen: Counter) -> None:
     """Every model of each setting, forced on the other: one model there, the same
-    knowledge about the present, and knowledge of fixed_past = 0 within the seed's."""
+    knowledge about the present, and knowledge of fixed_past = 0 within the seed's.
+    ``seen`` counts the models compared, those in which an EP with a fixed condition
+    was applied, and those in which a fixed fluent was learnt."""
     fixed = _fixed_fluents(gp.facts)
     problem = Problem.from_facts(gp.facts.replace("sGoal(", "goal("))
     for this, other in ((1, 0), (0, 1)):
@@ -119,47 +121,49 @@ def _compare(gp: GenProblem, files: list[str], consts: dict, horizon: int, seed:
             reduced, seeds = (knows, knows2) if this == 0 else (knows2, knows)
             assert reduced <= seeds, ("fixed_past=0 knows more than the seed's setting",
                                       gp.facts, sorted(reduced - seeds))
-            COUNTS["models"] += 1
+            seen["models"] += 1
             if _fixed_condition_applied(atoms, gp.facts, fixed):
-                COUNTS["fixed_conditions"] += 1
+                seen["fixed_conditions"] += 1
             if any(_fluent(k[0]) in fixed and k[1] > 0 and k[0] not in _initial(gp.facts)
                    for k in now):
-                COUNTS["fixed_learnt"] += 1  # a fixed fluent learnt on the way
+                seen["fixed_learnt"] += 1  # a fixed fluent learnt on the way
             if files == PATH and this == 0:  # the reference judges the reduced setting
                 plan = path_as_tree(atoms, horizon)
                 report = check_plan(problem, plan)
                 assert not report.violations, failure_message(problem, plan, report,
                                                                report.violations)
-            if files == TREE:
-                COUNTS["trees"] += 1
 
 
-@settings(max_examples=100, deadline=None, database=None, derandomize=True,
-          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
-@given(problems(), st.integers(1, 3), st.integers(0, 1000))
-def test_fixed_past_changes_no_path_plan_and_no_present_knowledge(
-    gp: GenProblem, horizon: int, seed: int
-) -> None:
-    _compare(gp, PATH, {**PATH_CONSTS, "past_window": 2}, horizon, seed)
+def test_fixed_past_changes_no_path_plan_and_no_present_knowledge() -> None:
+    """The path encoding.  It compared models in which an EP with a fixed condition was
+    applied, and some in which a fixed fluent was learnt (sensed or postdicted)."""
+    seen: Counter[str] = Counter()
+
+    @settings(max_examples=100, deadline=None, database=None, derandomize=True,
+              suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+    @given(problems(), st.integers(1, 3), st.integers(0, 1000))
+    def prop(gp: GenProblem, horizon: int, seed: int) -> None:
+        _compare(gp, PATH, {**PATH_CONSTS, "past_window": 2}, horizon, seed, seen)
+
+    prop()
+    assert seen["models"] >= 150, seen
+    assert seen["fixed_conditions"] >= 30, seen
+    assert seen["fixed_learnt"] >= 5, seen
 
 
-@settings(max_examples=40, deadline=None, database=None, derandomize=True,
-          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
-@given(problems(), st.integers(1, 3), st.integers(0, 1000))
-def test_fixed_past_changes_no_tree_plan_and_no_present_knowledge(
-    gp: GenProblem, horizon: int, seed: int
-) -> None:
-    _compare(gp, TREE, TREE_CONSTS, horizon, seed)
+def test_fixed_past_changes_no_tree_plan_and_no_present_knowledge() -> None:
+    """The tree encoding (branches up to 3).  It compared models, some in which an EP
+    with a fixed condition was applied."""
+    seen: Counter[str] = Counter()
 
+    @settings(max_examples=40, deadline=None, database=None, derandomize=True,
+              suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+    @given(problems(), st.integers(1, 3), st.integers(0, 1000))
+    def prop(gp: GenProblem, horizon: int, seed: int) -> None:
+        _compare(gp, TREE, TREE_CONSTS, horizon, seed, seen)
 
-def test_fixed_past_cases_were_not_vacuous() -> None:
-    """Runs after the properties above: they compared models in which an EP with a
-    fixed condition was applied, and some in which a fixed fluent was learnt (sensed
-    or postdicted)."""
-    assert COUNTS["models"] >= 150, COUNTS
-    assert COUNTS["fixed_conditions"] >= 30, COUNTS
-    assert COUNTS["fixed_learnt"] >= 5, COUNTS
-    assert COUNTS["trees"] >= 30, COUNTS
+    prop()
+    assert seen["models"] >= 30, seen
 
 
 #: An EP whose fixed condition is learnt two steps after it was applied: prep readies,
