@@ -49,9 +49,6 @@ TOKENS = ["(", ")", " ", "\n", "and", "not", "when", "oneof", "or", "unknown", "
           ";", "%", '"', "\x00", "\x7f", "é", "\ufeff", "1x", "a-b", "A_B", "true(", ").",
           "happens(", "took(", ",", ".", ":-", "#show", "%*", "*%", "(:hidden (open d1))"]
 
-COUNTS: Counter[str] = Counter()
-
-
 @st.composite
 def mutated(draw: st.DrawFn, text: str) -> str:
     for _ in range(draw(st.integers(1, 4))):
@@ -69,42 +66,57 @@ def mutated(draw: st.DrawFn, text: str) -> str:
     return text
 
 
-def judged(call, file: str, text: str) -> None:
-    """``call()`` succeeds or raises an InputError at a place in ``file``'s ``text``."""
+def judged(call, file: str, text: str, seen: Counter) -> None:
+    """``call()`` succeeds or raises an InputError at a place in ``file``'s ``text``;
+    ``seen`` counts which."""
     try:
         call()
     except InputError as err:
-        COUNTS["error"] += 1
+        seen["error"] += 1
         message = str(err)
         assert re.match(rf"{re.escape(err.file)}:\d+:\d+: error: \S", message), message
         if err.file == file:
             assert 1 <= err.line <= text.count("\n") + 2 and err.column >= 1, message
     else:
-        COUNTS["ok"] += 1
+        seen["ok"] += 1
 
 
-@FUZZ
-@given(data=st.data())
-def test_mutated_domains_and_problems(data: st.DataObject) -> None:
-    domain, problem = data.draw(st.sampled_from(PAIRS))
-    if data.draw(st.booleans()):
-        domain = data.draw(mutated(domain))
-    else:
-        problem = data.draw(mutated(problem))
-    judged(lambda: translate_text(domain, problem), "problem.pddl", problem)
+def test_mutated_domains_and_problems() -> None:
+    """Both outcomes happened many times: mutated texts that still read, and errors."""
+    seen: Counter[str] = Counter()
+
+    @FUZZ
+    @given(data=st.data())
+    def prop(data: st.DataObject) -> None:
+        domain, problem = data.draw(st.sampled_from(PAIRS))
+        if data.draw(st.booleans()):
+            domain = data.draw(mutated(domain))
+        else:
+            problem = data.draw(mutated(problem))
+        judged(lambda: translate_text(domain, problem), "problem.pddl", problem, seen)
+
+    prop()
+    assert seen["ok"] >= 20 and seen["error"] >= 50, seen
 
 
-@FUZZ
-@given(raw=st.binary(max_size=300), which=st.sampled_from(["domain", "problem"]))
-def test_random_bytes_as_input_files(raw: bytes, which: str) -> None:
-    with tempfile.TemporaryDirectory() as tmp:
-        path = Path(tmp) / f"{which}.pddl"
-        path.write_bytes(raw)
-        door = ROOT / "domains" / "door"
-        domain = path if which == "domain" else door / "domain.pddl"
-        problem = path if which == "problem" else door / "problem.pddl"
-        text = raw.decode("utf-8", "replace")
-        judged(lambda: translate_files(domain, problem), str(path), text)
+def test_random_bytes_as_input_files() -> None:
+    """Errors, each at its place (random bytes make no domain or problem that reads)."""
+    seen: Counter[str] = Counter()
+
+    @FUZZ
+    @given(raw=st.binary(max_size=300), which=st.sampled_from(["domain", "problem"]))
+    def prop(raw: bytes, which: str) -> None:
+        with tempfile.TemporaryDirectory() as tmp:
+            path = Path(tmp) / f"{which}.pddl"
+            path.write_bytes(raw)
+            door = ROOT / "domains" / "door"
+            domain = path if which == "domain" else door / "domain.pddl"
+            problem = path if which == "problem" else door / "problem.pddl"
+            text = raw.decode("utf-8", "replace")
+            judged(lambda: translate_files(domain, problem), str(path), text, seen)
+
+    prop()
+    assert seen["error"] >= 100, seen
 
 
 DOORS5 = (str(BENCH / "doors5" / "domain.pddl"), str(BENCH / "doors5" / "problem.pddl"))
@@ -120,19 +132,26 @@ WORLDS = [
 FACTS = {files: translate(*files) for files in (BAALL, DOORS5)}
 
 
-@FUZZ
-@given(data=st.data())
-def test_mutated_and_random_world_files(data: st.DataObject) -> None:
-    files, name, text = data.draw(st.sampled_from(WORLDS))
-    raw = (data.draw(st.binary(max_size=200)) if data.draw(st.integers(0, 9)) == 0
-           else data.draw(mutated(text)).encode("utf-8", "surrogatepass"))
-    state = data.draw(st.sampled_from([None, None, 1, 2, 4]))
-    with tempfile.TemporaryDirectory() as tmp:
-        path = Path(tmp) / name
-        path.write_bytes(raw)
-        judged(lambda: load_world(FACTS[files], path, domain=files[0], problem=files[1],
-                                  state=state),
-               str(path), raw.decode("utf-8", "replace"))
+def test_mutated_and_random_world_files() -> None:
+    """Both outcomes happened: world files that still read, and many errors."""
+    seen: Counter[str] = Counter()
+
+    @FUZZ
+    @given(data=st.data())
+    def prop(data: st.DataObject) -> None:
+        files, name, text = data.draw(st.sampled_from(WORLDS))
+        raw = (data.draw(st.binary(max_size=200)) if data.draw(st.integers(0, 9)) == 0
+               else data.draw(mutated(text)).encode("utf-8", "surrogatepass"))
+        state = data.draw(st.sampled_from([None, None, 1, 2, 4]))
+        with tempfile.TemporaryDirectory() as tmp:
+            path = Path(tmp) / name
+            path.write_bytes(raw)
+            judged(lambda: load_world(FACTS[files], path, domain=files[0], problem=files[1],
+                                      state=state),
+                   str(path), raw.decode("utf-8", "replace"), seen)
+
+    prop()
+    assert seen["ok"] >= 10 and seen["error"] >= 100, seen
 
 
 def test_a_world_file_beyond_ascii_is_an_error_not_an_abort(tmp_path) -> None:
@@ -185,10 +204,17 @@ def test_cli_bad_files_exit_2_with_file_line_and_column(tmp_path) -> None:
 NARRATIVE = (ROOT / "domains/baall/narrative.lp").read_text()
 
 
-@FUZZ
-@given(text=mutated(NARRATIVE))
-def test_mutated_narratives(text: str) -> None:
-    judged(lambda: read_narrative(text, "narrative.lp"), "narrative.lp", text)
+def test_mutated_narratives() -> None:
+    """Both outcomes happened many times: narratives that still read, and errors."""
+    seen: Counter[str] = Counter()
+
+    @FUZZ
+    @given(text=mutated(NARRATIVE))
+    def prop(text: str) -> None:
+        judged(lambda: read_narrative(text, "narrative.lp"), "narrative.lp", text, seen)
+
+    prop()
+    assert seen["ok"] >= 20 and seen["error"] >= 50, seen
 
 
 def test_a_narrative_fact_of_another_predicate_is_an_error_not_a_crash() -> None:
@@ -202,7 +228,3 @@ def test_a_narrative_fact_of_another_predicate_is_an_error_not_a_crash() -> None
     else:
         raise AssertionError("no error")
 
-
-def test_the_fuzzers_were_not_vacuous() -> None:
-    """Both outcomes happened many times: inputs that still read, and errors."""
-    assert COUNTS["ok"] >= 20 and COUNTS["error"] >= 100, COUNTS
