@@ -18,16 +18,17 @@ import pytest
 
 from hapx.api import translate
 from hapx.world import is_pddl_world, load_world
+from tests.conftest import contingent_dir
 from translator import InputError, hidden_state, translate_files, translate_text
 
 ROOT = Path(__file__).resolve().parents[1]
-BENCH = ROOT.parent / "shared" / "benchmarks" / "contingent"
 DATA = ROOT / "tests" / "data" / "clg"
 RUN = ROOT / "tools" / "run.py"
 
 
 def bench(name: str) -> tuple[str, str]:
-    return str(BENCH / name / "domain.pddl"), str(BENCH / name / "problem.pddl")
+    d = contingent_dir() / name
+    return str(d / "domain.pddl"), str(d / "problem.pddl")
 
 
 def with_hidden(problem: str, hidden: str) -> str:

@@ -17,8 +17,6 @@ import pytest
 REPO = Path(__file__).resolve().parents[1]
 DOOR = ["domains/door/domain.pddl", "domains/door/problem.pddl"]
 DOOR_DOMAIN = REPO / DOOR[0]
-BENCHMARKS = REPO.parent / "shared" / "benchmarks" / "contingent"
-DOORS5 = BENCHMARKS / "doors5"
 
 PLAN_KEYS = {
     "status",
@@ -174,13 +172,13 @@ def test_tiny_time_limit_is_timeout() -> None:
     assert "Traceback" not in proc.stderr
 
 
-@pytest.mark.skipif(not DOORS5.is_dir(), reason="benchmarks not available")
-def test_time_limit_during_search_is_timeout() -> None:
+def test_time_limit_during_search_is_timeout(contingent: Path) -> None:
     """doors5 has no plan below horizon 7 and horizon 6 alone takes seconds."""
+    doors5 = contingent / "doors5"
     proc = run(
         "plan",
-        str(DOORS5 / "domain.pddl"),
-        str(DOORS5 / "problem.pddl"),
+        str(doors5 / "domain.pddl"),
+        str(doors5 / "problem.pddl"),
         "--max-horizon",
         "20",
         "--json",
@@ -192,14 +190,14 @@ def test_time_limit_during_search_is_timeout() -> None:
     assert json.loads(proc.stdout)["status"] == "timeout"
 
 
-@pytest.mark.skipif(not DOORS5.is_dir(), reason="benchmarks not available")
-def test_a_timed_out_search_prints_progress_then_its_answer() -> None:
+def test_a_timed_out_search_prints_progress_then_its_answer(contingent: Path) -> None:
     """Without -q a search cut by the time limit writes only progress lines to stderr
     and one JSON answer, the time-out, to stdout."""
+    doors5 = contingent / "doors5"
     proc = run(
         "plan",
-        str(DOORS5 / "domain.pddl"),
-        str(DOORS5 / "problem.pddl"),
+        str(doors5 / "domain.pddl"),
+        str(doors5 / "problem.pddl"),
         "--max-horizon",
         "20",
         "--json",

@@ -20,7 +20,6 @@ ENC = REPO / "encodings"
 BASE = str(ENC / "hapx_base.lp")
 QUALITY = str(ENC / "quality.lp")
 DOOR = ["domains/door/domain.pddl", "domains/door/problem.pddl"]
-BLOCKS2 = REPO.parent / "shared" / "benchmarks" / "contingent" / "blocks2"
 
 GRINGO = shutil.which("gringo")
 CLASP = shutil.which("clasp")
@@ -54,12 +53,10 @@ def door_facts(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 
 @pytest.fixture(scope="module")
-def blocks2_facts(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    if not BLOCKS2.is_dir():
-        pytest.skip("benchmarks not available")
+def blocks2_facts(tmp_path_factory: pytest.TempPathFactory, contingent: Path) -> Path:
     return translate(
-        str(BLOCKS2 / "domain.pddl"),
-        str(BLOCKS2 / "problem.pddl"),
+        str(contingent / "blocks2" / "domain.pddl"),
+        str(contingent / "blocks2" / "problem.pddl"),
         tmp_path_factory.mktemp("blocks2") / "facts.lp",
     )
 

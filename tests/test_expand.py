@@ -29,14 +29,12 @@ from hapx.expand import (
     expand,
     plan_strong,
 )
+from tests.conftest import contingent_dir
 from tests.door import DOOR
 from tests.reference import Problem, check_plan, failure_message, postdictive
 from tests.strategies import GenProblem, problems
 
 ROOT = Path(__file__).resolve().parents[1]
-CONTINGENT = ROOT.parent / "shared" / "benchmarks" / "contingent"
-if not CONTINGENT.is_dir():
-    CONTINGENT = Path("/work/shared/benchmarks/contingent")
 
 
 def strong(facts: str) -> str:
@@ -52,7 +50,8 @@ def judge(facts: str, plan: dict) -> None:
 
 
 def blocks(name: str) -> str:
-    d = CONTINGENT / name
+    """The facts of the shared benchmark ``name``."""
+    d = contingent_dir() / name
     return translate(str(d / "domain.pddl"), str(d / "problem.pddl"))
 
 
@@ -238,10 +237,10 @@ def test_parallel_expansion_builds_the_same_tree() -> None:
     judge(TWO_ROOMS, plan_strong(TWO_ROOMS, max_horizon=6, workers=2))
 
 
-def test_cli_plan_json_and_dot_by_expansion(tmp_path: Path, capsys) -> None:
+def test_cli_plan_json_and_dot_by_expansion(tmp_path: Path, capsys, contingent: Path) -> None:
     from hapx.cli import main
 
-    d = CONTINGENT / "blocks2"
+    d = contingent / "blocks2"
     dot = tmp_path / "tree.dot"
     code = main(["plan", str(d / "domain.pddl"), str(d / "problem.pddl"), "--json", "-q",
                  "--dot", str(dot)])

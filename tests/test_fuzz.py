@@ -22,10 +22,11 @@ from hypothesis import strategies as st
 from hapx.api import translate
 from hapx.explain import read_narrative
 from hapx.world import load_world
+from tests.conftest import contingent_dir
 from translator import InputError, translate_files, translate_text
 
 ROOT = Path(__file__).resolve().parents[1]
-BENCH = ROOT.parent / "shared" / "benchmarks" / "contingent"
+BENCH = contingent_dir()
 RUN = ROOT / "tools" / "run.py"
 
 FUZZ = settings(max_examples=150, derandomize=True, deadline=None, database=None,

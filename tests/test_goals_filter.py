@@ -7,9 +7,10 @@ import pytest
 
 from hapx import api
 from hapx.explain import _without_goals_ast, without_goals
+from tests.conftest import contingent_dir
 
 ROOT = Path(__file__).resolve().parent.parent
-PROBLEMS = sorted(ROOT.parent.glob("shared/benchmarks/contingent/*/domain.pddl")) + [
+PROBLEMS = sorted(contingent_dir().glob("*/domain.pddl")) + [
     ROOT / "domains/baall/domain.pddl"
 ]
 

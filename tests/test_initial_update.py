@@ -18,7 +18,6 @@ from hapx.explain import plain_facts, without_goals
 from hapx.planner import split_atom
 from tests.strategies import GenProblem, neg, problems
 
-BENCH = Path(__file__).resolve().parents[2] / "shared" / "benchmarks" / "contingent"
 BAALL = Path(__file__).resolve().parents[1] / "domains" / "baall"
 
 
@@ -62,10 +61,9 @@ def test_initial_update_same_state_as_full_program(monkeypatch, gp: GenProblem, 
 
 @pytest.mark.parametrize("name", ["wumpus05", "doors5", "medpks010", "unix1", "colorballs2-2",
                                   "blocks2", "localize5", "doors15", "wumpus10"])
-def test_initial_update_same_state_on_benchmarks(name: str, monkeypatch) -> None:
-    d = BENCH / name
-    if not d.is_dir():  # the shared benchmarks sit beside the clone (README)
-        pytest.fail(f"benchmark {d} missing")
+def test_initial_update_same_state_on_benchmarks(name: str, monkeypatch,
+                                                 contingent: Path) -> None:
+    d = contingent / name
     facts = without_goals(api.translate(str(d / "domain.pddl"), str(d / "problem.pddl")))
     small, full = _both(facts, [], monkeypatch)
     assert small.state is not None
@@ -181,10 +179,8 @@ def test_initial_state_left_to_the_program_with_a_report() -> None:
 
 @pytest.mark.parametrize("name", ["wumpus05", "doors5", "medpks010", "unix1", "colorballs2-2",
                                   "blocks2", "localize5", "doors15", "wumpus10"])
-def test_direct_initial_state_on_benchmarks(name: str, monkeypatch) -> None:
-    d = BENCH / name
-    if not d.is_dir():
-        pytest.fail(f"benchmark {d} missing")
+def test_direct_initial_state_on_benchmarks(name: str, monkeypatch, contingent: Path) -> None:
+    d = contingent / name
     facts = without_goals(api.translate(str(d / "domain.pddl"), str(d / "problem.pddl")))
     direct = state.initial_state(facts)
     assert direct is not None

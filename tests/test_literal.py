@@ -31,7 +31,6 @@ from tests.strategies import GenProblem, problems
 REPO = Path(__file__).resolve().parents[1]
 LITERAL = str(REPO / "encodings" / "hpx.lp")
 OPTIMISED = str(REPO / "encodings" / "hapx_base.lp")
-CONTINGENT = REPO.parent / "shared" / "benchmarks" / "contingent"
 #: at most this many answer sets are listed; beyond, the programs are compared plan by plan
 CAP = 400
 
@@ -153,9 +152,8 @@ BENCHMARKS = ["blocks2", "colorballs2-2", "doors5", "localize5", "medpks010", "u
 
 
 @pytest.mark.parametrize("name", BENCHMARKS)
-def test_the_shared_benchmarks_agree_plan_by_plan(name: str) -> None:
-    d = CONTINGENT / name
-    assert d.is_dir(), f"the shared benchmarks are missing: {d}"
+def test_the_shared_benchmarks_agree_plan_by_plan(name: str, contingent: Path) -> None:
+    d = contingent / name
     facts = _with_finish(translate(str(d / "domain.pddl"), str(d / "problem.pddl")))
     counts: Counter[str] = Counter()
     compare(facts, {"horizon": 2, "max_branch": 1, "max_actions": 1}, counts, seeds=4)

@@ -26,14 +26,12 @@ from hapx.controller import Controller, Settings
 from hapx.online import OnlineController, make_controller
 from hapx.online import _goal_literals as goal_literals
 from hapx.world import SimulatedWorld
+from tests.conftest import contingent_dir
 from tests.recorder import Recorder
 from tests.reference import Problem, check_plan, failure_message
 from tests.strategies import GenProblem, problems
 
 ROOT = Path(__file__).resolve().parents[1]
-CONTINGENT = Path(__file__).resolve().parents[2] / "shared" / "benchmarks" / "contingent"
-if not CONTINGENT.is_dir():
-    CONTINGENT = Path("/work/shared/benchmarks/contingent")
 
 BAALL = ("domains/baall/domain.pddl", "domains/baall/problem.pddl")
 DOOR = ("domains/door/domain.pddl", "domains/door/problem.pddl")
@@ -382,7 +380,7 @@ def test_still_steps_keep_postdiction_over_many_inspections(name: str) -> None:
     staining) is true in the real world and, for tests/data/medpks5 (13 fluents), in
     the possible-worlds reference (medpks010 of ../shared/benchmarks has 23, more than
     the reference enumerates)."""
-    d = ROOT / "tests" / "data" / name if name == "medpks5" else CONTINGENT / name
+    d = ROOT / "tests" / "data" / name if name == "medpks5" else contingent_dir() / name
     facts = translate(str(d / "domain.pddl"), str(d / "problem.pddl"))
     size = 5 if name == "medpks5" else 10
     from hapx.online import postdiction_window

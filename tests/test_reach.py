@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 from collections import Counter
+from pathlib import Path
 
 import clingo
 import pytest
@@ -82,7 +83,7 @@ print(bound, sorted(plan))
 """
 
 
-def test_a_relaxed_plan_does_not_depend_on_string_hashes() -> None:
+def test_a_relaxed_plan_does_not_depend_on_string_hashes(contingent: Path) -> None:
     """The relaxed plan (the hints of a search) is the same in every process: Python
     hashes strings with a seed of its own in each one (PYTHONHASHSEED), so a plan
     read off the iteration order of a set of literals would differ from run to run
@@ -90,13 +91,11 @@ def test_a_relaxed_plan_does_not_depend_on_string_hashes() -> None:
     import os
     import subprocess
     import sys
-    from pathlib import Path
 
-    bench = Path(__file__).resolve().parents[2] / "shared" / "benchmarks" / "contingent"
     seen = set()
     for seed in ("1", "2", "3", "4"):
         out = subprocess.run(
-            [sys.executable, "-c", _RELAXED, str(bench / "wumpus05")],
+            [sys.executable, "-c", _RELAXED, str(contingent / "wumpus05")],
             env={**os.environ, "PYTHONHASHSEED": seed}, capture_output=True, text=True,
             check=True,
         ).stdout

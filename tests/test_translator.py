@@ -8,11 +8,12 @@ from pathlib import Path
 
 import pytest
 
+from tests.conftest import contingent_dir
 from translator import InputError, translate_files, translate_text
 
 REPO = Path(__file__).resolve().parents[1]
 BAD = REPO / "tests" / "data" / "bad"
-BENCHMARKS = Path(__file__).resolve().parents[1].parent / "shared" / "benchmarks" / "contingent"
+BENCHMARKS = contingent_dir()
 
 DOOR_DOMAIN = """; the seed's door example
 (define (domain door)
