@@ -6,13 +6,34 @@ model, whatever order the search takes); ``enumerated`` takes every answer set.
 clasp's modes may leave out an atom that is true in every answer set, and which atoms
 depends on how the program was ground: two programs with the same single answer set
 can report different consequences.  Where the programs have few answer sets,
-``enumerated`` is the exact comparison."""
+``enumerated`` is the exact comparison.  ``case_study_first_path`` is a program both
+tests/test_incremental.py and tests/test_spans.py build."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import clingo
 
+from hapx import api
+from hapx.explain import without_goals
 from hapx.planner import Planner
+from hapx.state import update
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def case_study_first_path() -> tuple[str, dict, str]:
+    """The case study's path program from the initial state, as the path controller
+    builds it first: (facts, constants, the state's facts); its first plans have 7
+    steps."""
+    facts = api.translate(str(ROOT / "domains/baall/domain.pddl"),
+                          str(ROOT / "domains/baall/problem.pddl"))
+    consts = {"past_window": 2, "max_actions": 1, "exo_mod": 10, "max_exo": -1}
+    state = update(without_goals(facts), None, [], 0, consts).state
+    path = {**consts, "start": 0, "max_branch": 0, "strong_goals": 0, "weak_path": 0,
+            "show_past": 0}
+    return facts, path, state.facts()
 
 
 def consequences(planner: Planner, horizon: int) -> list[frozenset[str] | None]:

@@ -19,7 +19,7 @@ from hapx.explain import without_goals
 from hapx.paths import PATH_ENCODINGS, ROLLING_ENCODINGS
 from hapx.planner import Planner, _incremental, encoding_files
 from hapx.state import ROLLING_UPDATE, rolling_consts, update
-from tests.answers import enumerated
+from tests.answers import case_study_first_path, enumerated
 from tests.strategies import GenProblem, problems
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -115,16 +115,11 @@ def test_the_case_study_rolling_programs(monkeypatch: pytest.MonkeyPatch) -> Non
     _same(facts, encoding_files(ROLLING_UPDATE), {**consts, "show_past": -1}, 4, monkeypatch)
 
 
-def test_the_case_study_first_path(monkeypatch: pytest.MonkeyPatch) -> None:
-    """From the initial state: a plan of 7 steps, the same with and without."""
-    facts = api.translate(str(ROOT / "domains/baall/domain.pddl"),
-                          str(ROOT / "domains/baall/problem.pddl"))
-    consts = {"past_window": 2, "max_actions": 1, "exo_mod": 10, "max_exo": -1}
-    state = update(without_goals(facts), None, [], 0, consts).state
-    path = {**consts, "start": 0, "max_branch": 0, "strong_goals": 0, "weak_path": 0,
-            "show_past": 0}
-    _, (brave, _) = _same(facts, encoding_files(PATH_ENCODINGS), path, 7, monkeypatch,
-                          state.facts())
+def test_the_case_study_first_path_without_dead_rules(monkeypatch: pytest.MonkeyPatch) -> None:
+    """From the initial state: a plan of 7 steps, the same with and without.
+    (tests/test_spans.py grounds the same program in spans and in slices.)"""
+    facts, path, extra = case_study_first_path()
+    _, (brave, _) = _same(facts, encoding_files(PATH_ENCODINGS), path, 7, monkeypatch, extra)
     assert brave is not None and any(a.startswith("occ(") for a in brave)
 
 

@@ -15,8 +15,8 @@ from hapx import api
 from hapx.explain import without_goals
 from hapx.paths import PATH_ENCODINGS, ROLLING_ENCODINGS
 from hapx.planner import Planner, encoding_files
-from hapx.state import rolling_consts, update
-from tests.answers import consequences
+from hapx.state import rolling_consts
+from tests.answers import case_study_first_path, consequences
 from tests.strategies import GenProblem, problems
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -62,16 +62,12 @@ def test_the_case_study_rolling_program() -> None:
     assert any(a.startswith("occ(") for a in atoms)
 
 
-def test_the_case_study_first_path() -> None:
-    """The path program from the initial state: the same first plans (7 steps)."""
-    facts = api.translate(str(ROOT / "domains/baall/domain.pddl"),
-                          str(ROOT / "domains/baall/problem.pddl"))
-    consts = {"past_window": 2, "max_actions": 1, "exo_mod": 10, "max_exo": -1}
-    state = update(without_goals(facts), None, [], 0, consts).state
-    path = {**consts, "start": 0, "max_branch": 0, "strong_goals": 0, "weak_path": 0,
-            "show_past": 0}
-    _, _, (brave, _) = _same(facts, encoding_files(PATH_ENCODINGS), path, 7, [0],
-                             state.facts())
+def test_the_case_study_first_path_in_spans() -> None:
+    """The path program from the initial state: the same first plans (7 steps).
+    (tests/test_incremental.py grounds the same program with and without its dead
+    rules.)"""
+    facts, path, extra = case_study_first_path()
+    _, _, (brave, _) = _same(facts, encoding_files(PATH_ENCODINGS), path, 7, [0], extra)
     assert brave is not None and any(a.startswith("occ(") for a in brave)  # a plan of 7 steps
 
 
