@@ -36,8 +36,9 @@ docs: venv
 lint: venv
 	$(PY) -m ruff check .
 
-# the tests on every core (pytest-xdist), a file's tests on one worker in their order
-# (the not-vacuous checks count what the properties before them saw);
+# the tests on every core (pytest-xdist), a file's tests on one worker: its
+# module-scoped fixtures (test_package's fresh venv, the case study's runs) are then
+# built once, not once on each worker; no test depends on another's order or outcome.
 # `$(PY) -m pytest` alone runs them one by one
 test: venv
 	$(PY) -m pytest -q -n auto --dist loadfile
