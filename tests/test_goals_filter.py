@@ -10,9 +10,10 @@ from hapx import api
 from hapx.model.problem import statements_without
 from hapx.planning.explain import GOALS, without_goals
 from hapx.solver.solve import facts_of
+from tests.conftest import contingent_dir
 
 ROOT = Path(__file__).resolve().parent.parent
-PROBLEMS = sorted(ROOT.parent.glob("shared/benchmarks/contingent/*/domain.pddl")) + [
+PROBLEMS = sorted(contingent_dir().glob("*/domain.pddl")) + [
     ROOT / "domains/baall/domain.pddl"
 ]
 

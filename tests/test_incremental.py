@@ -8,6 +8,7 @@ declares #defined, or that no rule defines, may come from outside and stays."""
 
 from __future__ import annotations
 
+from collections import Counter
 from pathlib import Path
 
 from hypothesis import HealthCheck, given, settings
@@ -19,24 +20,25 @@ from hapx.planning.state import ROLLING_UPDATE, rolling_consts, update
 from hapx.solver import incremental
 from hapx.solver.encodings import encoding_files
 from hapx.solver.multishot import Planner, _incremental
-from tests.answers import consequences
+from tests.answers import case_study_first_path, enumerated
 from tests.strategies import GenProblem, problems
 
 ROOT = Path(__file__).resolve().parents[1]
-COMPARED = {"programs": 0, "with_models": 0}
 
 
 def _program(facts: str, files: list[str], consts: dict, horizon: int, eliminate: bool,
              extra: str = ""):
-    """The atoms and the brave and cautious consequences at ``horizon``."""
+    """The atoms, and the union and intersection of the answer sets at ``horizon``
+    (every answer set enumerated: these programs have few)."""
     planner = Planner(facts, files, dict(consts), ["--heuristic=Domain"], extra,
                       eliminate=eliminate)
     planner.extend(horizon)
     atoms = {str(a.symbol) for a in planner.ctl.symbolic_atoms}
-    return atoms, consequences(planner, horizon)
+    return atoms, enumerated(planner, horizon)
 
 
-def _same(facts: str, files: list[str], consts: dict, horizon: int, extra: str = ""):
+def _same(facts: str, files: list[str], consts: dict, horizon: int,
+          extra: str = "", seen: Counter | None = None):
     kept = _program(facts, files, consts, horizon, False, extra)
     left_out = _program(facts, files, consts, horizon, True, extra)
     assert left_out[1] == kept[1]  # the same union and intersection of the answer sets
@@ -45,8 +47,9 @@ def _same(facts: str, files: list[str], consts: dict, horizon: int, extra: str =
     # any answer set (brave consequences: the union of them all)
     assert left_out[0] <= kept[0]
     assert not (kept[0] - left_out[0]) & (kept[1][0] or frozenset())
-    COMPARED["programs"] += 1
-    COMPARED["with_models"] += kept[1][0] is not None
+    if seen is not None:
+        seen["programs"] += 1
+        seen["with_models"] += kept[1][0] is not None
     return kept
 
 
@@ -113,36 +116,37 @@ def test_the_case_study_rolling_programs() -> None:
     _same(facts, encoding_files(ROLLING_UPDATE), {**consts, "show_past": -1}, 4)
 
 
-def test_the_case_study_first_path() -> None:
-    """From the initial state: a plan of 7 steps, the same with and without."""
-    facts = api.translate(str(ROOT / "domains/baall/domain.pddl"),
-                          str(ROOT / "domains/baall/problem.pddl"))
-    consts = {"past_window": 2, "max_actions": 1, "exo_mod": 10, "max_exo": -1}
-    state = update(without_goals(facts), None, [], 0, consts).state
-    path = {**consts, "start": 0, "max_branch": 0, "strong_goals": 0, "weak_path": 0,
-            "show_past": 0}
-    _, (brave, _) = _same(facts, encoding_files(PATH_ENCODINGS), path, 7, state.facts())
+def test_the_case_study_first_path_without_dead_rules() -> None:
+    """From the initial state: a plan of 7 steps, the same with and without.
+    (tests/test_spans.py grounds the same program in spans and in slices.)"""
+    facts, path, extra = case_study_first_path()
+    _, (brave, _) = _same(facts, encoding_files(PATH_ENCODINGS), path, 7, extra)
     assert brave is not None and any(a.startswith("occ(") for a in brave)
 
 
-@settings(max_examples=30, deadline=None, database=None, derandomize=True,
-          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
-@given(problems())
-def test_random_problems_path_programs(gp: GenProblem) -> None:
+def test_random_problems_path_programs() -> None:
     """The path program from the initial state (path.lp, state.lp, ...) at horizon 3,
-    and the rolling update program (online.lp, explain.lp, update.lp, ...)."""
-    consts = {"past_window": 2, "exo_mod": 10, "max_exo": -1, "max_actions": 0}
-    goalless = without_goals(gp.facts)
-    state = update(goalless, None, [], 0, consts).state
-    if state is not None:
-        path = {**consts, "start": 0, "max_branch": 0, "strong_goals": 0, "weak_path": 0,
-                "show_past": 0}
-        _same(gp.facts, encoding_files(PATH_ENCODINGS), path, 3, state.facts())
-    rolling = {**rolling_consts(consts, 2), "show_past": -1}
-    _same(goalless, encoding_files(ROLLING_UPDATE), rolling, 4)
+    and the rolling update program (online.lp, explain.lp, update.lp, ...); many of
+    the programs compared had answer sets."""
+    seen: Counter[str] = Counter()
+
+    @settings(max_examples=30, deadline=None, database=None, derandomize=True,
+              suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+    @given(problems())
+    def prop(gp: GenProblem) -> None:
+        consts = {"past_window": 2, "exo_mod": 10, "max_exo": -1, "max_actions": 0}
+        goalless = without_goals(gp.facts)
+        state = update(goalless, None, [], 0, consts).state
+        if state is not None:
+            path = {**consts, "start": 0, "max_branch": 0, "strong_goals": 0, "weak_path": 0,
+                    "show_past": 0}
+            _same(gp.facts, encoding_files(PATH_ENCODINGS), path, 3,
+                  state.facts(), seen)
+        rolling = {**rolling_consts(consts, 2), "show_past": -1}
+        _same(goalless, encoding_files(ROLLING_UPDATE), rolling, 4, seen=seen)
+
+    prop()
+    assert seen["programs"] >= 40, seen
+    assert seen["with_models"] >= 20, seen
 
 
-def test_programs_compared_were_not_vacuous() -> None:
-    """Runs after the properties above (one worker runs a file in order)."""
-    assert COMPARED["programs"] >= 40, COMPARED
-    assert COMPARED["with_models"] >= 20, COMPARED

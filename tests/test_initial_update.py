@@ -5,6 +5,7 @@ at step 0 that agrees or disagrees with the initial state."""
 
 from __future__ import annotations
 
+from collections import Counter
 from pathlib import Path
 
 import clingo
@@ -18,7 +19,6 @@ from hapx.planning.explain import plain_facts, without_goals
 from hapx.solver.atoms import split_atom
 from tests.strategies import GenProblem, neg, problems
 
-BENCH = Path(__file__).resolve().parents[2] / "shared" / "benchmarks" / "contingent"
 BAALL = Path(__file__).resolve().parents[1] / "domains" / "baall"
 
 
@@ -57,10 +57,8 @@ def test_initial_update_same_state_as_full_program(gp: GenProblem, data) -> None
 
 @pytest.mark.parametrize("name", ["wumpus05", "doors5", "medpks010", "unix1", "colorballs2-2",
                                   "blocks2", "localize5", "doors15", "wumpus10"])
-def test_initial_update_same_state_on_benchmarks(name: str) -> None:
-    d = BENCH / name
-    if not d.is_dir():  # the shared benchmarks sit beside the clone (README)
-        pytest.fail(f"benchmark {d} missing")
+def test_initial_update_same_state_on_benchmarks(name: str, contingent: Path) -> None:
+    d = contingent / name
     facts = without_goals(api.translate(str(d / "domain.pddl"), str(d / "problem.pddl")))
     small, full = _both(facts, [])
     assert small.state is not None
@@ -76,29 +74,27 @@ def test_initial_update_same_state_case_study() -> None:
 
 # -- the initial state read off the facts (hapx.planning.state.initial_state) -------------------
 
-#: random problems whose initial state was read off the facts / left to the program
-DIRECT = {"direct": 0, "program": 0}
-
-
-@settings(max_examples=80, deadline=None, database=None)
-@given(problems())
-def test_direct_initial_state_is_the_programs(gp: GenProblem) -> None:
+def test_direct_initial_state_is_the_programs() -> None:
     """When the facts decide the initial state, it is the state the program derives,
-    and update() returns it."""
-    facts = without_goals(gp.facts)
-    direct = state.initial_state(facts)
-    if direct is None:
-        DIRECT["program"] += 1
-        return
-    DIRECT["direct"] += 1
-    assert direct == _program(facts).state
-    assert state.update(facts, None, [], 0, {}).state == direct
+    and update() returns it.  Most random problems' initial states are read off the
+    facts (the generator puts no init/1 literal in a group); the cases the program
+    must decide are below."""
+    seen: Counter[str] = Counter()
 
+    @settings(max_examples=80, deadline=None, database=None)
+    @given(problems())
+    def prop(gp: GenProblem) -> None:
+        facts = without_goals(gp.facts)
+        direct = state.initial_state(facts)
+        if direct is None:
+            seen["program"] += 1
+            return
+        seen["direct"] += 1
+        assert direct == _program(facts).state
+        assert state.update(facts, None, [], 0, {}).state == direct
 
-def test_direct_initial_state_not_vacuous() -> None:
-    """Most random problems' initial states are read off the facts (the generator puts
-    no init/1 literal in a group); the cases the program must decide are below."""
-    assert DIRECT["direct"] >= 40, DIRECT
+    prop()
+    assert seen["direct"] >= 40, seen
 
 
 _BASE = "fl(p).\nfl(q).\nfl(r).\na(x).\nhasEP(x,ep(x,0)).\nhasEff(ep(x,0),p).\n"
@@ -129,8 +125,17 @@ def test_initial_state_left_to_the_program_when_groups_tell_more(
     assert state.update(facts, None, [], 0, {}).state == program
 
 
+def test_a_rule_that_derives_facts_is_read_as_its_facts() -> None:
+    """The grounder decides ``init(p) :- fl(q).``: the facts are plain, and the state
+    read off them is the program's."""
+    facts = _BASE + "init(p) :- fl(q).\n"
+    assert plain_facts(facts)
+    direct = state.initial_state(facts)
+    assert direct is not None and ("p", 0) in direct.knows
+    assert direct == _program(facts).state
+
+
 @pytest.mark.parametrize("extra", [
-    "init(p) :- fl(q).",  # a rule: the program grounds it
     "{ init(p) }.",  # a choice: init(p) may be false
     "#external init(p).",
 ])
@@ -177,10 +182,8 @@ def test_initial_state_left_to_the_program_with_a_report() -> None:
 
 @pytest.mark.parametrize("name", ["wumpus05", "doors5", "medpks010", "unix1", "colorballs2-2",
                                   "blocks2", "localize5", "doors15", "wumpus10"])
-def test_direct_initial_state_on_benchmarks(name: str) -> None:
-    d = BENCH / name
-    if not d.is_dir():
-        pytest.fail(f"benchmark {d} missing")
+def test_direct_initial_state_on_benchmarks(name: str, contingent: Path) -> None:
+    d = contingent / name
     facts = without_goals(api.translate(str(d / "domain.pddl"), str(d / "problem.pddl")))
     direct = state.initial_state(facts)
     assert direct is not None
