@@ -603,9 +603,20 @@ def exit_now(status: int) -> NoReturn:
     os._exit(status)
 
 
+#: The exit status of a command whose reader went away (``hapx plan ... | head``): the
+#: shell's for a process ended by SIGPIPE.
+BROKEN_PIPE = 128 + 13
+
+
 def script() -> NoReturn:
-    """The ``hapx`` command (pyproject.toml's console script)."""
-    exit_now(main())
+    """The ``hapx`` command (pyproject.toml's console script).  A reader that closes
+    the pipe early ends the command quietly, as it ends ``cat``."""
+    try:
+        status = main()
+    except BrokenPipeError:
+        sys.stdout = open(os.devnull, "w")  # the flush at exit goes nowhere
+        status = BROKEN_PIPE
+    exit_now(status)
 
 
 if __name__ == "__main__":

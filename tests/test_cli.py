@@ -385,3 +385,17 @@ def test_incremental_missing_file(tmp_path: Path) -> None:
     assert proc.returncode == 2, proc.stderr
     assert "Traceback" not in proc.stderr
     assert str(missing) in proc.stderr
+
+
+def test_a_reader_that_goes_away_ends_the_command_quietly() -> None:
+    """``hapx translate ... | head``: the pipe closes before the command writes; the
+    command ends with the shell's SIGPIPE status and no traceback."""
+    proc = subprocess.Popen(
+        [sys.executable, "tools/run.py", "translate", "domains/door/domain.pddl",
+         "domains/door/problem.pddl"],
+        cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert proc.stdout is not None and proc.stderr is not None
+    proc.stdout.close()  # the reader is gone before anything is written
+    err = proc.stderr.read()
+    assert proc.wait(timeout=60) == 141, err
+    assert "Traceback" not in err and "BrokenPipe" not in err
