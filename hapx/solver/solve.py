@@ -14,7 +14,7 @@
 
 The planner (``hapx.planning.oneshot``), the timed planner (``hapx.planning.timed``), the
 expansion's tree check (``hapx.planning.expand``), the controllers (through ``Planner``) and
-the spec runner (``spec_tests/runner.py``) all solve through this module.
+the spec runner (``spec_tests/solving.py``) all solve through this module.
 """
 
 from __future__ import annotations
