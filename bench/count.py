@@ -40,17 +40,18 @@ def job(instance: str, state: int) -> dict:
     """Section 0's path_online job for the case study or a sampled state (bench/run.py's
     case_job and state_job, the same sampling)."""
     sys.path.insert(0, str(HERE))
+    import instances
     import run
 
     from hapx import api
 
     if instance == "baall":
         return run.case_job()
-    d = run.CONTINGENT / instance
+    d = instances.CONTINGENT / instance
     if not d.is_dir():
         raise SystemExit(f"count.py: no instance {d}")
-    states = run.sample_states(api.translate(str(d / "domain.pddl"),
-                                             str(d / "problem.pddl")), state)
+    states = instances.sample_states(api.translate(str(d / "domain.pddl"),
+                                                   str(d / "problem.pddl")), state)
     if len(states) < state:
         raise SystemExit(f"count.py: {instance} has {len(states)} sampled states")
     return run.state_job(d, states[state - 1])
@@ -67,15 +68,14 @@ def main(argv: list[str] | None = None) -> int:
         print("count.py: valgrind not found (Debian: apt-get install valgrind)",
               file=sys.stderr)
         return 2
-    spec = json.dumps(job(args.instance, args.state))
-    child = (f"import sys; sys.path.insert(0, {str(HERE)!r}); import run; "
-             "from hapx.cli import exit_now; exit_now(run.child_main(sys.argv[1]))")
+    spec = job(args.instance, args.state)
+    import pool  # bench/pool.py: job() put bench/ on sys.path
     with tempfile.TemporaryDirectory() as tmp:
         out = args.keep or os.path.join(tmp, "callgrind.out")
         cmd = ["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}"]
         if args.only:
             cmd.append(f"--toggle-collect={args.only}")
-        cmd += [sys.executable, "-c", child, spec]
+        cmd += pool.child_command(spec)  # the child as bench/run.py starts it
         proc = subprocess.run(cmd, capture_output=True, text=True, cwd=os.getcwd())
     counted = re.search(r"Collected\s*:\s*(\d+)", proc.stderr)
     result = {}

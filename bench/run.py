@@ -16,550 +16,47 @@ Sections (``--only`` picks some, ``--quick`` runs a small subset as a smoke test
 * ``ground``:   where a first path plan's time goes: the multi-shot slices of
   rolling.lp against one-shot grounding of the same encodings (CPU time).
 
-Every measurement runs in a child process (``run.py --one JSON``, one JSON object a line
-on stdout) with a hard time limit, so that peak memory is per instance and a crash or a
-runaway grounding costs one row, not the run.  A partial run (``--quick``/``--only``)
-writes RESULTS-partial.md instead, so it never overwrites the full results.
+Every measurement runs in a child process (a job of bench/jobs.py; ``run.py --one JSON``
+runs one here, one JSON object a line on stdout) with a hard time limit, so that peak
+memory is per instance and a crash or a runaway grounding costs one row, not the run.
+A partial run (``--quick``/``--only``) writes RESULTS-partial.md instead, so it never
+overwrites the full results.
+
+The modules: instances.py (paths, limits, the instances, sampled states), jobs.py (the
+measurements in the child), pool.py (the child processes), tables.py (tables and
+plots); this file has the sections and runs the chosen ones.
 """
 
 from __future__ import annotations
 
-import json
 import os
-import resource
 import sys
 import time
-from collections.abc import Callable, Iterator, Sequence
-from contextlib import contextmanager
+from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 import families
+from instances import (
+    BAALL,
+    BENCH,
+    BRANCHES,
+    CONTINGENT,
+    GENERATED,
+    MAX_HORIZON,
+    ONLINE_K,
+    ROOT,
+    SEEDS,
+    TIME_LIMIT,
+    WINDOWS,
+    instances,
+    sample_states,
+)
+from pool import parallel, run_child
+from tables import fmt, latency, outcome, plot, table
 
 if TYPE_CHECKING:
     import argparse
-
-# The parent's modules (argparse, statistics, subprocess, threading, ...) are imported
-# where they are used: a child process (``--one``) imports this file, and what it
-# imports counts in the wall time of every measurement (about 10 ms of a child's start).
-
-BENCH = Path(__file__).resolve().parent
-ROOT = BENCH.parent
-GENERATED = BENCH / "generated"
-CONTINGENT = families.CONTINGENT
-BAALL = ROOT / "domains" / "baall"
-
-TIME_LIMIT = 60.0  # seconds per offline instance and budget of every online run
-MAX_HORIZON = 20
-SEEDS = 3  # sampled true initial states per instance
-WINDOWS = (-1, 3)  # past_window: unbounded (the seed's) and 3 steps back
-ONLINE_K = 4  # the controller's own default (it grows the ids when it needs more)
-MEMORY_LIMIT = 8 << 30  # address space of a child: a runaway grounding fails, not the box
-
-# max_branch K per contingent instance: a strong plan needs one leaf per initial case
-# it must tell apart, i.e. K >= leaves - 1.  7 (the default) unless more is needed and
-# within reach; where no feasible K suffices, 7 is kept and the note says so.
-BRANCHES = {
-    "blocks2": (7, "default; <= 4 cases"),
-    "blocks3": (7, "default"),
-    "colorballs2-2": (7, "default; a strong plan needs far more (4^4 cases)"),
-    "doors15": (7, "default; a strong plan needs 15^7 leaves"),
-    "doors5": (24, "5 x 5 door combinations = 25 leaves"),
-    "localize5": (18, "19 initial positions"),
-    "medpks010": (10, "11 illnesses = 11 leaves"),
-    "unix1": (7, "default; 4 directories"),
-    "wumpus05": (7, "3 oneof pairs = 8 cases"),
-    "wumpus10": (7, "default; up to 2^8 cases"),
-}
-
-STATE_PROGRAM = """
-{ bench_true(F) } :- fl(F).
-bench_holds(F) :- bench_true(F).
-bench_holds(neg(F)) :- fl(F), not bench_true(F).
-:- init(L), not bench_holds(L).
-:- oneof(G,_), #count { L : oneof(G,L), bench_holds(L) } != 1.
-:- orClause(G,_), not bench_holds(L) : orClause(G,L).
-#show bench_true/1.
-"""
-
-
-# -- measurements (run in a child process) ---------------------------------------------
-
-
-def emit(**fields: object) -> None:
-    print(json.dumps(fields), flush=True)
-
-
-def lp_size(ctl: object) -> dict[str, int]:
-    """Atoms and rules grounded so far: clingo's ``statistics['problem']['lp']`` (accumulated
-    over all steps of a multi-shot solver; filled once solving has started)."""
-    lp = ctl.statistics["problem"]["lp"]
-    return {"atoms": int(lp["atoms"]), "rules": int(lp["rules"])}
-
-
-class GroundCount:
-    """A clingo observer: the rules and distinct atoms the grounder outputs, and whether
-    it output a contradiction (an empty integrity constraint: no plan, found by grounding)."""
-
-    def __init__(self) -> None:
-        self.rules = 0
-        self.atoms: set[int] = set()
-        self.contradiction = False
-
-    def rule(self, choice: bool, head: list[int], body: list[int]) -> None:
-        self.rules += 1
-        self.atoms.update(head)
-        self.atoms.update(abs(lit) for lit in body)
-        self.contradiction |= not (choice or head or body)
-
-    def weight_rule(self, choice: bool, head: list[int], lower: int, body: list) -> None:
-        self.rules += 1
-        self.atoms.update(head)
-        self.atoms.update(abs(lit) for lit, _ in body)
-
-
-def one_shot_size(facts: str, horizon: int, consts: dict[str, int]) -> dict:
-    """The ground size of the one-shot program at ``horizon`` (a separate Control).
-
-    Counted by an observer: clasp's lp statistics are not reliable here (0 atoms once the
-    program is found inconsistent while it is read in, and inflated near that point)."""
-    from hapx.solver import encodings
-    from hapx.solver.solve import Solver
-
-    start = time.perf_counter()
-    ctl = Solver({"horizon": horizon, **consts}, defaults=False).ctl
-    count = GroundCount()
-    ctl.register_observer(count)
-    ctl.load(str(encodings.BASE))
-    ctl.add("base", [], facts)
-    ctl.ground([("base", [])])
-    return {
-        "atoms": len(count.atoms),
-        "rules": count.rules,
-        "ground_s": time.perf_counter() - start,
-        "grounder_unsat": count.contradiction,
-    }
-
-
-@contextmanager
-def planners_made() -> Iterator[list]:
-    """Record the ``hapx.solver.multishot.Planner`` objects that the one-shot planner's
-    ``plan()`` (hapx.planning.oneshot, which looks the class up in its own module)
-    creates meanwhile."""
-    from hapx.planning import oneshot as multishot
-
-    made: list = []
-    original = multishot.Planner
-
-    class Recording(original):
-        def __init__(self, *args: object, **kwargs: object) -> None:
-            super().__init__(*args, **kwargs)
-            made.append(self)
-
-    multishot.Planner = Recording
-    try:
-        yield made
-    finally:
-        multishot.Planner = original
-
-
-def plan_consts(k: int, weak: bool) -> dict[str, int]:
-    return {"max_branch": k, "strong_goals": 0 if weak else 1}
-
-
-def window_options(window: int) -> list[str]:
-    return [] if window == -1 else ["-c", f"past_window={window}"]
-
-
-def job_plan(
-    domain: str, problem: str, k: int, max_horizon: int, weak: bool = False, window: int = -1
-) -> None:
-    """Iterative deepening to the first plan; the ground size is the planner's own."""
-    from hapx import api
-
-    start = time.perf_counter()
-    with planners_made() as made:
-        plan = api.plan_problem(
-            domain,
-            problem,
-            max_horizon=max_horizon,
-            max_branch=k,
-            weak=weak,
-            time_limit=TIME_LIMIT,
-            options=window_options(window),
-        )
-    size = lp_size(made[-1].ctl) if made and made[-1].query is not None else {}
-    emit(
-        status=plan["status"],
-        horizon=plan["horizon"],
-        leaves=len(plan.get("leaves", [])),
-        actions=plan.get("actions"),
-        time_s=time.perf_counter() - start,
-        **size,
-    )
-
-
-def job_size(domain: str, problem: str, k: int, horizon: int, weak: bool, window: int) -> None:
-    """Only the one-shot ground size at a fixed horizon."""
-    from hapx import api
-
-    facts = api.translate(domain, problem)
-    emit(**one_shot_size(facts, horizon, plan_consts(k, weak) | {"past_window": window}))
-
-
-def job_config(domain: str, problem: str, narrative: str, horizon: int, options: list) -> None:
-    """One shot with a narrative (what a re-plan solves), first model, given clingo options."""
-    from hapx import api
-    from hapx.solver import encodings, multishot
-
-    facts = api.translate(domain, problem) + narrative
-    consts = {"max_branch": 7, "strong_goals": 0, "max_actions": 1}
-    start = time.perf_counter()
-    found = multishot.solve_raw(
-        facts,
-        horizon,
-        encodings.encoding_files(["hapx_base", "online", "explain"]),
-        consts,
-        options,
-        limit=1,
-    )
-    emit(status="plan" if found else "no-plan", time_s=time.perf_counter() - start)
-
-
-def job_horizon(domain: str, problem: str, k: int, horizon: int, weak: bool) -> None:
-    """The one-shot ground size at a fixed horizon, then ``oneshot.solve_models`` there."""
-    from hapx import api
-    from hapx.planning import oneshot
-
-    facts = api.translate(domain, problem)
-    consts = plan_consts(k, weak)
-    emit(**one_shot_size(facts, horizon, consts))
-    start = time.perf_counter()
-    models = oneshot.solve_models(facts, horizon, limit=1, consts=consts)
-    emit(status="plan" if models else "no-plan", time_s=time.perf_counter() - start)
-
-
-def job_online(
-    domain: str,
-    problem: str,
-    world: str,
-    k: int,
-    max_horizon: int,
-    budget: float,
-    max_actions: int = 0,
-    from_scratch: bool = False,
-    timed: bool | None = None,
-    window: int = -1,
-) -> None:
-    """One run of the online controller against a simulated world."""
-    from hapx import api
-    from hapx.control.settings import Settings
-    from hapx.control.tree_control import Controller
-    from hapx.worlds.world import SimulatedWorld
-
-    facts = api.translate(domain, problem)
-    settings = Settings(
-        max_horizon=max_horizon,
-        max_branch=k,
-        max_actions=max_actions,
-        budget=budget,
-        from_scratch=from_scratch,
-        timed=timed,
-        past_window=window,
-    )
-    start = time.perf_counter()
-    ctl = Controller(facts, SimulatedWorld(facts, world), settings)
-    final = ctl.run()
-    plans = [e for e in ctl.events if e["event"] == "plan"]
-    emit(
-        goal=final["event"] == "goal",
-        reason=final.get("reason", ""),
-        actions=[e["action"] for e in ctl.events if e["event"] == "exec"],
-        replan_ms=ctl.replan_ms,
-        decision_ms=ctl.decision_ms,
-        first_plan_ms=plans[0]["ms"] if plans else None,
-        horizons=[e["horizon"] for e in plans],
-        time_s=time.perf_counter() - start,
-        arrived=final.get("start"),
-        timed=ctl.timed,
-    )
-
-
-def job_path_online(
-    domain: str,
-    problem: str,
-    world: str,
-    max_horizon: int,
-    budget: float,
-    max_actions: int = 0,
-    window: int = -1,
-    goals: list[str] | None = None,
-    max_steps: int = 0,
-    schedule: str = "shortest",
-    options: list[str] | None = None,
-    rolling: bool | None = None,
-    act_seconds: float = 0.0,
-    spans: bool = True,
-    ahead: int | None = None,
-    merge_still: bool = True,
-    hints: bool = True,
-) -> None:
-    """One run of the path controller (hapx.control.path_control) against a simulated world
-    (``act_seconds``: each step takes that long; the controller plans while acting;
-    ``spans``, ``ahead`` (None: the default), ``merge_still``, ``hints``: Settings')."""
-    from hapx import api
-    from hapx.control.path_control import OnlineController
-    from hapx.control.settings import Settings
-    from hapx.solver.solve import TOTALS
-    from hapx.worlds.world import SimulatedWorld
-
-    facts = api.translate(domain, problem)
-    settings = Settings(
-        max_horizon=max_horizon,
-        max_actions=max_actions,
-        budget=budget,
-        past_window=window,
-        max_steps=max_steps,
-        options=options or (),
-        merge_still=merge_still,
-        hints=hints,
-        spans=spans,
-        **({} if ahead is None else {"ahead": ahead}),
-    )
-    TOTALS.reset()
-    start = time.perf_counter()
-    ctl = OnlineController(facts, SimulatedWorld(facts, world, act_seconds=act_seconds),
-                           settings, goals=goals or (),
-                           schedule=schedule, rolling=rolling)
-    final = ctl.run()
-    plans = [e for e in ctl.events if e["event"] == "plan"]
-    emit(
-        goal=final["event"] == "goal",
-        reason=final.get("reason", ""),
-        actions=[e["action"] for e in ctl.events if e["event"] == "exec"],
-        events=[
-            e for e in ctl.events if e["event"] in ("postdicted", "explained", "goal", "failed")
-        ],
-        replan_ms=ctl.replan_ms,
-        decision_ms=ctl.decision_ms,
-        step_ms=ctl.step_ms,
-        first_plan_ms=plans[0]["ms"] if plans else None,
-        horizons=[e["horizon"] for e in plans],
-        goals_reached=sum(1 for e in ctl.events if e["event"] == "goal"),
-        time_s=time.perf_counter() - start,
-        window=ctl.window,
-        rolling=ctl.rolling_ok,
-        ground_s=TOTALS.ground_ms / 1000,  # every grounder call of the run
-        solve_s=TOTALS.solve_ms / 1000,  # every solve of the run
-        update_s=sum(ctl.update_ms) / 1000,  # the state updates, grounding and solving
-    )
-
-
-def job_expand(domain: str, problem: str, max_horizon: int) -> None:
-    """A strong plan by expansion (hapx.planning.expand), then its one-shot check, timed apart."""
-    from hapx import api
-    from hapx.planning import expand
-
-    start = time.perf_counter()
-    facts = api.translate(domain, problem)
-    found = expand.expand(facts, max_horizon=max_horizon, time_limit=TIME_LIMIT)
-    expanded = time.perf_counter() - start
-    s = found.stats
-    fields = dict(status=found.status, time_s=expanded, paths=s.paths, failed=s.failed,
-                  memo=s.memo_hits, parallel=s.parallel, window=found.window)
-    if found.tree is None:
-        emit(**fields)
-        return
-    occ, splits = expand.assemble(found.tree)
-    depth = found.tree.depth
-    emit(**fields, leaves=found.tree.leaves, depth=depth, actions=len(occ),
-         pieces=len(expand._pieces(found.tree, depth, expand.PIECE_LEAVES)))
-    began = time.perf_counter()
-    try:  # as plan_strong checks it: in pieces, in the pool
-        plan = expand.check_split(facts, found.tree, depth, found.window)
-        checked = "passed" if plan["status"] == "plan" else plan["status"]
-    except expand.ExpansionError as err:
-        checked = f"FAILED: {err}"
-    emit(checked=checked, check_s=time.perf_counter() - began,
-         total_s=time.perf_counter() - start)
-
-
-def job_ground(domain: str, problem: str, max_actions: int) -> None:
-    """The first path plan's program (rolling.lp, window 2) at the plan's horizon: its
-    slices ground one call each, all in one call (a step(t) instance each, and one
-    upto(hi) instance: Planner.extend's first call), and the same encodings ground
-    one-shot (``-c horizon``); CPU milliseconds of the grounder, and the slice times."""
-    from hapx import api
-    from hapx.planning.explain import without_goals
-    from hapx.planning.paths import ROLLING_ENCODINGS, RollingPlanner, reachability
-    from hapx.planning.state import rolling_consts, update
-    from hapx.solver.encodings import encoding_files
-    from hapx.solver.multishot import Planner
-    from hapx.solver.solve import Solver
-
-    facts = api.translate(domain, problem)
-    goalless = without_goals(facts)
-    consts = {"past_window": 2, "max_actions": max_actions, "exo_mod": 10, "max_exo": -1}
-    state = update(goalless, None, [], 0, consts).state
-    found = RollingPlanner(goalless, 2, consts, ()).plan(
-        state, max_horizon=60, goal=reachability(facts).goal)
-    horizon = found.plan.horizon + 2  # the rolling program's steps: the present is 2
-    all_consts = {**rolling_consts(consts, 2), "show_past": 0}
-
-    def cpu() -> float:
-        return time.process_time() * 1000
-
-    one_by_one = Planner(goalless, encoding_files(ROLLING_ENCODINGS), all_consts, (),
-                         spans=False)
-    slices = []
-    for t in range(2, horizon + 1):  # the first slice is the present, step 2
-        began = cpu()
-        one_by_one.extend(t)
-        slices.append(cpu() - began)
-    # the first slice and a step(t) instance each, in one call
-    together = Planner(goalless, encoding_files(ROLLING_ENCODINGS), all_consts, (),
-                       spans=False)
-    began = cpu()
-    together.extend(horizon)
-    one_call = cpu() - began
-    spanned = Planner(goalless, encoding_files(ROLLING_ENCODINGS), all_consts, ())
-    began = cpu()
-    spanned.extend(horizon)  # one upto(horizon) instance (the default)
-    span = cpu() - began
-    oneshot = Solver({**all_consts, "horizon": horizon})
-    oneshot.load(encoding_files(ROLLING_ENCODINGS))
-    oneshot.add(goalless)
-    began = cpu()
-    oneshot.ground()
-    emit(horizon=horizon, slices=[round(x, 1) for x in slices], one_call=one_call,
-         span=span, oneshot=cpu() - began)
-
-
-JOBS: dict[str, Callable[..., None]] = {
-    "ground": job_ground,
-    "expand": job_expand,
-    "path_online": job_path_online,
-    "plan": job_plan,
-    "horizon": job_horizon,
-    "size": job_size,
-    "config": job_config,
-    "online": job_online,
-}
-
-
-def child_main(spec: str) -> int:
-    resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT, MEMORY_LIMIT))
-    job = json.loads(spec)
-    try:
-        JOBS[job.pop("job")](**job)
-    except Exception as exc:  # recorded per instance, the run goes on
-        emit(error=f"{type(exc).__name__}: {exc}".strip())
-    return 0
-
-
-# -- the parent: child processes, sampling, sections ---------------------------------
-
-
-def run_child(job: dict, timeout: float) -> dict:
-    """Run one job in a child process; its JSON lines merged, plus peak RSS and wall time."""
-    import subprocess
-    import tempfile
-    import threading
-    # this file imported as a module, not run as a script: a script is compiled anew at
-    # every start (~20 ms for this one), a module is read from its byte code
-    here = str(Path(__file__).resolve().parent)
-    # it ends as the hapx command does (hapx.cli.exit_now: no teardown of the solvers)
-    cmd = [sys.executable, "-c",
-           f"import sys; sys.path.insert(0, {here!r}); import run; "
-           "from hapx.cli import exit_now; exit_now(run.child_main(sys.argv[1]))",
-           json.dumps(job)]
-    start = time.perf_counter()
-    with tempfile.TemporaryFile("w+") as out, tempfile.TemporaryFile("w+") as err:
-        proc = subprocess.Popen(cmd, stdout=out, stderr=err, text=True)
-        # a blocking wait (a poll every 50 ms would add 25 ms to the wall time on
-        # average); a timer kills the child at its time-out
-        timed_out = threading.Event()
-
-        def kill() -> None:
-            timed_out.set()
-            proc.kill()
-
-        timer = threading.Timer(timeout, kill)
-        timer.start()
-        try:
-            _, status, usage = os.wait4(proc.pid, 0)
-        finally:
-            timer.cancel()
-        killed = timed_out.is_set()
-        proc.returncode = os.waitstatus_to_exitcode(status)
-        out.seek(0)
-        err.seek(0)
-        result: dict = {}
-        for line in out:
-            if line.startswith("{"):
-                result.update(json.loads(line))
-        stderr = err.read().strip()
-    result["rss_mb"] = usage.ru_maxrss / 1024  # this child's peak (wait4)
-    result["cpu_s"] = usage.ru_utime + usage.ru_stime  # this child's CPU time (wait4)
-    result["wall_s"] = time.perf_counter() - start
-    if killed:
-        result["killed"] = f"killed after {timeout:.0f} s"
-    elif proc.returncode != 0 and "error" not in result:
-        result["error"] = f"exit {proc.returncode}: {stderr.splitlines()[-1] if stderr else ''}"
-    return result
-
-
-def sample_states(facts: str, count: int) -> list[list[str]]:
-    """Up to ``count`` distinct true initial states allowed by init/oneof/orClause:
-    random models of STATE_PROGRAM (clasp with random decisions and signs)."""
-    from hapx.solver.solve import Solver
-
-    states: list[list[str]] = []
-    for seed in range(1, 10 * count + 1):
-        opts = [f"--seed={seed}", "--rand-freq=1", "--sign-def=rnd"]
-        solver = Solver(given_options=opts, models=1, defaults=False)
-        solver.add(facts + STATE_PROGRAM)
-        solver.ground()
-        res = solver.solve()
-        if not res.found:
-            break
-        state = sorted(str(s.arguments[0]) for s in res.atoms)
-        if state not in states:
-            states.append(state)
-        if len(states) == count:
-            break
-    return states
-
-
-def parallel(jobs: list[tuple[dict, float]], workers: int) -> list[dict]:
-    from concurrent.futures import ThreadPoolExecutor
-    with ThreadPoolExecutor(max_workers=workers) as pool:
-        return list(pool.map(lambda jt: run_child(*jt), jobs))
-
-
-def outcome(r: dict) -> str:
-    return r.get("error") or r.get("killed") or r.get("status", "?")
-
-
-def fmt(value: object, digits: int = 1) -> str:
-    if value is None:
-        return "–"
-    if isinstance(value, float):
-        return f"{value:.{digits}f}"
-    if isinstance(value, int):
-        return f"{value:,}"
-    return str(value)
-
-
-def table(header: list[str], rows: list[list[object]]) -> str:
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    lines += ["| " + " | ".join(fmt(v).replace("|", "\\|") for v in row) + " |" for row in rows]
-    return "\n".join(lines)
-
-
-def instances(quick: bool) -> list[Path]:
-    names = ["blocks2", "blocks3"] if quick else sorted(BRANCHES)
-    return [CONTINGENT / n for n in names]
 
 
 def section_offline(args: argparse.Namespace) -> str:
@@ -714,36 +211,6 @@ def horizon_jobs(quick: bool) -> list[tuple[str, int, dict]]:
     return out
 
 
-def plot(path: Path, title: str, xlabel: str, series: dict[str, list[dict]], x: str) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, (ax_t, ax_g) = plt.subplots(1, 2, figsize=(11, 4.2))
-    for name, rows in series.items():
-        xs = [r[x] for r in rows]
-        done = [(r[x], r["time_s"]) for r in rows if r.get("status") == "plan"]
-        cut = [(r[x], r.get("time_s") or r["wall_s"]) for r in rows if r.get("status") != "plan"]
-        line = ax_t.plot(*zip(*done, strict=True), "o-", label=f"{name}: plan")[0] if done else None
-        if cut:
-            color = line.get_color() if line else None
-            ax_t.plot(*zip(*cut, strict=True), "x", ms=9, color=color, label=f"{name}: none")
-        for key, style in (("atoms", "o-"), ("rules", "s--")):
-            pts = [(xv, r[key]) for xv, r in zip(xs, rows, strict=True) if r.get(key)]
-            if pts:
-                ax_g.plot(*zip(*pts, strict=True), style, label=f"{name}: {key}")
-    ax_t.set(xlabel=xlabel, ylabel="time (s)", yscale="log", title="time")
-    ax_g.set(xlabel=xlabel, ylabel="ground size", yscale="log", title="ground program")
-    for ax in (ax_t, ax_g):
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
-    fig.suptitle(title)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-
-
 def section_families(args: argparse.Namespace, suffix: str) -> str:
     fam = family_jobs(args.quick)
     res = parallel([(job, TIME_LIMIT + 240) for _, _, job in fam], args.jobs)
@@ -838,11 +305,6 @@ def section_families(args: argparse.Namespace, suffix: str) -> str:
         "row divides rules per N at the largest N by rules per N at the smallest (1.00: "
         "linear in N).\n\n" + table(head_s, rows_s)
     )
-
-
-def latency(ms: list[float]) -> tuple[float | None, float | None]:
-    import statistics
-    return (statistics.median(ms), max(ms)) if ms else (None, None)
 
 
 def section_case(args: argparse.Namespace) -> str:
@@ -1382,6 +844,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--one", metavar="JSON", help=argparse.SUPPRESS)
     args = p.parse_args(argv)
     if args.one:
+        from jobs import child_main
+
         return child_main(args.one)
     chosen = [s for s in SECTIONS if s in (args.only or SECTIONS)]
     partial = args.quick or len(chosen) < len(SECTIONS)
