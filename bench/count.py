@@ -37,16 +37,16 @@ HERE = Path(__file__).resolve().parent
 
 
 def job(instance: str, state: int) -> dict:
-    """Section 0's path_online job for the case study or a sampled state (bench/run.py's
-    case_job and state_job, the same sampling)."""
+    """Section 0's path_online job for the case study or a sampled state
+    (bench/sections_paths.py's case_job and state_job, the same sampling)."""
     sys.path.insert(0, str(HERE))
     import instances
-    import run
+    import sections_paths
 
     from hapx import api
 
     if instance == "baall":
-        return run.case_job()
+        return sections_paths.case_job()
     d = instances.CONTINGENT / instance
     if not d.is_dir():
         raise SystemExit(f"count.py: no instance {d}")
@@ -54,7 +54,7 @@ def job(instance: str, state: int) -> dict:
                                                    str(d / "problem.pddl")), state)
     if len(states) < state:
         raise SystemExit(f"count.py: {instance} has {len(states)} sampled states")
-    return run.state_job(d, states[state - 1])
+    return sections_paths.state_job(d, states[state - 1])
 
 
 def main(argv: list[str] | None = None) -> int:
