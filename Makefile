@@ -48,7 +48,7 @@ check: lint test
 
 # Byte-compiled first: the bench times child processes from their start, and an
 # editable install is not compiled (nor is any module when PYTHONDONTWRITEBYTECODE is
-# set, as on the bench machine): every child would compile hapx anew (~90 ms).
+# set, as on the bench machine): every child would compile hapx anew.
 bench: venv
 	$(PY) -m compileall -q hapx translator bench
 	$(PY) bench/run.py

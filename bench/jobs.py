@@ -327,7 +327,8 @@ def job_ground(domain: str, problem: str, max_actions: int) -> None:
     one-shot (``-c horizon``); CPU milliseconds of the grounder, and the slice times."""
     from hapx import api
     from hapx.planning.explain import without_goals
-    from hapx.planning.paths import ROLLING_ENCODINGS, RollingPlanner, reachability
+    from hapx.planning.paths import ROLLING_ENCODINGS, reachability
+    from hapx.planning.rolling import RollingPlanner
     from hapx.planning.state import rolling_consts, update
     from hapx.solver.encodings import encoding_files
     from hapx.solver.multishot import Planner

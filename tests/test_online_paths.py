@@ -110,7 +110,7 @@ def test_the_door() -> None:
 
 
 def test_goals_that_arrive_while_running(monkeypatch) -> None:
-    from hapx.planning.paths import RollingPlanner
+    from hapx.planning.rolling import RollingPlanner
 
     facts = translate(*BAALL)
     world = SimulatedWorld.from_file(facts, "domains/baall/world_ok.lp")
@@ -140,7 +140,7 @@ def test_goals_that_arrive_while_running(monkeypatch) -> None:
 def test_a_re_plan_is_not_hinted_what_was_executed(monkeypatch) -> None:
     """The case study's re-plans (d1 broken, d3 closed by Mary): each is told the
     actions executed so far for the goal, which hint.lp then does not hint."""
-    from hapx.planning.paths import RollingPlanner
+    from hapx.planning.rolling import RollingPlanner
 
     facts = translate(*BAALL)
     world = SimulatedWorld.from_file(facts, "domains/baall/world.lp")

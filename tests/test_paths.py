@@ -166,7 +166,7 @@ def test_slices_ahead_change_no_plan_length() -> None:
               suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
     @given(problems())
     def prop(gp: GenProblem) -> None:
-        from hapx.planning.paths import RollingPlanner
+        from hapx.planning.rolling import RollingPlanner
         from hapx.planning.state import update
 
         consts = {"past_window": 2}
@@ -326,7 +326,8 @@ def test_the_rolling_planner_hints_a_relaxed_plan_but_not_what_was_done() -> Non
     executed for this goal: the relaxation cannot see that doing one again tells
     nothing new, medpks010's second stain)."""
     from hapx.api import translate
-    from hapx.planning.paths import RollingPlanner, reachability
+    from hapx.planning.paths import reachability
+    from hapx.planning.rolling import RollingPlanner
     from hapx.planning.state import update
 
     facts = translate("domains/baall/domain.pddl", "domains/baall/problem.pddl")
@@ -353,7 +354,7 @@ def test_a_search_that_drops_its_hints_finds_the_same_shortest_path() -> None:
     @given(problems())
     def prop(gp: GenProblem) -> None:
         import hapx.planning.paths as paths
-        from hapx.planning.paths import RollingPlanner
+        from hapx.planning.rolling import RollingPlanner
         from hapx.planning.state import update
 
         consts = {"past_window": 2}
@@ -386,7 +387,8 @@ def test_a_goal_outside_knowable_gets_a_program_without_it(monkeypatch) -> None:
     the program without knowable/1 and plans for the whole goal, as without the
     restriction."""
     from hapx.api import translate
-    from hapx.planning.paths import RollingPlanner, reachability
+    from hapx.planning.paths import reachability
+    from hapx.planning.rolling import RollingPlanner
     from hapx.planning.state import update
 
     facts = translate("domains/baall/domain.pddl", "domains/baall/problem.pddl")

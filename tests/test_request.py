@@ -116,7 +116,8 @@ def _state_at(facts: str, step: int, consts: dict):
 
 def _paths(consts: dict, used: int = 0, step: int = 0):
     """The path plan of plan_path and of the rolling program, from ``step``."""
-    from hapx.planning.paths import RollingPlanner, plan_path
+    from hapx.planning.paths import plan_path
+    from hapx.planning.rolling import RollingPlanner
 
     facts = translate(DOMAIN, TWO)
     consts = {"past_window": 2, **consts}
@@ -242,7 +243,8 @@ def test_requests_keep_the_ladder_of_lengths() -> None:
     ``shortest`` is refused for a problem with requestable actions, and the path
     controller tries the lengths one by one there (``hinted``)."""
     from hapx.control.path_control import OnlineController
-    from hapx.planning.paths import RollingPlanner, shortest_applies
+    from hapx.planning.paths import shortest_applies
+    from hapx.planning.rolling import RollingPlanner
 
     facts = translate(DOMAIN, TWO)
     assert not shortest_applies(facts)

@@ -46,11 +46,11 @@ from hapx.planning.paths import (
     SHORTEST,
     PathPlan,
     PathResult,
-    RollingPlanner,
     plan_path,
     reachability,
     shortest_applies,
 )
+from hapx.planning.rolling import RollingPlanner
 from hapx.planning.state import (
     KnowledgeState,
     RollingUpdate,
