@@ -18,7 +18,7 @@ from typing import Any
 from hapx.model.errors import check_facts
 from hapx.model.problem import problem_of
 from hapx.planning import expand, oneshot
-from hapx.solver.encodings import encoding_files
+from hapx.solver.encodings import program
 from translator import translate_files
 
 
@@ -87,11 +87,8 @@ def plan_facts(
         )
     if past_window > 0:
         options = [*options, "-c", f"past_window={past_window}"]
-    names = ["hapx_base"]
-    if problem_of(facts).requestable:  # exogenous actions a plan may request, with their bound
-        names += ["explain", "request"]
-    if optimize:
-        names.append("quality")
+    # exogenous actions a plan may request, with their bound
+    mode = "plan-requests" if problem_of(facts).requestable else "plan"
     consts = {
         "max_branch": max_branch,
         "max_actions": max_actions,
@@ -101,7 +98,7 @@ def plan_facts(
         facts,
         horizon=horizon,
         max_horizon=max_horizon,
-        encodings=encoding_files(names),
+        encodings=program(mode, optimize=optimize),
         consts=consts,
         options=options,
         time_limit=time_limit,

@@ -31,7 +31,7 @@ import clingo
 
 from hapx.model.plan import Plan, maintenance_goals, plan_from_atoms
 from hapx.planning.deepen import deepen
-from hapx.solver.encodings import encoding_files
+from hapx.solver.encodings import program
 from hapx.solver.multishot import Planner
 
 #: Branch ids kept free beyond the current branch when re-planning (``spare_ids``).
@@ -127,10 +127,7 @@ class TreeSolver:
         self.timed = timed
         self.took = took  # (step, branch, seconds) of every executed node (hapx.control.deadlines)
         self.remaining = remaining  # seconds left of the run's budget
-        names = ["hapx_base", "online", "explain", "request"]
-        names += ["quality"] if settings.optimize else []
-        names += ["time"] if timed else []
-        self.encodings = encoding_files(names)
+        self.encodings = program("tree", optimize=settings.optimize, timed=timed)
         self.consts: dict[str, object] = {
             "max_branch": settings.max_branch,
             "max_actions": settings.max_actions,

@@ -14,7 +14,7 @@ from collections.abc import Mapping
 
 import clingo
 
-from hapx.solver.encodings import encoding_files
+from hapx.solver.encodings import program
 from hapx.solver.solve import Solver
 from translator import InputError
 
@@ -34,7 +34,7 @@ def error_atoms(facts: str, consts: Mapping[str, object] | None = None) -> list[
     """The error/1 atoms of ``facts`` with ``consts`` (encodings/errors.lp alone: every
     rule reads facts and constants, so the grounder decides them)."""
     solver = Solver(dict(consts or {}), ["--warn=none"], defaults=False)
-    solver.load(encoding_files(["errors"]))
+    solver.load(program("errors"))
     solver.add(facts)
     solver.ground()
     return sorted(s for s in solver.solve().atoms if s.match("error", 1))

@@ -17,7 +17,7 @@ import clingo
 from clingo import ast
 
 from hapx.model.problem import facts_without, problem_of
-from hapx.solver.encodings import encoding_files
+from hapx.solver.encodings import program
 from hapx.solver.multishot import solve_raw
 from hapx.solver.solve import derive_facts, facts_of
 from hapx.solver.statements import parse_statements
@@ -124,10 +124,10 @@ def explain(
     """Postdictions and optimal explanations of a narrative up to ``horizon``."""
     abnormal = abnormal_fluents(facts)
     facts = without_goals(facts)
-    names = ["hapx_base", "online", "explain", "quality"]
+    files = program("explain", optimize=True)  # quality.lp: the fewest exogenous actions
     consts = {"max_branch": max_branch, "strong_goals": 0, "max_exo": max_exo, "exo_mod": exo_mod}
     models = solve_raw(
-        facts + "\n" + narrative, horizon, encoding_files(names), consts, ["--opt-mode=optN"]
+        facts + "\n" + narrative, horizon, files, consts, ["--opt-mode=optN"]
     )
     optimal = [atoms for atoms, is_opt in models if is_opt] or [m for m, _ in models[-1:]]
     if not optimal:

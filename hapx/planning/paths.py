@@ -33,11 +33,11 @@ from hapx.planning.state import (
     parse_term,
 )
 from hapx.solver.atoms import shown_atoms
-from hapx.solver.encodings import encoding_files
+from hapx.solver.encodings import MODES, program
 from hapx.solver.multishot import Planner, SolveResult
 
-PATH_ENCODINGS = ("hapx_base", "path", "state", "request", "pathexo")
-ROLLING_ENCODINGS = (*PATH_ENCODINGS, "rolling", "hint")
+PATH_ENCODINGS = MODES["path"]
+ROLLING_ENCODINGS = MODES["rolling-path"]
 #: A solve that follows the hints for this many conflicts without ending goes on
 #: without them (hint.lp's hinting/0 off; what it learnt is kept): a relaxed plan can
 #: mislead a long search, above all the proof that a length has no path.
@@ -187,7 +187,7 @@ def state_planner(
     }
     return Planner(
         facts,
-        encoding_files((*PATH_ENCODINGS, "goalstep") if shortest else PATH_ENCODINGS),
+        program("path", shortest=shortest),
         all_consts,
         options,
         extra_program=f"{state.facts()}{exo_used_atom(consts, exo_used)}.\n{extra}",

@@ -17,7 +17,6 @@ import clingo
 
 from hapx.planning.paths import (
     AHEAD,
-    ROLLING_ENCODINGS,
     SHORTEST,
     PathResult,
     check_shortest,
@@ -31,7 +30,7 @@ from hapx.planning.paths import (
     shortest_applies,
 )
 from hapx.planning.state import KnowledgeState, rolling_consts, state_externals, switch_externals
-from hapx.solver.encodings import encoding_files
+from hapx.solver.encodings import program
 from hapx.solver.multishot import Planner
 
 
@@ -69,7 +68,7 @@ class RollingPlanner:
         self.shortest = shortest
         self.consts = dict(consts or {})
         self._program = (
-            encoding_files((*ROLLING_ENCODINGS, "goalstep") if shortest else ROLLING_ENCODINGS),
+            program("rolling-path", shortest=shortest),
             {**rolling_consts(consts, window), "show_past": 0, "fixed_past": 0},
             tuple(options),
         )

@@ -31,19 +31,19 @@ from hapx.model.literal import complement
 from hapx.model.problem import problem_of
 from hapx.planning.explain import plain_facts
 from hapx.solver.atoms import shown_atoms
-from hapx.solver.encodings import encoding_files
+from hapx.solver.encodings import MODES, encoding_files
 from hapx.solver.multishot import Planner
 from hapx.solver.solve import TOTALS, facts_of
 
 #: The encodings of a state update.
-UPDATE_ENCODINGS = ("hapx_base", "online", "explain", "state", "path", "update", "request")
-ROLLING_UPDATE = (*UPDATE_ENCODINGS, "rolling")
+UPDATE_ENCODINGS = MODES["update"]
+ROLLING_UPDATE = MODES["rolling-update"]
 #: The encodings of the initial state's update (step 0, nothing before it): no earlier
 #: step to abduce an exogenous action at (explain.lp), to sense at (path.lp) or to
 #: request one at (request.lp), and no state to start from (state.lp).  The same state
 #: as UPDATE_ENCODINGS give (tests/test_initial_update.py), in less time (fewer rules
 #: to ground and solve).
-INITIAL_ENCODINGS = ("hapx_base", "online", "update")
+INITIAL_ENCODINGS = MODES["initial"]
 
 
 @dataclass(frozen=True)

@@ -41,7 +41,7 @@ import clingo
 from hapx.model.plan import Plan, no_plan, plan_from_atoms
 from hapx.model.problem import facts_without, problem_of
 from hapx.planning.deepen import deepen
-from hapx.solver.encodings import encoding_files
+from hapx.solver.encodings import program
 from hapx.solver.solve import PLAN, Solver
 
 TIME_BOUNDS = ("max", "min")
@@ -202,8 +202,7 @@ def plan_timed(
         raise ValueError(f"time_bound must be one of {TIME_BOUNDS}, not {time_bound!r}")
     if minimize_makespan is None:
         minimize_makespan = optimize
-    names = ["hapx_base", "quality", "time"] if optimize else ["hapx_base", "time"]
-    encodings = encoding_files(names)
+    encodings = program("plan", optimize=optimize, timed=True)
     consts = {
         "max_branch": max_branch,
         "max_actions": max_actions,
@@ -245,7 +244,7 @@ def plan_timed(
         )
         if diagnose and last is not None:
             free = facts_without(facts, [("deadline", 2)])
-            plain = encoding_files(["hapx_base", "time"])  # the fastest, quality aside
+            plain = program("plan", timed=True)  # the fastest, quality aside
             check = TimedSolver(free, last, plain, consts, options).solve(True, deadline)
             if check.status == "plan":
                 result["reason"] += (

@@ -55,7 +55,7 @@ from typing import NamedTuple
 from clingo import ast
 from clingo.symbol import SymbolType
 
-from hapx.solver.encodings import encoding_files
+from hapx.solver.encodings import MODES, encoding_files
 
 TIME = "time"
 #: The parts of the incremental form (an encoding may not name its own so).
@@ -487,9 +487,9 @@ def incremental_program(files: Sequence[str], incmode: bool = False,
 #: read (``make docs`` writes them, tests/test_multishot.py checks they are current):
 #: name -> the encodings, as hapx loads them for that purpose.
 COMMITTED = {
-    "hapx_base": ("hapx_base",),
-    "paths": ("hapx_base", "path", "state", "request", "pathexo"),
-    "update": ("hapx_base", "online", "explain", "state", "path", "update", "request"),
+    "hapx_base": MODES["plan"],
+    "paths": MODES["path"],
+    "update": MODES["update"],
 }
 
 
