@@ -9,16 +9,16 @@
 4. ``HapxController``: the door example online, the door working or broken, and two
    doors, the first broken.
 
-UP 1.3's PDDLReader cannot read medpks010 as it is (actions without ``:parameters``,
-the undeclared types ILLNESS and STAIN, the action and the predicate both named
-``stain``): ``up_problem`` adds ``:parameters ()`` and ``(:types ILLNESS STAIN)`` to the
-text and lets UP's environment accept the shared name.  The door example (weak goal,
-open world) is built with UP's API (``door_problem``).
+UP 1.3's PDDLReader cannot read medpks010 and colorballs2-2 as they are (actions
+without ``:parameters``, types used but never declared, an action named as a
+predicate): ``up_problem`` reads the text that tests/up_cases.py fixes and lets UP's
+environment accept the shared name.  The door example (weak goal, open world) is built
+with UP's API (``door_problem``).  colorballs2-2 and wumpus05 take too long for this
+file; bench/up_bench.py runs them through the engine and judges their plans.
 """
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 
 import clingo
@@ -47,14 +47,18 @@ import hapx.up as hapx_up
 from hapx.api import translate
 from tests import reference
 from tests.reference import check_plan, failure_message
+from tests.up_cases import ROOT, SHARED_NAMES, bench, judge_problem, pddl_text, to_spec
 
-ROOT = Path(__file__).resolve().parents[1]
-CONTINGENT = ROOT.parent / "shared" / "benchmarks" / "contingent"
-if not CONTINGENT.is_dir():
-    CONTINGENT = Path("/work/shared/benchmarks/contingent")
 DOOR = (str(ROOT / "domains/door/domain.pddl"), str(ROOT / "domains/door/problem.pddl"))
-BENCHMARKS = ("blocks2", "unix1", "medpks010", "doors5")
+#: the shared benchmarks that ``hapx plan`` solves within a few seconds
+BENCHMARKS = ("blocks2", "blocks3", "unix1", "medpks010", "doors5")
+#: every shared benchmark UP 1.3's reader reads (wumpus10 puts :constants after
+#: :predicates, which its grammar does not allow)
+READABLE = (*BENCHMARKS, "colorballs2-2", "wumpus05", "localize5", "doors15")
 REFERENCE_MAX = reference.MAX_FLUENTS  # the reference enumerates 2**fluents worlds
+#: fixes of the text for UP's reader: medpks010 10 ``:parameters ()`` and its types,
+#: colorballs2-2 the type gar
+FIXES = {"medpks010": 11, "colorballs2-2": 1}
 
 
 @pytest.fixture(autouse=True)
@@ -63,28 +67,15 @@ def quiet_credits(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(get_environment(), "credits_stream", None)
 
 
-def bench(name: str) -> tuple[str, str]:
-    d = CONTINGENT / name
-    return str(d / "domain.pddl"), str(d / "problem.pddl")
-
-
 def up_problem(name: str, monkeypatch: pytest.MonkeyPatch) -> tuple[ContingentProblem, int]:
     """The benchmark read by UP's PDDLReader, and how many fixes its text needed."""
-    domain_file, problem_file = bench(name)
-    domain = Path(domain_file).read_text()
-    fixed = 0
-    domain, n = re.subn(r"(\(:action\s+[^\s()]+)(\s+)(?=:precondition|:effect|:observe)",
-                        r"\1 :parameters ()\2", domain, flags=re.I)
-    fixed += n
-    if name == "medpks010":  # types used, never declared; an action named as a predicate
-        domain, n = re.subn(r"(\(:requirements[^)]*\))", r"\1\n(:types ILLNESS STAIN)",
-                            domain, count=1)
-        fixed += n
+    domain, problem_text, fixed = pddl_text(name)
+    if name in SHARED_NAMES:  # an action named as a predicate
         monkeypatch.setattr(get_environment(), "error_used_name", False)
         with pytest.warns(UserWarning, match="Name stain already defined"):
-            problem = PDDLReader().parse_problem_string(domain, Path(problem_file).read_text())
+            problem = PDDLReader().parse_problem_string(domain, problem_text)
     else:
-        problem = PDDLReader().parse_problem_string(domain, Path(problem_file).read_text())
+        problem = PDDLReader().parse_problem_string(domain, problem_text)
     assert isinstance(problem, ContingentProblem)
     return problem, fixed
 
@@ -125,72 +116,12 @@ def door_problem(doors: int = 1) -> tuple[ContingentProblem, dict]:
     return p, names | {"inside": inside}
 
 
-# -- judging: the reference, with the worlds of the open fluents only ------------------
-
-
-def judge_problem(facts: str, monkeypatch: pytest.MonkeyPatch) -> reference.Problem:
-    """reference.Problem of the facts.  Its worlds are enumerated over the fluents that
-    init/1 leaves open (the same worlds as ``Problem.worlds``, which enumerates every
-    fluent and so allows at most MAX_FLUENTS of them: doors5 and medpks010 have more)."""
-    monkeypatch.setattr(reference, "MAX_FLUENTS", 10_000)
-    problem = reference.Problem.from_facts(facts)
-    fixed = dict(problem.init)
-    free = [i for i in range(len(problem.fluents)) if i not in fixed]
-    assert len(free) <= 16, free
-    base = sum(1 << i for i, v in fixed.items() if v)
-    worlds = []
-    for bits in range(1 << len(free)):
-        state = base | sum(1 << f for j, f in enumerate(free) if bits >> j & 1)
-        if problem.groups_hold(state):
-            worlds.append(state)
-    problem._worlds = worlds
-    return problem
+# -- judging: the reference, with the worlds of tests/up_cases.py -------------------------
 
 
 def judge(problem: reference.Problem, plan: dict) -> None:
     report = check_plan(problem, plan)
     assert report.ok, failure_message(problem, plan, report, report.violations)
-
-
-def to_spec(plan: ContingentPlan, mapping: hapx_up.UPFacts) -> dict:
-    """The SPEC §3 plan object of a ContingentPlan: a node is an occurrence at the step
-    of its depth; a node with labelled children splits: the child labelled with the
-    value false goes to a new branch (literal neg(F)), the other stays.  Every branch
-    is a goal leaf (strong goals)."""
-    term_of = {(a.name, tuple(o.name for o in objs)): term
-               for term, (a, objs) in mapping.actions.items()}
-    occurrences: list[dict] = []
-    branches: list[dict] = []
-    ids = [0]
-
-    def walk(node, b: int, t: int) -> None:
-        ai = node.action_instance
-        key = (ai.action.name, tuple(p.object().name for p in ai.actual_parameters))
-        occurrences.append({"action": term_of[key], "step": t, "branch": b})
-        labelled = [(obs, child) for obs, child in node.children if obs]
-        plain = [child for obs, child in node.children if not obs]
-        assert not (labelled and plain) and len(plain) <= 1 and len(labelled) <= 2
-        if labelled:
-            (fluent,) = {f for obs, _ in labelled for f in obs}
-            ids[0] += 1
-            child_id = ids[0]
-            branches.append({"step": t, "parent": b, "child": child_id,
-                             "literal": f"neg({mapping.hapx_literal(fluent)})"})
-            for obs, child in labelled:
-                walk(child, b if obs[fluent].bool_constant_value() else child_id, t + 1)
-        elif plain:
-            walk(plain[0], b, t + 1)
-
-    if plan.root_node is not None:
-        walk(plan.root_node, 0, 0)
-    return {
-        "status": "plan",
-        "horizon": 1 + max((o["step"] for o in occurrences), default=-1),
-        "occurrences": occurrences,
-        "branches": branches,
-        "leaves": [{"branch": b, "goal": True} for b in range(ids[0] + 1)],
-        "knowledge": [],
-    }
 
 
 # -- 1. the benchmarks through OneshotPlanner ------------------------------------------
@@ -201,7 +132,7 @@ def test_benchmark_plans_from_the_engine_are_sound(
     name: str, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     problem, fixed = up_problem(name, monkeypatch)
-    assert fixed == (11 if name == "medpks010" else 0)  # 10 :parameters, 1 :types
+    assert fixed == FIXES.get(name, 0)
     with OneshotPlanner(name="hapx") as planner:
         assert isinstance(planner, hapx_up.HapxPlanner)
         result = planner.solve(problem)
@@ -215,7 +146,7 @@ def test_benchmark_plans_from_the_engine_are_sound(
     assert len(spec["occurrences"]) == len(internal["occurrences"]) == internal["actions"]
     assert len(spec["branches"]) == len(internal["branches"])
     assert len(spec["leaves"]) == len(internal["leaves"]) == int(result.metrics["leaves"])
-    judged = judge_problem(mapping.facts, monkeypatch)
+    judged = judge_problem(mapping.facts)
     if len(judged.fluents) <= REFERENCE_MAX:  # the reference's own worlds
         assert judged._worlds == reference.Problem.from_facts(mapping.facts).worlds()
     assert len(judged.worlds()) >= 2
@@ -223,9 +154,25 @@ def test_benchmark_plans_from_the_engine_are_sound(
     judge(judged, internal)  # and hapx's plan object, its knowledge included
     assert len(internal["knowledge"]) > 0
     # a leaf per class of worlds the sensing tells apart (bench/RESULTS.md, section 6)
-    leaves = {"blocks2": 2, "unix1": 4, "medpks010": 11, "doors5": 25}
+    leaves = {"blocks2": 2, "blocks3": 2, "unix1": 4, "medpks010": 11, "doors5": 25}
     assert len(spec["leaves"]) == leaves[name]
     assert spec["horizon"] <= internal["horizon"] == int(result.metrics["horizon"]) <= 40
+
+
+@pytest.mark.parametrize("name", [*BENCHMARKS, "colorballs2-2", "wumpus05"])
+def test_the_judges_worlds_are_the_initial_states(name: str) -> None:
+    """up_cases.worlds finds the initial states the reference's own enumeration finds
+    (where it can run: at most MAX_FLUENTS fluents), and as many as clingo finds for
+    the same init, oneof and orClause facts (bench/run.py's STATE_PROGRAM, all models)."""
+    facts = translate(*bench(name))
+    judged = judge_problem(facts)
+    if len(judged.fluents) <= REFERENCE_MAX:
+        assert judged.worlds() == reference.Problem.from_facts(facts).worlds()
+    counts = {"blocks2": 2, "blocks3": 2, "unix1": 4, "medpks010": 11, "doors5": 25,
+              "colorballs2-2": 256, "wumpus05": 216}
+    assert len(judged.worlds()) == counts[name]
+    assert all(judged.groups_hold(w) and all(judged.holds(w, lt) for lt in judged.init)
+               for w in judged.worlds())
 
 
 def test_the_engine_is_found_by_kind_and_takes_options(
@@ -351,7 +298,7 @@ def canonical(facts: str) -> set[str]:
     return out
 
 
-@pytest.mark.parametrize("name", [*BENCHMARKS, "door"])
+@pytest.mark.parametrize("name", [*READABLE, "door"])
 def test_facts_from_up_objects_are_the_translators(
     name: str, monkeypatch: pytest.MonkeyPatch
 ) -> None:
@@ -360,12 +307,15 @@ def test_facts_from_up_objects_are_the_translators(
         mine = hapx_up.UPFacts(problem, weak=True).facts  # the file's goal is weak
         theirs = translate(*DOOR)
     else:
-        problem, _ = up_problem(name, monkeypatch)
+        problem, fixed = up_problem(name, monkeypatch)
+        assert fixed == FIXES.get(name, 0)
         mine = hapx_up.UPFacts(problem).facts
         theirs = translate(*bench(name))
     assert canonical(mine) == canonical(theirs)
     assert set(mine.splitlines()) == set(theirs.splitlines())  # the same EP numbers too
-    counts = {"door": 11, "blocks2": 138, "unix1": 465, "medpks010": 163, "doors5": 901}
+    counts = {"door": 11, "blocks2": 138, "blocks3": 429, "unix1": 465, "medpks010": 163,
+              "doors5": 901, "colorballs2-2": 490, "wumpus05": 1324, "localize5": 624,
+              "doors15": 9301}
     assert len(set(mine.splitlines())) == counts[name]
 
 
@@ -514,7 +464,7 @@ def test_ups_own_logistic_conf_solves(monkeypatch: pytest.MonkeyPatch) -> None:
     assert internal is not None and mapping is not None
     assert all(leaf["goal"] for leaf in internal["leaves"])
     spec = to_spec(result.plan, mapping)
-    judged = judge_problem(mapping.facts, monkeypatch)
+    judged = judge_problem(mapping.facts)
     assert len(judged.worlds()) == 8  # three packages, each in one of two places
     judge(judged, spec)
     judge(judged, internal)
