@@ -22,9 +22,10 @@ engine option ``weak`` is set (``goal/1``: known in at least one leaf).
 Engine options (``OneshotPlanner(name="hapx", params={...})``): ``max_horizon``
 (default 40), ``horizon`` (exactly this one), ``weak`` (default False),
 ``max_actions`` (actions per step, default 1: UP's plan nodes are sequential; 0 = no
-bound, the actions of one step are then serialised, sensing first), ``max_branch``
-(splits of a one-shot/weak plan, default 7).  ``solve(problem, timeout=S)`` bounds the
-search (hapx's ``time_limit``).
+bound: the actions of one step are then serialised in an order where none changes
+what a later one reads, and ``solve`` raises UPUsageError for a plan with a step that
+has no such order), ``max_branch`` (splits of a one-shot/weak plan, default 7).
+``solve(problem, timeout=S)`` bounds the search (hapx's ``time_limit``).
 
 The plan: every occurrence is a ``ContingentPlanNode``; a node of a sensing action at
 which the plan splits has one child per result, labelled ``{fluent: TRUE}`` (the
@@ -440,6 +441,8 @@ def plan_to_contingent(plan: dict, mapping: UPFacts) -> ContingentPlan:
 
     reads, writes = _reads_writes(mapping.facts)
 
+    done: dict[tuple[int, int], list[str]] = {}
+
     def ordered(b: int, t: int) -> list[str]:
         """The actions at step t on branch b's path, one after the other, in an order
         in which each sees the state it saw in the step: an action that changes what
@@ -447,8 +450,11 @@ def plan_to_contingent(plan: dict, mapping: UPFacts) -> ContingentPlan:
         what it senses) comes after it.  Among those free to go, the one sensing the
         split's fluent first, then the other sensing actions, then the rest (the same
         order for a split's child at the split step as for its parent).  UPUsageError
-        when no order is sound (hapx's step is parallel: plan with max_actions 1)."""
+        when no order is sound: hapx's step is parallel, and a sequence that gives
+        some action another state than the step's would be a different plan."""
         own = owner(b, t)
+        if (t, own) in done:
+            return done[(t, own)]
         split = splits.get((t, own))
         fluent = _fluent_of(split[1]) if split else None
 
@@ -467,13 +473,14 @@ def plan_to_contingent(plan: dict, mapping: UPFacts) -> ContingentPlan:
                 raise UPUsageError(
                     f"hapx: the actions {', '.join(left)} of step {t} change what each "
                     "other reads: no sequence of them means what the parallel step "
-                    "means; plan with max_actions 1")
+                    "means, so the plan has no ContingentPlan (it is planner.last_plan); "
+                    "plan with max_actions 1 for a plan of one action a step")
             out.append(free[0])
             left.remove(free[0])
-        if split is not None and out and fluent not in mapping.kps.get(out[0], ()):
-            raise UPUsageError(
-                f"hapx: at step {t} the sensing of {fluent} cannot come first (another "
-                "action of the step reads what it changes); plan with max_actions 1")
+        if split is not None and not any(fluent in mapping.kps.get(a, ()) for a in out):
+            raise UPUsageError(f"hapx: the split at step {t} of branch {own} on {fluent} "
+                               "has no action that senses it")
+        done[(t, own)] = out
         return out
 
     def build(b: int, t: int, k: int) -> ContingentPlanNode | None:
@@ -487,7 +494,11 @@ def plan_to_contingent(plan: dict, mapping: UPFacts) -> ContingentPlan:
         term = here[k]
         node = ContingentPlanNode(mapping.action_instance(term))
         split = splits.get((t, b))
-        if split is not None and k == 0 and _fluent_of(split[1]) in mapping.kps.get(term, ()):
+        # the plan branches at the step's first action that senses the split's fluent;
+        # the actions after it in the step are in both branches (a split's child shares
+        # its parent's step)
+        if split is not None and k == next(
+                i for i, a in enumerate(here) if _fluent_of(split[1]) in mapping.kps.get(a, ())):
             child, literal = split
             fluent, value = mapping.literal(literal)
             for branch, v in ((b, not value), (child, value)):

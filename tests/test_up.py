@@ -230,6 +230,15 @@ def test_a_split_gives_one_child_per_result() -> None:
         on_path[(1, split["child"])]
 
 
+def chain(node) -> list:
+    """The actions and labels of a ContingentPlan from node on, as text."""
+    out = [str(node.action_instance)]
+    for obs, child in node.children:
+        label = {str(f): v.bool_constant_value() for f, v in obs.items()}
+        out.append((label, chain(child)))
+    return out
+
+
 def test_actions_of_one_step_are_serialised_sensing_first() -> None:
     """With max_actions other than 1 a step may hold several actions: they become
     consecutive nodes, the one sensing the split's fluent first, and what the step
@@ -250,15 +259,6 @@ def test_actions_of_one_step_are_serialised_sensing_first() -> None:
         "leaves": [{"branch": 0, "goal": True}, {"branch": 1, "goal": True}],
     }
     root = hapx_up.plan_to_contingent(plan, mapping).root_node
-
-    def chain(node) -> list:
-        """The actions and labels from node on, as text."""
-        out = [str(node.action_instance)]
-        for obs, child in node.children:
-            label = {str(f): v.bool_constant_value() for f, v in obs.items()}
-            out.append((label, chain(child)))
-        return out
-
     assert chain(root) == [
         "doOpen(d1)", ({}, [
             "doOpen(d2)", ({}, [
@@ -268,6 +268,108 @@ def test_actions_of_one_step_are_serialised_sensing_first() -> None:
             ]),
         ]),
     ]
+
+
+def shelf_problem() -> ContingentProblem:
+    """An open shelf: ``take`` needs it open and fills the hand, ``close`` needs the hand
+    empty and closes it.  Both at once reach the goal (held, closed); one after the
+    other, the second cannot run: each changes what the other needs."""
+    is_open, held = Fluent("open", BoolType()), Fluent("held", BoolType())
+    take = InstantaneousAction("take")
+    take.add_precondition(is_open())
+    take.add_effect(held(), True)
+    close = InstantaneousAction("close")
+    close.add_precondition(Not(held()))
+    close.add_effect(is_open(), False)
+    p = ContingentProblem("shelf")
+    p.add_fluent(is_open, default_initial_value=False)
+    p.add_fluent(held, default_initial_value=False)
+    p.add_action(take)
+    p.add_action(close)
+    p.set_initial_value(is_open(), True)
+    p.add_goal(held())
+    p.add_goal(Not(is_open()))
+    return p
+
+
+def test_a_step_that_no_sequence_means_is_refused() -> None:
+    """With max_actions 0 hapx's only plan is take and close in one step: sound in
+    hapx's parallel semantics, while either sequence of the two is not (the reference
+    says so).  The engine raises UPUsageError naming the step instead of returning a
+    ContingentPlan that means something else; hapx's plan stays in last_plan.  With
+    one action a step (the default) there is no plan."""
+    problem = shelf_problem()
+    with OneshotPlanner(name="hapx", params={"max_actions": 0, "max_horizon": 4}) as planner:
+        with pytest.raises(UPUsageError, match=r"the actions close, take of step 0 change "
+                                               r"what each other reads.*max_actions 1"):
+            planner.solve(problem)
+        internal, mapping = planner.last_plan, planner.last_facts
+    assert internal["status"] == "plan" and internal["horizon"] == 1
+    assert sorted((o["action"], o["step"]) for o in internal["occurrences"]) == [
+        ("close", 0), ("take", 0)]
+    judged = reference.Problem.from_facts(mapping.facts)
+    judge(judged, internal)
+    for first, second in (("close", "take"), ("take", "close")):
+        sequence = {**internal, "horizon": 2, "knowledge": [], "occurrences": [
+            {"action": first, "step": 0, "branch": 0},
+            {"action": second, "step": 1, "branch": 0}]}
+        report = check_plan(judged, sequence)
+        assert [v.kind for v in report.violations] == ["pre"], report.format()
+    with OneshotPlanner(name="hapx", params={"max_horizon": 4}) as planner:
+        assert planner.solve(problem).status == Status.UNSOLVABLE_INCOMPLETELY
+
+
+def test_a_split_whose_sensing_must_come_second() -> None:
+    """A step with ``look`` (senses light, and marks looked) and ``note`` (needs not
+    looked), split on light: ``note`` goes first, then the plan branches at ``look``;
+    judged sound by the reference as UP gives it."""
+    light, looked = Fluent("light", BoolType()), Fluent("looked", BoolType())
+    noted, reported = Fluent("noted", BoolType()), Fluent("reported", BoolType())
+    look = SensingAction("look")
+    look.add_observed_fluent(light())
+    look.add_effect(looked(), True)
+    note = InstantaneousAction("note")
+    note.add_precondition(Not(looked()))
+    note.add_effect(noted(), True)
+    on, off = InstantaneousAction("report_on"), InstantaneousAction("report_off")
+    on.add_precondition(light())
+    off.add_precondition(Not(light()))
+    for a in (on, off):
+        a.add_effect(reported(), True)
+    p = ContingentProblem("look")
+    for f in (light, looked, noted, reported):
+        p.add_fluent(f, default_initial_value=False)
+    p.add_actions([look, note, on, off])
+    p.add_unknown_initial_constraint(light())
+    p.add_goal(noted())
+    p.add_goal(reported())
+    mapping = hapx_up.UPFacts(p)
+    plan = {
+        "status": "plan", "horizon": 2,
+        "occurrences": [
+            {"action": "look", "step": 0, "branch": 0},
+            {"action": "note", "step": 0, "branch": 0},
+            {"action": "report_on", "step": 1, "branch": 0},
+            {"action": "report_off", "step": 1, "branch": 1},
+        ],
+        "branches": [{"step": 0, "parent": 0, "child": 1, "literal": "neg(light)"}],
+        "leaves": [{"branch": 0, "goal": True}, {"branch": 1, "goal": True}],
+    }
+    judged = reference.Problem.from_facts(mapping.facts)
+    judge(judged, plan)
+    result = hapx_up.plan_to_contingent(plan, mapping)
+    assert chain(result.root_node) == [
+        "note", ({}, [
+            "look",
+            ({"light": True}, ["report_on"]),
+            ({"light": False}, ["report_off"]),
+        ]),
+    ]
+    judge(judged, to_spec(result, mapping))
+    unsplit = {**plan, "occurrences": plan["occurrences"][1:]}  # no look at step 0
+    with pytest.raises(UPUsageError, match="split at step 0 of branch 0 on light has no "
+                                           "action that senses it"):
+        hapx_up.plan_to_contingent(unsplit, mapping)
 
 
 # -- 2. the facts from UP's objects are the translator's ----------------------------------
