@@ -47,9 +47,12 @@ check: lint test
 # Byte-compiled first: the bench times child processes from their start, and an
 # editable install is not compiled (nor is any module when PYTHONDONTWRITEBYTECODE is
 # set, as on the bench machine): every child would compile hapx anew (~90 ms).
+# bench/up_bench.py then prints the Unified Planning table (hapx plan against the
+# engine, the plans judged by tests/reference.py).
 bench: venv
-	$(PY) -m compileall -q hapx translator bench
+	$(PY) -m compileall -q hapx translator bench tests
 	$(PY) bench/run.py
+	$(PY) bench/up_bench.py
 
 clean:
 	rm -rf $(VENV) .hypothesis .pytest_cache
