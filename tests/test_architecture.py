@@ -25,9 +25,10 @@ PACKAGES = set(ALLOWED)
 
 
 def _package(module: str) -> str:
-    """``hapx.planning.paths`` -> ``planning``; a top-level module -> ``interfaces``."""
+    """``hapx.planning.paths`` -> ``planning``; a top-level module or a package of the
+    interfaces (hapx.up) -> ``interfaces``."""
     parts = module.split(".")
-    if len(parts) > 2 or (len(parts) == 2 and parts[1] in PACKAGES):
+    if len(parts) >= 2 and parts[1] in PACKAGES:
         return parts[1]
     return "interfaces"
 

@@ -9,16 +9,16 @@
 4. ``HapxController``: the door example online, the door working or broken, and two
    doors, the first broken.
 
-UP 1.3's PDDLReader cannot read medpks010 as it is (actions without ``:parameters``,
-the undeclared types ILLNESS and STAIN, the action and the predicate both named
-``stain``): ``up_problem`` adds ``:parameters ()`` and ``(:types ILLNESS STAIN)`` to the
-text and lets UP's environment accept the shared name.  The door example (weak goal,
-open world) is built with UP's API (``door_problem``).
+UP 1.3's PDDLReader cannot read medpks010 and colorballs2-2 as they are (actions
+without ``:parameters``, types used but never declared, an action named as a
+predicate): ``up_problem`` reads the text that tests/up_cases.py fixes and lets UP's
+environment accept the shared name.  The door example (weak goal, open world) is built
+with UP's API (``door_problem``).  colorballs2-2 and wumpus05 take too long for this
+file; bench/up_bench.py runs them through the engine and judges their plans.
 """
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 
 import clingo
@@ -47,14 +47,18 @@ import hapx.up as hapx_up
 from hapx.api import translate
 from tests import reference
 from tests.reference import check_plan, failure_message
+from tests.up_cases import ROOT, SHARED_NAMES, bench, judge_problem, pddl_text, to_spec
 
-ROOT = Path(__file__).resolve().parents[1]
-CONTINGENT = ROOT.parent / "shared" / "benchmarks" / "contingent"
-if not CONTINGENT.is_dir():
-    CONTINGENT = Path("/work/shared/benchmarks/contingent")
 DOOR = (str(ROOT / "domains/door/domain.pddl"), str(ROOT / "domains/door/problem.pddl"))
-BENCHMARKS = ("blocks2", "unix1", "medpks010", "doors5")
+#: the shared benchmarks that ``hapx plan`` solves within a few seconds
+BENCHMARKS = ("blocks2", "blocks3", "unix1", "medpks010", "doors5")
+#: every shared benchmark UP 1.3's reader reads (wumpus10 puts :constants after
+#: :predicates, which its grammar does not allow)
+READABLE = (*BENCHMARKS, "colorballs2-2", "wumpus05", "localize5", "doors15")
 REFERENCE_MAX = reference.MAX_FLUENTS  # the reference enumerates 2**fluents worlds
+#: fixes of the text for UP's reader: medpks010 10 ``:parameters ()`` and its types,
+#: colorballs2-2 the type gar
+FIXES = {"medpks010": 11, "colorballs2-2": 1}
 
 
 @pytest.fixture(autouse=True)
@@ -63,28 +67,15 @@ def quiet_credits(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(get_environment(), "credits_stream", None)
 
 
-def bench(name: str) -> tuple[str, str]:
-    d = CONTINGENT / name
-    return str(d / "domain.pddl"), str(d / "problem.pddl")
-
-
 def up_problem(name: str, monkeypatch: pytest.MonkeyPatch) -> tuple[ContingentProblem, int]:
     """The benchmark read by UP's PDDLReader, and how many fixes its text needed."""
-    domain_file, problem_file = bench(name)
-    domain = Path(domain_file).read_text()
-    fixed = 0
-    domain, n = re.subn(r"(\(:action\s+[^\s()]+)(\s+)(?=:precondition|:effect|:observe)",
-                        r"\1 :parameters ()\2", domain, flags=re.I)
-    fixed += n
-    if name == "medpks010":  # types used, never declared; an action named as a predicate
-        domain, n = re.subn(r"(\(:requirements[^)]*\))", r"\1\n(:types ILLNESS STAIN)",
-                            domain, count=1)
-        fixed += n
+    domain, problem_text, fixed = pddl_text(name)
+    if name in SHARED_NAMES:  # an action named as a predicate
         monkeypatch.setattr(get_environment(), "error_used_name", False)
         with pytest.warns(UserWarning, match="Name stain already defined"):
-            problem = PDDLReader().parse_problem_string(domain, Path(problem_file).read_text())
+            problem = PDDLReader().parse_problem_string(domain, problem_text)
     else:
-        problem = PDDLReader().parse_problem_string(domain, Path(problem_file).read_text())
+        problem = PDDLReader().parse_problem_string(domain, problem_text)
     assert isinstance(problem, ContingentProblem)
     return problem, fixed
 
@@ -125,72 +116,12 @@ def door_problem(doors: int = 1) -> tuple[ContingentProblem, dict]:
     return p, names | {"inside": inside}
 
 
-# -- judging: the reference, with the worlds of the open fluents only ------------------
-
-
-def judge_problem(facts: str, monkeypatch: pytest.MonkeyPatch) -> reference.Problem:
-    """reference.Problem of the facts.  Its worlds are enumerated over the fluents that
-    init/1 leaves open (the same worlds as ``Problem.worlds``, which enumerates every
-    fluent and so allows at most MAX_FLUENTS of them: doors5 and medpks010 have more)."""
-    monkeypatch.setattr(reference, "MAX_FLUENTS", 10_000)
-    problem = reference.Problem.from_facts(facts)
-    fixed = dict(problem.init)
-    free = [i for i in range(len(problem.fluents)) if i not in fixed]
-    assert len(free) <= 16, free
-    base = sum(1 << i for i, v in fixed.items() if v)
-    worlds = []
-    for bits in range(1 << len(free)):
-        state = base | sum(1 << f for j, f in enumerate(free) if bits >> j & 1)
-        if problem.groups_hold(state):
-            worlds.append(state)
-    problem._worlds = worlds
-    return problem
+# -- judging: the reference, with the worlds of tests/up_cases.py -------------------------
 
 
 def judge(problem: reference.Problem, plan: dict) -> None:
     report = check_plan(problem, plan)
     assert report.ok, failure_message(problem, plan, report, report.violations)
-
-
-def to_spec(plan: ContingentPlan, mapping: hapx_up.UPFacts) -> dict:
-    """The SPEC §3 plan object of a ContingentPlan: a node is an occurrence at the step
-    of its depth; a node with labelled children splits: the child labelled with the
-    value false goes to a new branch (literal neg(F)), the other stays.  Every branch
-    is a goal leaf (strong goals)."""
-    term_of = {(a.name, tuple(o.name for o in objs)): term
-               for term, (a, objs) in mapping.actions.items()}
-    occurrences: list[dict] = []
-    branches: list[dict] = []
-    ids = [0]
-
-    def walk(node, b: int, t: int) -> None:
-        ai = node.action_instance
-        key = (ai.action.name, tuple(p.object().name for p in ai.actual_parameters))
-        occurrences.append({"action": term_of[key], "step": t, "branch": b})
-        labelled = [(obs, child) for obs, child in node.children if obs]
-        plain = [child for obs, child in node.children if not obs]
-        assert not (labelled and plain) and len(plain) <= 1 and len(labelled) <= 2
-        if labelled:
-            (fluent,) = {f for obs, _ in labelled for f in obs}
-            ids[0] += 1
-            child_id = ids[0]
-            branches.append({"step": t, "parent": b, "child": child_id,
-                             "literal": f"neg({mapping.hapx_literal(fluent)})"})
-            for obs, child in labelled:
-                walk(child, b if obs[fluent].bool_constant_value() else child_id, t + 1)
-        elif plain:
-            walk(plain[0], b, t + 1)
-
-    if plan.root_node is not None:
-        walk(plan.root_node, 0, 0)
-    return {
-        "status": "plan",
-        "horizon": 1 + max((o["step"] for o in occurrences), default=-1),
-        "occurrences": occurrences,
-        "branches": branches,
-        "leaves": [{"branch": b, "goal": True} for b in range(ids[0] + 1)],
-        "knowledge": [],
-    }
 
 
 # -- 1. the benchmarks through OneshotPlanner ------------------------------------------
@@ -201,7 +132,7 @@ def test_benchmark_plans_from_the_engine_are_sound(
     name: str, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     problem, fixed = up_problem(name, monkeypatch)
-    assert fixed == (11 if name == "medpks010" else 0)  # 10 :parameters, 1 :types
+    assert fixed == FIXES.get(name, 0)
     with OneshotPlanner(name="hapx") as planner:
         assert isinstance(planner, hapx_up.HapxPlanner)
         result = planner.solve(problem)
@@ -215,7 +146,7 @@ def test_benchmark_plans_from_the_engine_are_sound(
     assert len(spec["occurrences"]) == len(internal["occurrences"]) == internal["actions"]
     assert len(spec["branches"]) == len(internal["branches"])
     assert len(spec["leaves"]) == len(internal["leaves"]) == int(result.metrics["leaves"])
-    judged = judge_problem(mapping.facts, monkeypatch)
+    judged = judge_problem(mapping.facts)
     if len(judged.fluents) <= REFERENCE_MAX:  # the reference's own worlds
         assert judged._worlds == reference.Problem.from_facts(mapping.facts).worlds()
     assert len(judged.worlds()) >= 2
@@ -223,9 +154,25 @@ def test_benchmark_plans_from_the_engine_are_sound(
     judge(judged, internal)  # and hapx's plan object, its knowledge included
     assert len(internal["knowledge"]) > 0
     # a leaf per class of worlds the sensing tells apart (bench/RESULTS.md, section 6)
-    leaves = {"blocks2": 2, "unix1": 4, "medpks010": 11, "doors5": 25}
+    leaves = {"blocks2": 2, "blocks3": 2, "unix1": 4, "medpks010": 11, "doors5": 25}
     assert len(spec["leaves"]) == leaves[name]
     assert spec["horizon"] <= internal["horizon"] == int(result.metrics["horizon"]) <= 40
+
+
+@pytest.mark.parametrize("name", [*BENCHMARKS, "colorballs2-2", "wumpus05"])
+def test_the_judges_worlds_are_the_initial_states(name: str) -> None:
+    """up_cases.worlds finds the initial states the reference's own enumeration finds
+    (where it can run: at most MAX_FLUENTS fluents), and as many as clingo finds for
+    the same init, oneof and orClause facts (bench/run.py's STATE_PROGRAM, all models)."""
+    facts = translate(*bench(name))
+    judged = judge_problem(facts)
+    if len(judged.fluents) <= REFERENCE_MAX:
+        assert judged.worlds() == reference.Problem.from_facts(facts).worlds()
+    counts = {"blocks2": 2, "blocks3": 2, "unix1": 4, "medpks010": 11, "doors5": 25,
+              "colorballs2-2": 256, "wumpus05": 216}
+    assert len(judged.worlds()) == counts[name]
+    assert all(judged.groups_hold(w) and all(judged.holds(w, lt) for lt in judged.init)
+               for w in judged.worlds())
 
 
 def test_the_engine_is_found_by_kind_and_takes_options(
@@ -283,6 +230,15 @@ def test_a_split_gives_one_child_per_result() -> None:
         on_path[(1, split["child"])]
 
 
+def chain(node) -> list:
+    """The actions and labels of a ContingentPlan from node on, as text."""
+    out = [str(node.action_instance)]
+    for obs, child in node.children:
+        label = {str(f): v.bool_constant_value() for f, v in obs.items()}
+        out.append((label, chain(child)))
+    return out
+
+
 def test_actions_of_one_step_are_serialised_sensing_first() -> None:
     """With max_actions other than 1 a step may hold several actions: they become
     consecutive nodes, the one sensing the split's fluent first, and what the step
@@ -303,15 +259,6 @@ def test_actions_of_one_step_are_serialised_sensing_first() -> None:
         "leaves": [{"branch": 0, "goal": True}, {"branch": 1, "goal": True}],
     }
     root = hapx_up.plan_to_contingent(plan, mapping).root_node
-
-    def chain(node) -> list:
-        """The actions and labels from node on, as text."""
-        out = [str(node.action_instance)]
-        for obs, child in node.children:
-            label = {str(f): v.bool_constant_value() for f, v in obs.items()}
-            out.append((label, chain(child)))
-        return out
-
     assert chain(root) == [
         "doOpen(d1)", ({}, [
             "doOpen(d2)", ({}, [
@@ -321,6 +268,108 @@ def test_actions_of_one_step_are_serialised_sensing_first() -> None:
             ]),
         ]),
     ]
+
+
+def shelf_problem() -> ContingentProblem:
+    """An open shelf: ``take`` needs it open and fills the hand, ``close`` needs the hand
+    empty and closes it.  Both at once reach the goal (held, closed); one after the
+    other, the second cannot run: each changes what the other needs."""
+    is_open, held = Fluent("open", BoolType()), Fluent("held", BoolType())
+    take = InstantaneousAction("take")
+    take.add_precondition(is_open())
+    take.add_effect(held(), True)
+    close = InstantaneousAction("close")
+    close.add_precondition(Not(held()))
+    close.add_effect(is_open(), False)
+    p = ContingentProblem("shelf")
+    p.add_fluent(is_open, default_initial_value=False)
+    p.add_fluent(held, default_initial_value=False)
+    p.add_action(take)
+    p.add_action(close)
+    p.set_initial_value(is_open(), True)
+    p.add_goal(held())
+    p.add_goal(Not(is_open()))
+    return p
+
+
+def test_a_step_that_no_sequence_means_is_refused() -> None:
+    """With max_actions 0 hapx's only plan is take and close in one step: sound in
+    hapx's parallel semantics, while either sequence of the two is not (the reference
+    says so).  The engine raises UPUsageError naming the step instead of returning a
+    ContingentPlan that means something else; hapx's plan stays in last_plan.  With
+    one action a step (the default) there is no plan."""
+    problem = shelf_problem()
+    with OneshotPlanner(name="hapx", params={"max_actions": 0, "max_horizon": 4}) as planner:
+        with pytest.raises(UPUsageError, match=r"the actions close, take of step 0 change "
+                                               r"what each other reads.*max_actions 1"):
+            planner.solve(problem)
+        internal, mapping = planner.last_plan, planner.last_facts
+    assert internal["status"] == "plan" and internal["horizon"] == 1
+    assert sorted((o["action"], o["step"]) for o in internal["occurrences"]) == [
+        ("close", 0), ("take", 0)]
+    judged = reference.Problem.from_facts(mapping.facts)
+    judge(judged, internal)
+    for first, second in (("close", "take"), ("take", "close")):
+        sequence = {**internal, "horizon": 2, "knowledge": [], "occurrences": [
+            {"action": first, "step": 0, "branch": 0},
+            {"action": second, "step": 1, "branch": 0}]}
+        report = check_plan(judged, sequence)
+        assert [v.kind for v in report.violations] == ["pre"], report.format()
+    with OneshotPlanner(name="hapx", params={"max_horizon": 4}) as planner:
+        assert planner.solve(problem).status == Status.UNSOLVABLE_INCOMPLETELY
+
+
+def test_a_split_whose_sensing_must_come_second() -> None:
+    """A step with ``look`` (senses light, and marks looked) and ``note`` (needs not
+    looked), split on light: ``note`` goes first, then the plan branches at ``look``;
+    judged sound by the reference as UP gives it."""
+    light, looked = Fluent("light", BoolType()), Fluent("looked", BoolType())
+    noted, reported = Fluent("noted", BoolType()), Fluent("reported", BoolType())
+    look = SensingAction("look")
+    look.add_observed_fluent(light())
+    look.add_effect(looked(), True)
+    note = InstantaneousAction("note")
+    note.add_precondition(Not(looked()))
+    note.add_effect(noted(), True)
+    on, off = InstantaneousAction("report_on"), InstantaneousAction("report_off")
+    on.add_precondition(light())
+    off.add_precondition(Not(light()))
+    for a in (on, off):
+        a.add_effect(reported(), True)
+    p = ContingentProblem("look")
+    for f in (light, looked, noted, reported):
+        p.add_fluent(f, default_initial_value=False)
+    p.add_actions([look, note, on, off])
+    p.add_unknown_initial_constraint(light())
+    p.add_goal(noted())
+    p.add_goal(reported())
+    mapping = hapx_up.UPFacts(p)
+    plan = {
+        "status": "plan", "horizon": 2,
+        "occurrences": [
+            {"action": "look", "step": 0, "branch": 0},
+            {"action": "note", "step": 0, "branch": 0},
+            {"action": "report_on", "step": 1, "branch": 0},
+            {"action": "report_off", "step": 1, "branch": 1},
+        ],
+        "branches": [{"step": 0, "parent": 0, "child": 1, "literal": "neg(light)"}],
+        "leaves": [{"branch": 0, "goal": True}, {"branch": 1, "goal": True}],
+    }
+    judged = reference.Problem.from_facts(mapping.facts)
+    judge(judged, plan)
+    result = hapx_up.plan_to_contingent(plan, mapping)
+    assert chain(result.root_node) == [
+        "note", ({}, [
+            "look",
+            ({"light": True}, ["report_on"]),
+            ({"light": False}, ["report_off"]),
+        ]),
+    ]
+    judge(judged, to_spec(result, mapping))
+    unsplit = {**plan, "occurrences": plan["occurrences"][1:]}  # no look at step 0
+    with pytest.raises(UPUsageError, match="split at step 0 of branch 0 on light has no "
+                                           "action that senses it"):
+        hapx_up.plan_to_contingent(unsplit, mapping)
 
 
 # -- 2. the facts from UP's objects are the translator's ----------------------------------
@@ -351,7 +400,7 @@ def canonical(facts: str) -> set[str]:
     return out
 
 
-@pytest.mark.parametrize("name", [*BENCHMARKS, "door"])
+@pytest.mark.parametrize("name", [*READABLE, "door"])
 def test_facts_from_up_objects_are_the_translators(
     name: str, monkeypatch: pytest.MonkeyPatch
 ) -> None:
@@ -360,12 +409,15 @@ def test_facts_from_up_objects_are_the_translators(
         mine = hapx_up.UPFacts(problem, weak=True).facts  # the file's goal is weak
         theirs = translate(*DOOR)
     else:
-        problem, _ = up_problem(name, monkeypatch)
+        problem, fixed = up_problem(name, monkeypatch)
+        assert fixed == FIXES.get(name, 0)
         mine = hapx_up.UPFacts(problem).facts
         theirs = translate(*bench(name))
     assert canonical(mine) == canonical(theirs)
     assert set(mine.splitlines()) == set(theirs.splitlines())  # the same EP numbers too
-    counts = {"door": 11, "blocks2": 138, "unix1": 465, "medpks010": 163, "doors5": 901}
+    counts = {"door": 11, "blocks2": 138, "blocks3": 429, "unix1": 465, "medpks010": 163,
+              "doors5": 901, "colorballs2-2": 490, "wumpus05": 1324, "localize5": 624,
+              "doors15": 9301}
     assert len(set(mine.splitlines())) == counts[name]
 
 
@@ -514,7 +566,7 @@ def test_ups_own_logistic_conf_solves(monkeypatch: pytest.MonkeyPatch) -> None:
     assert internal is not None and mapping is not None
     assert all(leaf["goal"] for leaf in internal["leaves"])
     spec = to_spec(result.plan, mapping)
-    judged = judge_problem(mapping.facts, monkeypatch)
+    judged = judge_problem(mapping.facts)
     assert len(judged.worlds()) == 8  # three packages, each in one of two places
     judge(judged, spec)
     judge(judged, internal)
