@@ -25,6 +25,8 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, NoReturn
 
+from hapx.model.events import Failed
+
 if TYPE_CHECKING:
     from hapx.report import RunReport
 
@@ -448,7 +450,7 @@ def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | 
         world = ProcessWorld(argv, timeout=args.world_timeout,
                              deadline=time.perf_counter() + budget, fluents=fluents_of(facts))
     except WorldFault as fault:
-        show({"event": "failed", "reason": f"world fault: {fault}"})
+        show(Failed(f"world fault: {fault}").to_json())
         return finish(EXIT_NO_PLAN)
     try:
         controller = make_controller(facts, world, settings, on_event=show, goals=goals)
@@ -488,7 +490,7 @@ def run_online(controller: Any, world: Any, show: Callable[[dict], None]) -> int
         try:
             final = controller.run()
         except KeyboardInterrupt:
-            final = {"event": "failed", "reason": "interrupted"}
+            final = Failed("interrupted").to_json()
             show(final)
         if world is not None:
             world.end(final["event"])

@@ -46,6 +46,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from hapx.model.events import KINDS, Failed
 from hapx.render import plan_graph
 from translator import InputError
 
@@ -236,7 +237,7 @@ class RunReport:
         """Report one plan (``plan --report``): the timeline shows it branch by branch."""
         self.plan_only = plan
         if plan.get("status") != "plan":
-            self.final = {"event": "failed", "reason": f"no plan ({plan.get('status')})"}
+            self.final = Failed(f"no plan ({plan.get('status')})").to_json()
             return
         event = {"event": "plan", "from": 0, "branch": 0, "ms": plan.get("ms"),
                  **{k: v for k, v in plan.items() if k != "knowledge"}}
@@ -398,8 +399,7 @@ def _inline_svg(svg: str) -> str:
 
 
 #: The events of SPEC §3 and §5 that a saved run may hold.
-EVENTS = frozenset({"plan", "exec", "request", "refused", "sensed", "postdicted", "explained",
-                    "contradiction", "took", "goal", "failed"})
+EVENTS = frozenset(KINDS)
 
 
 def saved_run(text: str, source: str = "<events>") -> RunReport:

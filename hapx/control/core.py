@@ -6,8 +6,9 @@ A strategy (``hapx.control.path_control``: path plans from the knowledge state;
 what to do next; ``RunCore`` does everything around that decision the same way for
 both:
 
-* the events of SPEC §3 (``emit``, ``fail``) and the run's frame (``run``: a fault of
-  the world ends it with a ``failed`` event; the time budget);
+* the events of SPEC §3 (``emit``, ``fail``: made of the types of
+  ``hapx.model.events``, recorded and passed on as their JSON objects) and the run's
+  frame (``run``: a fault of the world ends it with a ``failed`` event; the time budget);
 * one step in the world (``act``): the ``exec``/``request`` events and the narrative
   atoms of the actions (or ``idle``), the world's answer (``execute``, which a
   strategy overrides to plan while the world acts), refused requests, sensing results;
@@ -30,11 +31,13 @@ from typing import Any
 import clingo
 
 from hapx.control.settings import Settings
+from hapx.model import events
 from hapx.model.postdiction import Postdictions
 from hapx.solver.solve import facts_of
 from hapx.worlds.world import Outcome, World, WorldError
 
-Event = dict
+#: An event as its JSON object (``hapx.model.events``: the types it is made from).
+Event = dict[str, Any]
 
 
 def exec_atom(action: str, step: int, branch: int) -> clingo.Symbol:
@@ -98,14 +101,15 @@ class RunCore:
         except WorldError as fault:
             return self.fail(f"world fault: {fault}")
 
-    def emit(self, event: Event) -> None:
-        self.events.append(event)
-        self.on_event(event)
+    def emit(self, event: events.Event) -> Event:
+        """Record ``event`` and pass it on, as its JSON object (SPEC §3); that object."""
+        out = event.to_json()
+        self.events.append(out)
+        self.on_event(out)
+        return out
 
     def fail(self, reason: str) -> Event:
-        event = {"event": "failed", "reason": reason}
-        self.emit(event)
-        return event
+        return self.emit(events.Failed(reason))
 
     def remaining(self) -> float:
         """Seconds left of the run's budget."""
@@ -119,11 +123,8 @@ class RunCore:
         robot's clock at the start of the step (timed runs).  Returns the outcome, what
         ``execute`` found besides it, and the requests refused."""
         for action in actions:
-            kind = "request" if action in self.requestable else "exec"
-            event = {"event": kind, "action": action, "step": step, "branch": branch}
-            if clock is not None:
-                event["start"] = clock
-            self.emit(event)
+            kind = events.Request if action in self.requestable else events.Exec
+            self.emit(kind(action, step, branch, start=clock))
         self.feed([exec_atom(a, step, branch) for a in actions] if actions
                   else [idle_atom(step, branch)])
         outcome, extra = self.execute(step, branch, actions)
@@ -132,7 +133,7 @@ class RunCore:
             self.refuse(step, branch, refused)
         self.feed([sensed_atom(lit, step) for lit in outcome.sensed])
         for lit in outcome.sensed:
-            self.emit({"event": "sensed", "literal": lit, "step": step})
+            self.emit(events.Sensed(lit, step))
         return outcome, extra, refused
 
     def execute(self, step: int, branch: int, actions: list[str]) -> tuple[Outcome, Any]:
@@ -148,7 +149,7 @@ class RunCore:
         self.feed([sensed_atom(lit, step) for lit in reports])
         for lit in reports:
             if lit not in self.last_report:
-                self.emit({"event": "sensed", "literal": lit, "step": step})
+                self.emit(events.Sensed(lit, step))
         self.last_report = set(reports)
 
     def refuse(self, step: int, branch: int, refused: list[str]) -> None:
@@ -160,7 +161,7 @@ class RunCore:
         left = self.forget({exec_atom(a, step, branch) for a in refused})
         here = (clingo.Number(step), clingo.Number(branch))
         for action in refused:
-            self.emit({"event": "refused", "action": action, "step": step})
+            self.emit(events.Refused(action, step))
             self.requestable.discard(action)
             self.exogenous.add(action)
             self.refused.append(action)
@@ -177,10 +178,10 @@ class RunCore:
             self.postdictions.initially(known)
             return
         for lit, earliest in self.postdictions.learnt(known, at):
-            self.emit({"event": "postdicted", "literal": lit, "step": earliest})
+            self.emit(events.Postdicted(lit, earliest))
 
     def report_explained(self, key: Hashable, action: str, step: int) -> None:
         """An ``explained`` event for an abduced exogenous action, once per ``key``."""
         if key not in self._explained:
             self._explained.add(key)
-            self.emit({"event": "explained", "action": action, "step": step})
+            self.emit(events.Explained(action, step))

@@ -23,6 +23,7 @@ from typing import Any
 
 import clingo
 
+from hapx.model.events import Deadline
 from hapx.model.plan import Plan
 
 Node = tuple[int, int]
@@ -47,7 +48,8 @@ class Deadlines:
         self.took.append((step, branch, seconds))
         self.clock += seconds
 
-    def arrivals(self, model: Any, step: int, branch: int, lived: Sequence[Node]) -> list[dict]:
+    def arrivals(self, model: Any, step: int, branch: int,
+                 lived: Sequence[Node]) -> list[Deadline]:
         """Per deadline(L,S): the latest time, over the goal leaves below the current
         node (step, branch), at which L becomes known (``latest``; None without such a
         leaf): the robot's clock now, plus the nominal durations (time.lp's nodeDur)
@@ -80,12 +82,12 @@ class Deadlines:
                     latest = None
                     break
                 latest = at if latest is None else max(latest, at)
-            out.append({"literal": str(lit), "seconds": seconds, "latest": latest})
+            out.append(Deadline(str(lit), seconds, latest))
         return out
 
     def met(self, model: Any, step: int, branch: int, lived: Sequence[Node]) -> bool:
         return all(
-            d["latest"] is not None and d["latest"] <= d["seconds"]
+            d.latest is not None and d.latest <= d.seconds
             for d in self.arrivals(model, step, branch, lived)
         )
 
@@ -112,11 +114,11 @@ class Deadlines:
         """The reason when ``relaxed``, a plan that ignores the deadlines, is all there
         is up to ``max_horizon``."""
         late = [
-            f"{d['literal']} within {d['seconds']} s (a plan that ignores it: "
-            + ("never known" if d["latest"] is None else f"known at {d['latest']} s")
+            f"{d.literal} within {d.seconds} s (a plan that ignores it: "
+            + ("never known" if d.latest is None else f"known at {d.latest} s")
             + ")"
             for d in self.arrivals(relaxed, step, branch, lived)
-            if d["latest"] is None or d["latest"] > d["seconds"]
+            if d.latest is None or d.latest > d.seconds
         ] or [f"{lit} within {s} s" for lit, s in self.deadlines]
         return (
             f"deadline unreachable on every plan up to horizon {max_horizon}: "

@@ -37,6 +37,7 @@ from hapx.control.acting import Acting, thinks
 from hapx.control.core import Event, RunCore
 from hapx.control.settings import Settings
 from hapx.control.tree_control import Controller
+from hapx.model import events
 from hapx.model.literal import complement, fluent_of
 from hapx.planning.explain import without_goals
 from hapx.planning.paths import (
@@ -385,8 +386,7 @@ class OnlineController(RunCore):
         if not observed:
             return failed
         for _, (lit, at) in sorted(observed.items(), key=lambda x: (x[1][1], x[0])):
-            self.emit({"event": "contradiction", "step": at, "literal": lit,
-                       "known": complement(lit)})
+            self.emit(events.Contradiction(at, lit, complement(lit)))
         return self._believe(step, observed) or failed
 
     def _believe(self, step: int, observed: dict[str, tuple[str, int]]) -> Update | None:
@@ -451,10 +451,8 @@ class OnlineController(RunCore):
 
     def _goal_reached(self, step: int) -> Event | None:
         """The goal event; the next goal set, or the final event (None: go on)."""
-        event: Event = {"event": "goal", "step": step}
-        if self.goal_queue or self.goal_index > 0:
-            event["index"] = self.goal_index
-        self.emit(event)
+        several = self.goal_queue or self.goal_index > 0
+        event = self.emit(events.Goal(step, index=self.goal_index if several else None))
         if not self.goal_queue:
             return event
         self.goal_index += 1
@@ -681,30 +679,27 @@ class OnlineController(RunCore):
     def _plan_event(
         self, plan: PathPlan, state: KnowledgeState, ms: float, acting: int | None = None
     ) -> None:
-        event = {
-                "event": "plan",
-                "horizon": plan.horizon,
-                "strength": None,
-                "m_value": plan.m_value(self.maintain),
-                "ms": round(ms, 1),
-                "exogenous": sum(  # requested (request.lp)
-                    a in self.requestable for acts in plan.actions.values() for a in acts
-                ),
-                "actions": plan.length,
-                "from": state.step,
-                "assumed": [
-                    {"literal": str(lit), "step": t} for t, lit in sorted(plan.assumed.items())
-                ],
-                # the path itself (hapx.report draws it)
-                "occurrences": [
-                    {"action": a, "step": t, "branch": 0}
-                    for t, acts in sorted(plan.actions.items())
-                    for a in acts
-                ],
-        }
-        if acting is not None:  # prepared while the actions of this step ran
-            event["acting"] = acting
-        self.emit(event)
+        self.emit(events.PathPlanEvent(
+            horizon=plan.horizon,
+            strength=None,
+            m_value=plan.m_value(self.maintain),
+            ms=round(ms, 1),
+            exogenous=sum(  # requested (request.lp)
+                a in self.requestable for acts in plan.actions.values() for a in acts
+            ),
+            actions=plan.length,
+            from_=state.step,
+            assumed=[
+                events.Assumption(str(lit), t) for t, lit in sorted(plan.assumed.items())
+            ],
+            # the path itself (hapx.report draws it)
+            occurrences=[
+                events.Occurrence(a, t, 0)
+                for t, acts in sorted(plan.actions.items())
+                for a in acts
+            ],
+            acting=acting,  # prepared while the actions of this step ran
+        ))
 
 
 def _observed(outcome: Outcome, reports: list[str] | None) -> tuple | None:

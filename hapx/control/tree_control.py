@@ -32,6 +32,7 @@ from hapx.control.core import Event, RunCore, sensed_atom
 from hapx.control.deadlines import Deadlines
 from hapx.control.settings import Settings
 from hapx.control.tree_solver import Model, TreeSolver, follow
+from hapx.model import events
 from hapx.planning.explain import abnormality_knowledge, explain
 from hapx.solver.multishot import Planner
 from hapx.solver.solve import facts_of
@@ -131,11 +132,7 @@ class Controller(RunCore):
         while True:
             self.path.append((step, branch))
             if model.has("wGoal", step, branch):
-                goal: Event = {"event": "goal", "step": step}
-                if self.timed:
-                    goal["start"] = self.clock
-                self.emit(goal)
-                return goal
+                return self.emit(events.Goal(step, start=self.clock if self.timed else None))
             if step >= model.horizon:
                 return self.fail(f"horizon {model.horizon} reached without the goal")
             actions = model.actions_at(step, branch, self.exogenous)
@@ -175,7 +172,7 @@ class Controller(RunCore):
         if self.timed:
             planned = model.node_duration(step, branch)
             if planned != seconds:
-                self.emit({"event": "took", "step": step, "seconds": seconds, "planned": planned})
+                self.emit(events.Took(step, seconds, planned))
         return outcome, stronger
 
     def refuse(self, step: int, branch: int, refused: list[str]) -> None:
@@ -316,7 +313,7 @@ class Controller(RunCore):
     def took(self) -> list[tuple[int, int, int]]:
         return self.timeline.took
 
-    def arrivals(self, model: Model, step: int, branch: int) -> list[dict]:
+    def arrivals(self, model: Model, step: int, branch: int) -> list[events.Deadline]:
         """Per deadline: when its literal becomes known at the latest (hapx.control.deadlines)."""
         return self.timeline.arrivals(model, step, branch, self.path)
 
@@ -339,27 +336,10 @@ class Controller(RunCore):
     def _plan_event(
         self, model: Model, ms: float, step: int = 0, branch: int = 0, acting: int | None = None
     ) -> None:
-        p = model.plan
-        event = {
-            "event": "plan",
-            "horizon": model.horizon,
-            "strength": p["strength"],
-            "ms": round(ms, 1),
-            "m_value": p["m_value"],
-            "exogenous": p["exogenous"],
-            "actions": p["actions"],
-            # where it was adopted, and the tree itself (hapx.report draws it)
-            "from": step,
-            "branch": branch,
-            "occurrences": p["occurrences"],
-            "branches": p["branches"],
-            "leaves": p["leaves"],
-        }
-        if self.timed and self.deadlines:
-            event["deadlines"] = self.arrivals(model, step, branch)
-        if acting is not None:  # found while the actions of this step ran (hapx.control.acting)
-            event["acting"] = acting
-        self.emit(event)
+        # where it was adopted, and the tree itself (hapx.report draws it); ``acting``:
+        # found while the actions of that step ran (hapx.control.acting)
+        deadlines = self.arrivals(model, step, branch) if self.timed and self.deadlines else None
+        self.emit(events.PlanEvent.of(model.plan, ms, step, branch, deadlines, acting))
 
     def _abnormality_knowledge(self, model: Model, step: int,
                                branch: int) -> list[tuple[str, int]]:
@@ -383,7 +363,7 @@ class Controller(RunCore):
         )
         for p in result["postdicted"]:
             if p["branch"] == branch:
-                self.emit({"event": "postdicted", "literal": p["literal"], "step": p["step"]})
+                self.emit(events.Postdicted(p["literal"], p["step"]))
         for e in result["explanations"][:1]:
             for x in e:
-                self.emit({"event": "explained", "action": x["action"], "step": x["step"]})
+                self.emit(events.Explained(x["action"], x["step"]))

@@ -30,10 +30,11 @@ import itertools
 from collections import defaultdict
 from collections.abc import Collection, Iterable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Literal
 
 import clingo
 
+from hapx.model.events import Branch, Knowledge, Leaf, NoPlan, Occurrence, PlanObject
 from hapx.model.literal import complement, fluent_of  # noqa: F401 (re-exported)
 from hapx.model.postdiction import postdicted_in
 from hapx.solver.atoms import shown_atoms
@@ -205,8 +206,14 @@ def maintenance_goals(facts: str) -> frozenset[str]:
     return frozenset(facts_of(facts).strings("mGoal"))
 
 
-def plan_from_atoms(atoms: Iterable[clingo.Symbol], horizon: int, status: str = "plan",
+def plan_from_atoms(atoms: Iterable[clingo.Symbol], horizon: int,
                     maintain: Collection[str] = frozenset()) -> dict:
+    """The SPEC §3 plan object of one answer set, as JSON (``plan_object``)."""
+    return plan_object(atoms, horizon, maintain).to_json()
+
+
+def plan_object(atoms: Iterable[clingo.Symbol], horizon: int,
+                maintain: Collection[str] = frozenset()) -> PlanObject:
     """The SPEC §3 plan object of one answer set (its shown atoms: the output contract of
     the encodings).  ``maintain``: the maintenance goals (mGoal/1 of the facts), for the
     m-value when quality.lp, which measures it, is not loaded."""
@@ -248,29 +255,23 @@ def plan_from_atoms(atoms: Iterable[clingo.Symbol], horizon: int, status: str = 
         held = {(lit, t, b) for b, t1, t, lit in knowledge if t == t1 and lit in maintain}
         m_sum = sum(1 for _, t, b in held if (t, b) in nodes)
         m_value = 100 * m_sum // len(nodes) if nodes else 0
-    return {
-        "status": status,
-        "horizon": horizon,
-        "strength": strength,
-        "m_value": m_value,
-        "exogenous": sum(1 for o in occ if o in exo_occ),
-        "actions": len(own),
-        "occurrences": [{"action": a, "step": t, "branch": b} for t, b, a in occ],
-        "branches": [
-            {
-                "step": t,
-                "parent": b,
-                "child": c,
-                "literal": f"neg({splits[(t, b)]})" if (t, b) in splits else None,
-            }
+    return PlanObject(
+        status="plan",
+        horizon=horizon,
+        strength=strength,
+        m_value=m_value,
+        exogenous=sum(1 for o in occ if o in exo_occ),
+        actions=len(own),
+        occurrences=[Occurrence(a, t, b) for t, b, a in occ],
+        branches=[
+            Branch(t, b, c, f"neg({splits[(t, b)]})" if (t, b) in splits else None)
             for t, b, c in nextbr
         ],
-        "leaves": [{"branch": b, "goal": b in wgoal} for b in sorted(leaves)],
-        "knowledge": [
-            {"literal": lit, "step": t, "at": t1, "branch": b} for b, t1, t, lit in knowledge
-        ],
-    }
+        leaves=[Leaf(b, b in wgoal) for b in sorted(leaves)],
+        knowledge=[Knowledge(lit, t, t1, b) for b, t1, t, lit in knowledge],
+    )
 
 
-def no_plan(status: str, horizon: int | None) -> dict:
-    return {"status": status, "horizon": horizon}
+def no_plan(status: Literal["no-plan", "timeout"], horizon: int | None) -> dict:
+    """The SPEC §3 object of no plan, as JSON."""
+    return NoPlan(status, horizon).to_json()

@@ -39,7 +39,8 @@ from dataclasses import dataclass, field
 
 import clingo
 
-from hapx.model.plan import Plan, no_plan, plan_from_atoms
+from hapx.model.events import Deadline, NodeStart, NoPlan, PlanObject
+from hapx.model.plan import Plan, plan_object
 from hapx.solver.encodings import encoding_files
 from hapx.solver.solve import PLAN, Solver, facts_of
 
@@ -134,36 +135,33 @@ def path_nodes(plan: dict, step: int, branch: int) -> list[tuple[int, int]]:
     return Plan(plan).path_to(step, branch)
 
 
-def _deadline_report(plan: dict, deadlines: Sequence[tuple[str, int]]) -> list[dict]:
-    starts = {(n["step"], n["branch"]): n["start"] for n in plan["starts"]}
-    known = {
-        (k["literal"], k["step"], k["branch"]) for k in plan["knowledge"] if k["step"] == k["at"]
-    }
-    goal_leaves = [leaf["branch"] for leaf in plan["leaves"] if leaf["goal"]]
+def _deadline_report(plan: PlanObject, starts: dict[tuple[int, int], int],
+                     deadlines: Sequence[tuple[str, int]]) -> list[Deadline]:
+    known = {(k.literal, k.step, k.branch) for k in plan.knowledge if k.step == k.at}
+    goal_leaves = [leaf.branch for leaf in plan.leaves if leaf.goal]
+    tree = Plan(plan.to_json())
     out = []
     for literal, seconds in deadlines:
         firsts = []
         for leaf in goal_leaves:
-            path = path_nodes(plan, plan["horizon"], leaf)
+            path = tree.path_to(plan.horizon, leaf)
             first = next((n for n in path if (literal, *n) in known), None)
             if first is not None:
                 firsts.append(starts[first])
-        out.append(
-            {"literal": literal, "seconds": seconds, "latest": max(firsts) if firsts else None}
-        )
+        out.append(Deadline(literal, seconds, max(firsts) if firsts else None))
     return out
 
 
-def timed_plan_object(res: TimedResult, horizon: int, time_bound: str) -> dict:
+def timed_plan_object(res: TimedResult, horizon: int, time_bound: str) -> PlanObject:
     """The SPEC §3 plan object of a solved horizon, with start times and makespan."""
-    plan = plan_from_atoms(res.atoms, horizon)
+    plan = plan_object(res.atoms, horizon)
     starts = node_starts(res)
-    for occ in plan["occurrences"]:
-        occ["start"] = starts.get((occ["step"], occ["branch"]), 0)
-    plan["starts"] = [{"step": t, "branch": b, "start": s} for (t, b), s in sorted(starts.items())]
-    plan["makespan"] = max(starts.values(), default=0)
-    plan["time_bound"] = time_bound
-    plan["deadlines"] = _deadline_report(plan, res.deadlines)
+    for occ in plan.occurrences:
+        occ.start = starts.get((occ.step, occ.branch), 0)
+    plan.starts = [NodeStart(t, b, s) for (t, b), s in sorted(starts.items())]
+    plan.makespan = max(starts.values(), default=0)
+    plan.time_bound = time_bound
+    plan.deadlines = _deadline_report(plan, starts, res.deadlines)
     return plan
 
 
@@ -218,7 +216,7 @@ def plan_timed(
     last = None
     for h in horizons:
         if deadline is not None and time.perf_counter() >= deadline:
-            return {**no_plan("timeout", h), "reason": f"time limit reached before horizon {h}"}
+            return NoPlan("timeout", h, f"time limit reached before horizon {h}").to_json()
         t0 = time.perf_counter()
         res = TimedSolver(facts, h, encodings, consts, options).solve(minimize_makespan, deadline)
         ms = (time.perf_counter() - t0) * 1000
@@ -229,16 +227,16 @@ def plan_timed(
             )
         if res.status == "plan":
             plan = timed_plan_object(res, h, time_bound)
-            plan["ms"] = round((time.perf_counter() - start) * 1000, 1)
-            return plan
+            plan.ms = round((time.perf_counter() - start) * 1000, 1)
+            return plan.to_json()
         if res.status == "timeout":
-            return {**no_plan("timeout", h), "reason": f"time limit reached at horizon {h}"}
+            return NoPlan("timeout", h, f"time limit reached at horizon {h}").to_json()
         last = h
     span = f"horizon {last}" if len(horizons) == 1 else f"horizons {horizons[0]}..{last}"
-    result = {**no_plan("no-plan", last), "reason": f"no plan at {span}"}
+    reason = f"no plan at {span}"
     deadlines = _deadline_facts(facts)
     if deadlines:
-        result["reason"] += (
+        reason += (
             f" meets the deadline{'s' if len(deadlines) > 1 else ''}: "
             f"{', '.join(deadlines)} (durations: {time_bound})"
         )
@@ -247,13 +245,13 @@ def plan_timed(
             plain = encoding_files(["hapx_base", "time"])  # the fastest, quality aside
             check = TimedSolver(free, last, plain, consts, options).solve(True, deadline)
             if check.status == "plan":
-                result["reason"] += (
+                reason += (
                     f"; without the deadlines the fastest plan at horizon "
                     f"{last} takes {makespan_of(check)} s"
                 )
             elif check.status == "no-plan":
-                result["reason"] += f"; there is no plan at horizon {last} even without them"
-    return result
+                reason += f"; there is no plan at horizon {last} even without them"
+    return NoPlan("no-plan", last, reason).to_json()
 
 
 def start_times_text(plan: dict) -> str:
