@@ -28,11 +28,14 @@ report: venv
 
 # docs/PREDICATES.md from the encodings' comments, and the multi-shot form of the
 # encodings as the runner derives it (encodings/incremental/; tests/test_encdoc.py and
-# tests/test_multishot.py check that both are current); the architecture picture.
+# tests/test_multishot.py check that both are current); the architecture picture; the
+# JSON Schema of the events and plan objects from their types (tests/test_events.py
+# checks it is current).
 docs: venv
 	dot -Tsvg docs/architecture.dot -o docs/architecture.svg
 	$(PY) -m hapx.solver.encdoc > docs/PREDICATES.md
 	$(PY) -m hapx.solver.incremental --write encodings/incremental
+	$(PY) -m hapx.model.events > docs/events.schema.json
 
 lint: venv
 	$(PY) -m ruff check .

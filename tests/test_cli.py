@@ -14,6 +14,8 @@ from pathlib import Path
 
 import pytest
 
+from tests.eventschema import check_events, check_plan
+
 REPO = Path(__file__).resolve().parents[1]
 DOOR = ["domains/door/domain.pddl", "domains/door/problem.pddl"]
 DOOR_DOMAIN = REPO / DOOR[0]
@@ -58,6 +60,7 @@ def door_plan() -> tuple[subprocess.CompletedProcess[str], dict]:
     proc = run("plan", *DOOR, "--json")
     lines = proc.stdout.strip().splitlines()
     assert len(lines) == 1, proc.stdout  # one JSON object
+    check_plan(json.loads(lines[0]))
     return proc, json.loads(lines[0])
 
 
@@ -144,6 +147,7 @@ def test_plan_horizon_too_short_is_no_plan() -> None:
     proc = run("plan", *DOOR, "--horizon", "1", "--json")
     assert proc.returncode == 1, proc.stderr
     result = json.loads(proc.stdout)
+    check_plan(result)
     assert result["status"] == "no-plan"
     assert "Traceback" not in proc.stderr
 
@@ -153,6 +157,7 @@ def test_plan_optimize() -> None:
     assert proc.returncode == 0, proc.stderr
     assert proc.stderr.strip() == ""  # -q: no progress
     plan = json.loads(proc.stdout)
+    check_plan(plan)
     assert set(plan) == PLAN_KEYS
     assert plan["status"] == "plan"
     assert plan["actions"] == 2
@@ -322,6 +327,7 @@ def online_events(world: Path, *extra: str) -> tuple[subprocess.CompletedProcess
     for event in events:
         assert isinstance(event, dict), event
         assert event.get("event") in EVENTS, event
+    check_events(events)
     return proc, events
 
 
