@@ -3,7 +3,7 @@ PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 
-.PHONY: venv demo report docs check test lint bench clean
+.PHONY: venv demo report docs check test lint typecheck bench clean
 
 venv: $(VENV)/.installed
 
@@ -40,13 +40,18 @@ docs: venv
 lint: venv
 	$(PY) -m ruff check .
 
+# mypy over hapx/ and translator/ (pyproject.toml's [tool.mypy]: default strictness, and
+# the bodies of functions without annotations checked too)
+typecheck: venv
+	$(PY) -m mypy
+
 # the tests on every core (pytest-xdist), a file's tests on one worker in their order
 # (the not-vacuous checks count what the properties before them saw);
 # `$(PY) -m pytest` alone runs them one by one
 test: venv
 	$(PY) -m pytest -q -n auto --dist loadfile
 
-check: lint test
+check: lint typecheck test
 
 # Byte-compiled first: the bench times child processes from their start, and an
 # editable install is not compiled (nor is any module when PYTHONDONTWRITEBYTECODE is
@@ -56,4 +61,4 @@ bench: venv
 	$(PY) bench/run.py
 
 clean:
-	rm -rf $(VENV) .hypothesis .pytest_cache
+	rm -rf $(VENV) .hypothesis .pytest_cache .mypy_cache

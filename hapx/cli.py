@@ -38,7 +38,7 @@ class UsageError(Exception):
 
 
 class Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:  # argparse would exit with status 2 too
+    def error(self, message: str) -> NoReturn:  # argparse would exit with status 2 too
         raise UsageError(f"{self.prog}: error: {message}")
 
 
@@ -323,9 +323,11 @@ def cmd_plan(args: argparse.Namespace, clingo_args: list[str], limit: float | No
     from hapx.render import plan_tree_text
 
     facts = translate(args.domain, args.problem, args.closed_init)
-    solve = plan_facts
+    solve: Callable[..., dict[str, Any]] = plan_facts
     if args.timed:
-        from hapx.planning.timed import plan_timed as solve
+        from hapx.planning.timed import plan_timed
+
+        solve = plan_timed
     result = solve(
         facts,
         horizon=args.horizon,
@@ -447,16 +449,16 @@ def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | 
     if not argv:
         raise UsageError("hapx: error: --world-cmd: expected a command")
     try:
-        world = ProcessWorld(argv, timeout=args.world_timeout,
-                             deadline=time.perf_counter() + budget, fluents=fluents_of(facts))
+        process = ProcessWorld(argv, timeout=args.world_timeout,
+                               deadline=time.perf_counter() + budget, fluents=fluents_of(facts))
     except WorldFault as fault:
         show(Failed(f"world fault: {fault}").to_json())
         return finish(EXIT_NO_PLAN)
     try:
-        controller = make_controller(facts, world, settings, on_event=show, goals=goals)
-        return finish(run_online(controller, world, show))
+        controller = make_controller(facts, process, settings, on_event=show, goals=goals)
+        return finish(run_online(controller, process, show))
     finally:
-        world.close()  # on every way out: nothing the world started outlives the run
+        process.close()  # on every way out: nothing the world started outlives the run
 
 
 def ros_command(args: argparse.Namespace) -> list[str]:
@@ -531,7 +533,7 @@ def cmd_check(args: argparse.Namespace) -> int:
         text = Path(args.facts).read_text()
     except OSError as err:
         raise InputError(args.facts, 1, 1, f"cannot read file: {err.strerror}") from err
-    consts: dict[str, object] = {}
+    consts: dict[str, int | str] = {}
     for item in args.const:
         name, sep, value = item.partition("=")
         if not sep or not name.isidentifier():

@@ -334,7 +334,8 @@ class RunReport:
                 cells = []
                 for t in steps:
                     entries = self.cells.get((key, t), [])
-                    if key == "failed" and t == steps[-1] and first + size >= n:
+                    if (key == "failed" and t == steps[-1] and first + size >= n
+                            and self.final is not None):
                         entries = [f'<span class="e">{_e(self.final["reason"])}</span>']
                     cells.append(f"<td>{''.join(entries)}</td>")
                 body.append(f'<tr class="{key}"><th class="row">{heading}</th>'

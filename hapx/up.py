@@ -234,7 +234,7 @@ class UPFacts:
             d = p.fluents_defaults.get(f)
             defaults[f.name] = None if d is None else d.bool_constant_value()
 
-        def value(key: Key) -> bool | None:
+        def initially(key: Key) -> bool | None:
             return explicit[key] if key in explicit else defaults[key[0]]
 
         facts: set[str] = set()
@@ -246,7 +246,7 @@ class UPFacts:
             return term if positive else f"neg({term})"
 
         for action in p.actions:
-            self._ground_action(action, value, lit, used, facts)
+            self._ground_action(action, initially, lit, used, facts)
         for goal in p.goals:
             conj = self._conj(goal)
             if conj is None:
@@ -255,7 +255,7 @@ class UPFacts:
             for positive, kind, name, args in conj:
                 objs = tuple(a for _, a in args)
                 if kind == "eq" or name not in dynamic:
-                    truth = (objs[0] == objs[1]) if kind == "eq" else bool(value((name, objs)))
+                    truth = (objs[0] == objs[1]) if kind == "eq" else bool(initially((name, objs)))
                     if truth != positive:
                         self.unsolvable = (f"the goal {goal} can never hold: {name}{objs} is "
                                            "static (no action changes it) and false initially")
@@ -376,18 +376,18 @@ class UPFacts:
             for conds, eff in effects:
                 if not all(holds(c, binding) for c in conds if static(c)):
                     continue
-                key = (frozenset(((c[2], ground(c, binding)), c[0]) for c in conds
-                                 if not static(c)),
-                       ((eff[2], ground(eff, binding)), eff[0]))
-                if key not in eps:
-                    eps.append(key)
-            for i, (conds, (atom, positive)) in enumerate(eps):
+                ep_key = (frozenset(((c[2], ground(c, binding)), c[0]) for c in conds
+                                    if not static(c)),
+                          ((eff[2], ground(eff, binding)), eff[0]))
+                if ep_key not in eps:
+                    eps.append(ep_key)
+            for i, (ep_conds, (atom, positive)) in enumerate(eps):
                 ep = f"ep({term},{i})"
                 facts.add(f"hasEP({term},{ep}).")
                 facts.add(f"hasEff({ep},{lit(atom, positive)}).")
-                facts |= {f"hasCond({ep},{lit(k, pos)})." for k, pos in conds}
+                facts |= {f"hasCond({ep},{lit(k, pos)})." for k, pos in ep_conds}
                 watched = self._fluent_term(atom)[4:]
-                if (not conds and positive and asp(atom[0]).startswith("mon_")
+                if (not ep_conds and positive and asp(atom[0]).startswith("mon_")
                         and watched in kps):
                     facts.add(f"hasMon({term},{watched}).")
 

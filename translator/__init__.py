@@ -154,9 +154,9 @@ def _hidden_clauses(nodes: list[Node], file: str) -> list[SList]:
     clauses: list[SList] = []
     for node in nodes:
         head = node.head() if isinstance(node, SList) else None
-        if head == ":hidden":
+        if isinstance(node, SList) and head == ":hidden":
             clauses.append(node)
-        elif head == "define":
+        elif isinstance(node, SList) and head == "define":
             clauses += [s for s in node.items[2:]
                         if isinstance(s, SList) and s.head() == ":hidden"]
         else:

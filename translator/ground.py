@@ -135,14 +135,14 @@ def ground(task: Task, closed_init: bool | None = None) -> list[str]:
                        _substitute(ep.effect, binding))
                 if key not in eps:
                     eps.append(key)
-            for i, (conds, effect) in enumerate(eps):
+            for i, (fluent_conds, effect) in enumerate(eps):
                 ep_term = f"ep({term},{i})"
                 facts.add(f"hasEP({term},{ep_term}).")
                 facts.add(f"hasEff({ep_term},{lit(effect)}).")
-                facts |= {f"hasCond({ep_term},{lit(c)})." for c in conds}
+                facts |= {f"hasCond({ep_term},{lit(c)})." for c in fluent_conds}
                 # the seed's monitoring: an unconditional effect mon_f with :observe f
                 name = asp(effect.atom.pred)
-                if not conds and effect.positive and name.startswith("mon_"):
+                if not fluent_conds and effect.positive and name.startswith("mon_"):
                     watched = atom_term(effect.atom)[4:]
                     if watched in kps:
                         facts.add(f"hasMon({term},{watched}).")

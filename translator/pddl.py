@@ -512,10 +512,10 @@ class Reader:
 
     def _init(self, node: Node) -> None:
         kind = node.head() if isinstance(node, SList) else None
-        if kind == "and":
+        if isinstance(node, SList) and kind == "and":
             for item in node.items[1:]:
                 self._init(item)
-        elif kind in ("oneof", "or"):
+        elif isinstance(node, SList) and kind in ("oneof", "or"):
             lits = []
             for member in node.items[1:]:
                 head = member.head() if isinstance(member, SList) else None
@@ -524,7 +524,7 @@ class Reader:
                                      "must be a literal")
                 lits.append(self._literal(member, None))
             self.task.init.append(InitFact(kind, tuple(lits), self.pos(node)))
-        elif kind == "unknown":
+        elif isinstance(node, SList) and kind == "unknown":
             if len(node.items) != 2:
                 raise self.error(node, "expected (unknown (p ...))")
             lit = Lit(self._atom(node.items[1], None))
@@ -535,8 +535,9 @@ class Reader:
     def _goal(self, section: SList) -> None:
         values = list(section.items[1:])
         kind = "sGoal"  # plain (:goal COND) is strong, as in contingent PDDL
-        if values and isinstance(values[0], Symbol):
-            strength = values.pop(0)
+        strength = values[0] if values else None
+        if isinstance(strength, Symbol):
+            values.pop(0)
             if strength.name not in ("weak", "strong"):
                 raise self.error(strength, "expected weak, strong or a condition")
             kind = "goal" if strength.name == "weak" else "sGoal"

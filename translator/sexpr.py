@@ -121,7 +121,9 @@ def parse(text: str, file: str) -> list[Node]:
         raise InputError(file, *_line_col(text, bad.start()),
                          f"binary data: control character U+{ord(bad.group()):04X}")
     try:
-        return _PARSER.parse(text)
+        # lark types parse() as returning a Tree; with a transformer it returns what the
+        # transformer makes of the tree (_Build: the list of top-level nodes)
+        return _PARSER.parse(text)  # type: ignore[return-value]
     except _TooDeepError as e:
         raise InputError(file, e.line, e.column,
                          f"parentheses nested deeper than {MAX_DEPTH} levels") from None

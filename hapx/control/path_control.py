@@ -544,9 +544,9 @@ class OnlineController(RunCore):
                 break
         current[0] = None
         record["done"] = True
-        outcome, reports = acting.result()
-        assert reports is not None
-        return outcome, reports, prepared
+        outcome, answered_reports = acting.result()
+        assert answered_reports is not None
+        return outcome, answered_reports, prepared
 
     def _outcomes(
         self, plan: PathPlan, state: KnowledgeState, step: int, actions: list[str]

@@ -89,7 +89,7 @@ class Controller(RunCore):
         return self.solver.planner
 
     @property
-    def consts(self) -> dict[str, object]:
+    def consts(self) -> dict[str, int | str]:
         return self.solver.consts
 
     def _solve(self, horizon: int, relax: bool = False) -> tuple[str, Model | None]:

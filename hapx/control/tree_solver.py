@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import functools
 import threading
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -32,6 +32,7 @@ import clingo
 from hapx.model.plan import Plan, maintenance_goals, plan_from_atoms
 from hapx.solver.encodings import encoding_files
 from hapx.solver.multishot import Planner
+from hapx.solver.solve import solve_options
 
 #: Branch ids kept free beyond the current branch when re-planning (``spare_ids``).
 SPARE_IDS = 2
@@ -50,7 +51,7 @@ class Model:
     """One answer set of the online program, with what the controller needs of it."""
 
     horizon: int
-    atoms: list[clingo.Symbol]
+    atoms: Sequence[clingo.Symbol]
     plan: dict = field(default_factory=dict)
     cost: tuple[int, ...] = ()  # clingo's cost vector (quality.lp's levels), if optimised
     maintain: frozenset[str] = frozenset()  # mGoal/1 of the facts (the m-value)
@@ -130,7 +131,7 @@ class TreeSolver:
         names += ["quality"] if settings.optimize else []
         names += ["time"] if timed else []
         self.encodings = encoding_files(names)
-        self.consts: dict[str, object] = {
+        self.consts: dict[str, int | str] = {
             "max_branch": settings.max_branch,
             "max_actions": settings.max_actions,
             "strong_goals": 0,
@@ -178,7 +179,7 @@ class TreeSolver:
         """Solve at ``horizon`` with the narrative so far (``relax``: ignore deadlines);
         the best plan ``opt_budget`` seconds after the first (with ``optimize``)."""
         planner = self.prepare(horizon, relax)
-        best: list[tuple[list[clingo.Symbol], tuple[int, ...]]] = []
+        best: list[tuple[Sequence[clingo.Symbol], tuple[int, ...]]] = []
 
         def on_model(model: clingo.Model) -> None:
             best[:] = [(model.symbols(shown=True), tuple(model.cost))]
@@ -206,16 +207,17 @@ class TreeSolver:
         path has used; without spare ids every horizon up to max_horizon would be
         searched in vain before the ids are doubled (plan_growing)."""
         need = branch + SPARE_IDS
-        if self.consts["max_branch"] < need:
-            self.consts["max_branch"] = max(2 * self.consts["max_branch"], need)
+        have = int(self.consts["max_branch"])
+        if have < need:
+            self.consts["max_branch"] = max(2 * have, need)
             self.reset()  # a new solver with more ids: re-grounded once
 
     def plan_growing(self, low: int, retry_low: int) -> tuple[str, Model | None, int]:
         """``plan_from(low)``; when that finds nothing, perhaps the branch ids ran out:
         try again from ``retry_low`` with a solver that has twice as many (up to 16)."""
         status, model, horizon = self.plan_from(low)
-        while model is None and status == "no-plan" and self.consts["max_branch"] < 16:
-            self.consts["max_branch"] *= 2
+        while model is None and status == "no-plan" and int(self.consts["max_branch"]) < 16:
+            self.consts["max_branch"] = 2 * int(self.consts["max_branch"])
             self.reset()
             status, model, horizon = self.plan_from(retry_low)
         return status, model, horizon
@@ -229,7 +231,7 @@ class TreeSolver:
         is kept.  The model, and whether the search ended on its own (not interrupted
         by ``stop`` or the budget)."""
         planner = self.prepare(horizon)
-        conf = planner.ctl.configuration.solve
+        conf = solve_options(planner.ctl)
         saved = conf.models
         if not self.s.optimize:
             conf.models = 0  # every model: the strongest is kept

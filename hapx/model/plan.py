@@ -206,17 +206,17 @@ def maintenance_goals(facts: str) -> frozenset[str]:
     return frozenset(facts_of(facts).strings("mGoal"))
 
 
-def plan_from_atoms(atoms: Iterable[clingo.Symbol], horizon: int,
+def plan_from_atoms(atoms: Iterable[clingo.Symbol | str], horizon: int,
                     maintain: Collection[str] = frozenset()) -> dict:
     """The SPEC §3 plan object of one answer set, as JSON (``plan_object``)."""
     return plan_object(atoms, horizon, maintain).to_json()
 
 
-def plan_object(atoms: Iterable[clingo.Symbol], horizon: int,
+def plan_object(atoms: Iterable[clingo.Symbol | str], horizon: int,
                 maintain: Collection[str] = frozenset()) -> PlanObject:
-    """The SPEC §3 plan object of one answer set (its shown atoms: the output contract of
-    the encodings).  ``maintain``: the maintenance goals (mGoal/1 of the facts), for the
-    m-value when quality.lp, which measures it, is not loaded."""
+    """The SPEC §3 plan object of one answer set (its shown atoms, or their text: the
+    output contract of the encodings).  ``maintain``: the maintenance goals (mGoal/1 of
+    the facts), for the m-value when quality.lp, which measures it, is not loaded."""
     occ, nextbr, splits, leaves, wgoal, knowledge = [], [], {}, [], set(), []
     exo_occ: set[tuple[int, int, str]] = set()  # (step, branch, action)
     nodes: set[tuple[int, int]] = set()

@@ -60,7 +60,7 @@ from hapx.planning.state import KnowledgeState, update
 from hapx.planning.window import postdiction_window
 from hapx.solver.atoms import split_atom
 from hapx.solver.encodings import encoding_files
-from hapx.solver.solve import Solver
+from hapx.solver.solve import Consts, Solver
 
 #: Paths tried per node before it counts as failed (each one forbids a prefix).
 MAX_TRIES = 12
@@ -131,7 +131,7 @@ def plan_node(
     state: KnowledgeState,
     forbidden: Sequence[str],
     max_horizon: int,
-    consts: dict[str, object],
+    consts: Consts,
     timeout: float | None,
 ) -> tuple[str, PathPlan | None, list[tuple[int, str, KnowledgeState | None]]]:
     """A path from ``state`` (the goal by step ``max_horizon``) that avoids the
@@ -218,7 +218,7 @@ def expand(
     *,
     max_horizon: int = 12,
     past_window: int | None = None,
-    consts: dict[str, object] | None = None,
+    consts: Consts | None = None,
     time_limit: float | None = None,
     workers: int | None = None,
     progress: Callable[[str], None] | None = None,
@@ -437,7 +437,8 @@ brInvalid(T-1,B) :- time(T), T > start, br(B), not exec(tree,T,B).
 """
 
 
-def _solve_shown(program: str, horizon: int, consts: dict[str, object]) -> list[list]:
+def _solve_shown(program: str, horizon: int,
+                 consts: Consts) -> list[Sequence[clingo.Symbol]]:
     """Up to two models (their shown atoms: reading every atom of a large tree costs more
     than grounding it) of hapx_base.lp one-shot with ``program``."""
     solver = Solver({"horizon": horizon, **consts}, models=2, defaults=False)
@@ -453,7 +454,7 @@ def check_tree(
     splits: Sequence[tuple[int, int, int]],
     horizon: int,
     window: int,
-    consts: dict[str, object] | None = None,
+    consts: Consts | None = None,
     start: int = 0,
     literal: bool = False,
 ) -> dict:
@@ -611,7 +612,7 @@ def _check_piece(
     restricted: str,
     piece: _Numbered,
     horizon: int,
-    consts: dict[str, object],
+    consts: Consts,
     ids: dict[tuple[int, Sig], int],
     shared: int,
 ) -> tuple[str | None, dict[tuple[int, int], frozenset[str]], list[str]]:
@@ -676,7 +677,7 @@ def check_split(
     tree: Subtree,
     horizon: int,
     window: int,
-    consts: dict[str, object] | None = None,
+    consts: Consts | None = None,
     *,
     leaves_per_piece: int = PIECE_LEAVES,
     workers: int | None = None,
@@ -732,7 +733,7 @@ def plan_strong(
     horizon: int | None = None,
     max_horizon: int = 12,
     past_window: int | None = None,
-    consts: dict[str, object] | None = None,
+    consts: Consts | None = None,
     time_limit: float | None = None,
     workers: int | None = None,
     progress: Callable[[str], None] | None = None,
@@ -751,7 +752,7 @@ def plan_strong(
         progress=progress,
     )
     if found.tree is None:
-        return no_plan(found.status, most)
+        return no_plan("timeout" if found.status == "timeout" else "no-plan", most)
     depth = found.tree.depth if horizon is None else horizon
     plan = check_split(facts, found.tree, depth, found.window, consts, workers=workers)
     splits = plan["branches"]

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import functools
 import re
-from collections.abc import Collection
+from collections.abc import Collection, Iterable
 
 import clingo
 from clingo import ast
@@ -68,7 +68,7 @@ def abnormal_fluents(facts: str) -> frozenset[str]:
 
 
 def abnormality_knowledge(
-    atoms: list[clingo.Symbol], at: int, branches: set[int], abnormal: Collection[str]
+    atoms: Iterable[clingo.Symbol], at: int, branches: set[int], abnormal: Collection[str]
 ) -> set[tuple[str, int, int]]:
     """(literal, step, branch) of every knows(L,step,at,branch) about an abnormal fluent
     (``abnormal``, abnormal_fluents)."""

@@ -20,6 +20,7 @@ from collections.abc import Callable, Sequence
 from hapx.model.plan import no_plan, plan_from_atoms
 from hapx.solver.encodings import encoding_files
 from hapx.solver.multishot import Planner, solve_raw
+from hapx.solver.solve import Consts
 
 
 def solve_models(
@@ -27,7 +28,7 @@ def solve_models(
     horizon: int,
     limit: int = 0,
     encodings: Sequence[str] | None = None,
-    consts: dict[str, object] | None = None,
+    consts: Consts | None = None,
     options: Sequence[str] = (),
 ) -> list[dict]:
     """Every answer set (up to ``limit``; 0 = all) of the one-shot program, as plans."""
@@ -41,7 +42,7 @@ def plan(
     max_horizon: int = 12,
     min_horizon: int = 0,
     encodings: Sequence[str] | None = None,
-    consts: dict[str, object] | None = None,
+    consts: Consts | None = None,
     options: Sequence[str] = (),
     time_limit: float | None = None,
     progress: Callable[[str], None] | None = None,

@@ -20,7 +20,7 @@ from __future__ import annotations
 import functools
 import threading
 import time
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field, replace
 
 import clingo
@@ -37,7 +37,7 @@ from hapx.planning.state import (
 from hapx.solver.atoms import shown_atoms
 from hapx.solver.encodings import encoding_files
 from hapx.solver.multishot import NO_CLEANUP, Planner, SolveResult
-from hapx.solver.solve import facts_of
+from hapx.solver.solve import Consts, facts_of, solve_options
 
 PATH_ENCODINGS = ("hapx_base", "path", "state", "request", "pathexo")
 ROLLING_ENCODINGS = (*PATH_ENCODINGS, "rolling", "hint")
@@ -160,7 +160,7 @@ def horizons(
             h += 1
 
 
-def exo_used_atom(consts: dict[str, object] | None, used: int) -> clingo.Symbol:
+def exo_used_atom(consts: Consts | None, used: int) -> clingo.Symbol:
     """pathexo.lp's ``exoUsed(U)`` for ``used`` exogenous actions of the lived path,
     clamped at the largest bound (its externals go no further; more leave nothing)."""
     consts = consts or {}
@@ -172,7 +172,7 @@ def exo_used_atom(consts: dict[str, object] | None, used: int) -> clingo.Symbol:
 def state_planner(
     facts: str,
     state: KnowledgeState,
-    consts: dict[str, object] | None = None,
+    consts: Consts | None = None,
     options: Sequence[str] = (),
     exo_used: int = 0,
     extra: str = "",
@@ -205,7 +205,7 @@ def plan_path(
     state: KnowledgeState,
     *,
     max_horizon: int,
-    consts: dict[str, object] | None = None,
+    consts: Consts | None = None,
     options: Sequence[str] = (),
     timeout: float | None = None,
     schedule: str = "linear",
@@ -272,7 +272,7 @@ def search(
             status = "timeout"
             break
         tried.append(length)
-        found: list[list[clingo.Symbol]] = []
+        found: list[Sequence[clingo.Symbol]] = []
         # goalstep.lp's cost is the goal step less start: a path at the lower bound is
         # the shortest, and the solve ends there without proving it (its second
         # level, the maintenance goals not known, is at best 0)
@@ -292,7 +292,7 @@ def search(
 
 
 def _solve(planner: Planner, horizon: int, timeout: float | None,
-           found: list[list[clingo.Symbol]], stop: threading.Event | None,
+           found: list[Sequence[clingo.Symbol]], stop: threading.Event | None,
            enough: Sequence[int]) -> SolveResult:
     """One solve at ``horizon``, its last (best) model's shown atoms in ``found``.  With
     hints (``planner.hinted``: hint.lp's externals are on), first for at most
@@ -303,7 +303,7 @@ def _solve(planner: Planner, horizon: int, timeout: float | None,
         return planner.solve(horizon, timeout=timeout, on_model=_keeper(found), stop=stop,
                              good_enough=enough)
     began = time.perf_counter()
-    conf = planner.ctl.configuration.solve
+    conf = solve_options(planner.ctl)
     hinting = clingo.Function("hinting")
     planner.ctl.assign_external(hinting, True)
     conf.solve_limit = str(HINT_CONFLICTS)
@@ -312,11 +312,13 @@ def _solve(planner: Planner, horizon: int, timeout: float | None,
                             good_enough=enough)
     finally:
         conf.solve_limit = "umax"
-    summary = planner.last.result  # set by the solve just made
+    last = planner.last  # set by the solve just made
+    assert last is not None and last.result is not None
+    summary = last.result
     if (summary.exhausted or summary.interrupted
             or res.status == "timeout" or (stop is not None and stop.is_set())):
         return res
-    cost = planner.last.cost
+    cost = last.cost
     if found and (not cost or cost[: len(enough)] <= list(enough)[: len(cost)]):
         return res  # the first model of a search without optimisation, or good enough
     planner.ctl.assign_external(hinting, False)
@@ -401,7 +403,7 @@ def _lit(text: str) -> clingo.Symbol:
     return parse_term(text)
 
 
-def _keeper(found: list[list[clingo.Symbol]]):
+def _keeper(found: list[Sequence[clingo.Symbol]]) -> Callable[[clingo.Model], None]:
     """An on_model callback that keeps the shown atoms of the last model in ``found``."""
 
     def keep(model: clingo.Model) -> None:
@@ -431,7 +433,7 @@ _PATH_ATOMS = {"occ": 3, "knows": 4, "assumed": 3, "wGoal": 2}
 
 
 def read_path(
-    atoms: list[clingo.Symbol], start: int, horizon: int, ms: float, offset: int = 0
+    atoms: Iterable[clingo.Symbol], start: int, horizon: int, ms: float, offset: int = 0
 ) -> PathPlan:
     """The path plan of one answer set (its shown atoms) of hapx_base.lp + path.lp +
     state.lp; ``offset`` is added to every step (rolling.lp's shifted steps)."""
@@ -472,7 +474,7 @@ class RollingPlanner:
         self,
         facts: str,
         window: int,
-        consts: dict[str, object] | None = None,
+        consts: Consts | None = None,
         options: Sequence[str] = (),
         shortest: bool | None = None,
     ) -> None:

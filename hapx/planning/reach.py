@@ -204,7 +204,8 @@ class Reachability:
         for lit in sorted(gives | sensed):
             if lit in reached or lit in trace.support:
                 continue
-            actions, needed = (action,), [*pre, *effects.get(lit, ())]
+            actions: tuple[str, ...] = (action,)
+            needed = [*pre, *effects.get(lit, ())]
             if lit in sensed and lit in trace.opener:  # sensed once an effect opened it
                 by, before = trace.opener[lit]
                 actions, needed = (action, *by), [*needed, *before]

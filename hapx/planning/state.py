@@ -32,7 +32,7 @@ from hapx.planning.explain import plain_facts
 from hapx.solver.atoms import shown_atoms
 from hapx.solver.encodings import encoding_files
 from hapx.solver.multishot import NO_CLEANUP, Planner
-from hapx.solver.solve import TOTALS, facts_of
+from hapx.solver.solve import TOTALS, Consts, facts_of
 
 #: The encodings of a state update.
 UPDATE_ENCODINGS = ("hapx_base", "online", "explain", "state", "path", "update", "request")
@@ -187,7 +187,7 @@ def update(
     state: KnowledgeState | None,
     narrative: Sequence[clingo.Symbol],
     upto: int,
-    consts: dict[str, object],
+    consts: Consts,
     exo_allowed: int | None = None,
     still: Iterable[int] = (),
 ) -> Update:
@@ -313,15 +313,15 @@ def _real(
     """The state read from a program (its steps shifted by ``offset``, still steps
     merged as ``base`` merged them) in real steps, with ``base``'s still steps and
     ``still``."""
-    merged = base is not None and bool(base.still)
+    merged = base if base is not None and base.still else None  # its still steps merged
     steps: dict[int, list[int]] = {}
-    if merged:
+    if merged is not None:
         lowest = min((t for _, t in state.knows), default=upto - offset) + offset
-        steps = base.real_steps(lowest)
+        steps = merged.real_steps(lowest)
 
     def real(t: int) -> list[int]:
         u = t + offset
-        if not merged or u > base.step:
+        if merged is None or u > merged.step:
             return [u] if u >= 0 else []
         ts = steps.get(u, [])  # latest first: the first real step and the KEEP_REAL last
         return ts if len(ts) <= KEEP_REAL else [*ts[:KEEP_REAL], ts[-1]]
@@ -412,7 +412,7 @@ def switch_externals(
     return new
 
 
-def rolling_consts(consts: dict[str, object] | None, window: int) -> dict[str, object]:
+def rolling_consts(consts: Consts | None, window: int) -> dict[str, int | str]:
     """The constants of a rolling.lp program: the present is step ``window``, the
     window reaches back to step 0, the initial step comes as an external, one branch."""
     return {
@@ -431,7 +431,7 @@ class RollingUpdate:
     state at step ``window``, the ``steps`` slices after it for the narrative; each
     update switches externals and solves, so its cost does not grow with the run."""
 
-    def __init__(self, facts: str, window: int, consts: dict[str, object], steps: int) -> None:
+    def __init__(self, facts: str, window: int, consts: Consts, steps: int) -> None:
         self.window, self.steps = window, steps
         all_consts = {**rolling_consts(consts, window), "show_past": -1}
         self.planner = Planner(facts, encoding_files(ROLLING_UPDATE), all_consts, ())

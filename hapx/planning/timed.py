@@ -42,7 +42,7 @@ import clingo
 from hapx.model.events import Deadline, NodeStart, NoPlan, PlanObject
 from hapx.model.plan import Plan, plan_object
 from hapx.solver.encodings import encoding_files
-from hapx.solver.solve import PLAN, Solver, facts_of
+from hapx.solver.solve import PLAN, Consts, Solver, facts_of, solve_options
 
 TIME_BOUNDS = ("max", "min")
 #: clingo-dl's own options (without the leading ``--``); flags take ``no-`` as well.
@@ -54,7 +54,7 @@ class TimedResult:
     """One horizon's outcome: status and, for a plan, its atoms and DL assignment."""
 
     status: str  # "plan" | "no-plan" | "timeout"
-    atoms: list[clingo.Symbol] = field(default_factory=list)
+    atoms: Sequence[clingo.Symbol] = field(default_factory=list)
     values: dict[str, int] = field(default_factory=dict)  # str(variable) -> value
     solves: int = 0
     nodes: list[tuple[int, int]] = field(default_factory=list)  # valid nodes (T,B)
@@ -77,7 +77,7 @@ class TimedSolver:
         facts: str,
         horizon: int,
         encodings: Sequence[str],
-        consts: dict[str, object] | None = None,
+        consts: Consts | None = None,
         options: Sequence[str] = (),
     ) -> None:
         self.solver = Solver({"horizon": horizon, **(consts or {})}, options, theory=True)
@@ -106,8 +106,8 @@ class TimedSolver:
         if not minimize_makespan:
             return best
         if cost:  # keep the optimum of the ASP criteria while the makespan shrinks
-            self.ctl.configuration.solve.opt_mode = "enum," + ",".join(map(str, cost))
-        self.ctl.configuration.solve.models = "1"
+            solve_options(self.ctl).opt_mode = "enum," + ",".join(map(str, cost))
+        solve_options(self.ctl).models = "1"
         while True:
             span = makespan_of(best)
             if span <= 0:

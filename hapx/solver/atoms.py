@@ -54,12 +54,12 @@ def split_atom(text: str, arity: int = 0) -> tuple[str, list[str]]:
 #: (hash, equality) against the four and the splitting of a print (a run reads the
 #: same atoms many times over).  Cleared when it holds READ_CACHE
 #: atoms, so that a run of ever new atoms (programs ground anew) does not keep them all.
-_READ: dict[clingo.Symbol, tuple[str, list[str]]] = {}
+_READ: dict[clingo.Symbol | str, tuple[str, list[str]]] = {}
 READ_CACHE = 200_000
 
 
 def shown_atoms(
-    atoms: Iterable[clingo.Symbol], arities: dict[str, int]
+    atoms: Iterable[clingo.Symbol | str], arities: dict[str, int]
 ) -> Iterator[tuple[str, list[str]]]:
     """``(name, arguments)`` of each atom whose name is in ``arities`` with that
     number of arguments, read with split_atom once per atom (_READ; the shown

@@ -148,7 +148,7 @@ def _atoms(node: object) -> Iterator[Signature]:
             return
         for key in node.child_keys:
             yield from _atoms(getattr(node, key))
-    elif isinstance(node, (list, tuple)) or type(node).__name__ == "ASTSequence":
+    elif isinstance(node, (list, tuple, ast.ASTSequence)):
         for child in node:
             yield from _atoms(child)
 

@@ -267,7 +267,8 @@ def _rule_facts(stm: ast.AST, i: int, heads: dict, reads: dict, needs_false: dic
         elif lit.sign == ast.Sign.Negation and _ground(lit.atom):
             neg.add(str(lit.atom))
     reads[i], needs_false[i] = frozenset(pos), frozenset(neg)
-    if (kind == ast.ASTType.Rule and not stm.body and head.ast_type == ast.ASTType.Literal
+    if (kind == ast.ASTType.Rule and head is not None and not stm.body
+            and head.ast_type == ast.ASTType.Literal
             and head.sign == ast.Sign.NoSign and head.atom.ast_type == ast.ASTType.SymbolicAtom
             and _ground(head.atom)):
         facts.add(str(head.atom))
@@ -310,7 +311,7 @@ def _file_parts(path: str, content: bytes | None) -> _FileParts:
     check: list[tuple[int, str]] = []
     base_reads: list[tuple[str, int, frozenset[tuple[str, int]]]] = []
     step_heads: set[tuple[str, int]] = set()
-    loc = None
+    loc: ast.Location | None = None  # of the statement being read
     number = -1  # of the statement
     heads: dict[int, frozenset[Signature]] = {}
     reads: dict[int, frozenset[Signature]] = {}
@@ -319,6 +320,7 @@ def _file_parts(path: str, content: bytes | None) -> _FileParts:
     declared: set[Signature] = set()
 
     def param(name: str) -> ast.AST:
+        assert loc is not None  # a parameter stands in a statement
         return ast.Function(loc, name, [], False)
 
     def on_statement(stm: ast.AST) -> None:

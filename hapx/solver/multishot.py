@@ -23,7 +23,7 @@ import clingo
 from hapx.model.plan import maintenance_goals, plan_from_atoms
 from hapx.solver import incremental
 from hapx.solver.encodings import ENCODINGS, encoding_files
-from hapx.solver.solve import PLAN, Solver
+from hapx.solver.solve import PLAN, Consts, Solver
 from hapx.solver.solve import Result as SolverResult
 
 
@@ -31,16 +31,16 @@ def solve_raw(
     program: str,
     horizon: int,
     encodings: Sequence[str],
-    consts: dict[str, object] | None = None,
+    consts: Consts | None = None,
     options: Sequence[str] = (),
     limit: int = 0,
-) -> list[tuple[list[clingo.Symbol], bool]]:
+) -> list[tuple[Sequence[clingo.Symbol], bool]]:
     """Every answer set of the one-shot program: (all atoms, optimality proven)."""
     solver = Solver({"horizon": horizon, **(consts or {})}, options, models=limit)
     solver.load(encodings)
     solver.add(program)
     solver.ground()
-    found: list[tuple[list[clingo.Symbol], bool]] = []
+    found: list[tuple[Sequence[clingo.Symbol], bool]] = []
     solver.solve(
         on_model=lambda m: found.append((m.symbols(shown=True), m.optimality_proven)),
         read=None,
@@ -92,8 +92,8 @@ def _files_digest(files: tuple[str, ...]) -> bytes:
     for name in files:
         digest.update(name.encode() + b"\0" + Path(name).read_bytes())
     # the files they #include (errors.lp) are among the encodings
-    for name in sorted(ENCODINGS.glob("*.lp")):
-        digest.update(name.name.encode() + b"\0" + name.read_bytes())
+    for path in sorted(ENCODINGS.glob("*.lp")):
+        digest.update(path.name.encode() + b"\0" + path.read_bytes())
     return digest.digest()
 
 
@@ -169,7 +169,7 @@ class Planner:
         self,
         facts: str,
         encodings: Sequence[str] | None = None,
-        consts: dict[str, object] | None = None,
+        consts: Consts | None = None,
         options: Sequence[str] = (),
         extra_program: str = "",
         theory: bool = False,

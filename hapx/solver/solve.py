@@ -22,12 +22,15 @@ from __future__ import annotations
 import functools
 import threading
 import time
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 import clingo
 
 #: hapx's clingo options; the caller's options of the same name replace them.
+#: The constants of a program (clingo's ``-c NAME=VALUE``): numbers, or terms as text.
+Consts = Mapping[str, int | str]
+
 DEFAULT_OPTIONS = ("--heuristic=Domain",)
 
 PLAN, NO_PLAN, TIMEOUT = "plan", "no-plan", "timeout"
@@ -69,7 +72,15 @@ def options(given: Sequence[str] = ()) -> list[str]:
     return [*(o for o in DEFAULT_OPTIONS if o.split("=", 1)[0] not in names), *given]
 
 
-def const_arguments(consts: dict[str, object] | None) -> list[str]:
+def solve_options(ctl: clingo.Control) -> clingo.Configuration:
+    """The ``solve`` group of ``ctl``'s configuration (clingo types every member of a
+    configuration, a group or an option, as ``Configuration | str | None``)."""
+    group = ctl.configuration.solve
+    assert isinstance(group, clingo.Configuration)
+    return group
+
+
+def const_arguments(consts: Consts | None) -> list[str]:
     """``{"horizon": 3}`` -> ``["-c", "horizon=3"]`` (sorted by name)."""
     out: list[str] = []
     for key, value in sorted((consts or {}).items()):
@@ -102,8 +113,8 @@ class Result:
     """How a solve ended, and the model(s) it kept."""
 
     status: str  # PLAN | NO_PLAN | TIMEOUT
-    atoms: list[clingo.Symbol] = field(default_factory=list)  # of the last model kept
-    models: list[list[clingo.Symbol]] = field(default_factory=list)  # keep="all"
+    atoms: Sequence[clingo.Symbol] = field(default_factory=list)  # of the last model kept
+    models: list[Sequence[clingo.Symbol]] = field(default_factory=list)  # keep="all"
     cost: list[int] = field(default_factory=list)
     optimal: bool = False  # the last model's optimality was proven
     values: dict[str, int] = field(default_factory=dict)  # clingo-dl: variable -> value
@@ -120,7 +131,7 @@ class Solver:
 
     def __init__(
         self,
-        consts: dict[str, object] | None = None,
+        consts: Consts | None = None,
         given_options: Sequence[str] = (),
         theory: bool = False,
         models: int | None = None,
@@ -159,8 +170,9 @@ class Solver:
         if part != "base" or params:
             text = f"#program {part}({','.join(params)}).\n{text}" if params else (
                 f"#program {part}.\n{text}")
+        theory = self.theory
         with ast.ProgramBuilder(self.ctl) as builder:
-            ast.parse_string(text, lambda stm: self.theory.rewrite_ast(stm, builder.add))
+            ast.parse_string(text, lambda stm: theory.rewrite_ast(stm, builder.add))
 
     def load(self, paths: Iterable[str]) -> None:
         """Load encoding files (with clingo-dl: rewritten for the theory)."""
@@ -171,8 +183,9 @@ class Solver:
             return
         from clingo import ast
 
+        theory = self.theory
         with ast.ProgramBuilder(self.ctl) as builder:
-            ast.parse_files(paths, lambda stm: self.theory.rewrite_ast(stm, builder.add))
+            ast.parse_files(paths, lambda stm: theory.rewrite_ast(stm, builder.add))
 
     def ground(self, parts: Sequence[Part] = (("base", ()),)) -> None:
         """Ground the parts (arguments given as ints or symbols), in one grounder call."""
@@ -231,7 +244,10 @@ class Solver:
             res.optimal = model.optimality_proven
             if self.theory is not None:
                 self.theory.on_model(model)
-                res.values = {str(k): v for k, v in self.theory.assignment(model.thread_id)}
+                # clingo types the values of every theory as int | float | Symbol;
+                # clingo-dl's are the numbers of its integer variables
+                res.values = {str(k): v  # type: ignore[misc]
+                              for k, v in self.theory.assignment(model.thread_id)}
             if res.status != PLAN:
                 first_at.append(time.perf_counter())
             res.status = PLAN
@@ -241,7 +257,7 @@ class Solver:
                 return False
             return True
 
-        self.ctl.configuration.solve.opt_stop = (
+        solve_options(self.ctl).opt_stop = (
             ",".join(str(c) for c in good_enough) if good_enough else "no")
         with self.ctl.solve(on_model=model_seen, async_=True,
                             assumptions=list(assumptions)) as handle:

@@ -175,9 +175,10 @@ def _term(node: cast.AST) -> Symbol | None:
         return node.symbol
     if t == cast.ASTType.Function and not node.external:
         args = [_term(a) for a in node.arguments]
-        if any(a is None for a in args):
+        ground = [a for a in args if a is not None]
+        if len(ground) < len(args):
             return None
-        return clingo.Function(node.name, args)
+        return clingo.Function(node.name, ground)
     if (
         t == cast.ASTType.UnaryOperation
         and node.operator_type == cast.UnaryOperator.Minus
