@@ -3,7 +3,7 @@ PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 
-.PHONY: venv demo report docs check test lint bench clean
+.PHONY: venv demo report docs check test lint typecheck bench clean
 
 venv: $(VENV)/.installed
 
@@ -28,14 +28,22 @@ report: venv
 
 # docs/PREDICATES.md from the encodings' comments, and the multi-shot form of the
 # encodings as the runner derives it (encodings/incremental/; tests/test_encdoc.py and
-# tests/test_multishot.py check that both are current); the architecture picture.
+# tests/test_multishot.py check that both are current); the architecture picture; the
+# JSON Schema of the events and plan objects from their types (tests/test_events.py
+# checks it is current).
 docs: venv
 	dot -Tsvg docs/architecture.dot -o docs/architecture.svg
 	$(PY) -m hapx.solver.encdoc > docs/PREDICATES.md
 	$(PY) -m hapx.solver.incremental --write encodings/incremental
+	$(PY) -m hapx.model.events > docs/events.schema.json
 
 lint: venv
 	$(PY) -m ruff check .
+
+# mypy over hapx/ and translator/ (pyproject.toml's [tool.mypy]: default strictness, and
+# the bodies of functions without annotations checked too)
+typecheck: venv
+	$(PY) -m mypy
 
 # the tests on every core (pytest-xdist), a file's tests on one worker: its
 # module-scoped fixtures (test_package's fresh venv, the case study's runs) are then
@@ -44,7 +52,7 @@ lint: venv
 test: venv
 	$(PY) -m pytest -q -n auto --dist loadfile
 
-check: lint test
+check: lint typecheck test
 
 # Byte-compiled first: the bench times child processes from their start, and an
 # editable install is not compiled (nor is any module when PYTHONDONTWRITEBYTECODE is
@@ -57,4 +65,4 @@ bench: venv
 	$(PY) bench/up_bench.py
 
 clean:
-	rm -rf $(VENV) .hypothesis .pytest_cache
+	rm -rf $(VENV) .hypothesis .pytest_cache .mypy_cache

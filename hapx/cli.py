@@ -35,7 +35,7 @@ from hapx.commands import (
 
 
 class Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:  # argparse would exit with status 2 too
+    def error(self, message: str) -> NoReturn:  # argparse would exit with status 2 too
         raise UsageError(f"{self.prog}: error: {message}")
 
 

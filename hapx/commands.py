@@ -19,6 +19,8 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from hapx.model.events import Failed
+
 if TYPE_CHECKING:
     from hapx.report import RunReport
 
@@ -78,9 +80,11 @@ def cmd_plan(args: argparse.Namespace, clingo_args: list[str], limit: float | No
     from hapx.render import plan_tree_text
 
     facts = translate(args.domain, args.problem, args.closed_init)
-    solve = plan_facts
+    solve: Callable[..., dict[str, Any]] = plan_facts
     if args.timed:
-        from hapx.planning.timed import plan_timed as solve
+        from hapx.planning.timed import plan_timed
+
+        solve = plan_timed
     result = solve(
         facts,
         horizon=args.horizon,
@@ -202,16 +206,16 @@ def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | 
     if not argv:
         raise UsageError("hapx: error: --world-cmd: expected a command")
     try:
-        world = ProcessWorld(argv, timeout=args.world_timeout,
-                             deadline=time.perf_counter() + budget, fluents=fluents_of(facts))
+        process = ProcessWorld(argv, timeout=args.world_timeout,
+                               deadline=time.perf_counter() + budget, fluents=fluents_of(facts))
     except WorldFault as fault:
-        show({"event": "failed", "reason": f"world fault: {fault}"})
+        show(Failed(f"world fault: {fault}").to_json())
         return finish(EXIT_NO_PLAN)
     try:
-        controller = make_controller(facts, world, settings, on_event=show, goals=goals)
-        return finish(run_online(controller, world, show))
+        controller = make_controller(facts, process, settings, on_event=show, goals=goals)
+        return finish(run_online(controller, process, show))
     finally:
-        world.close()  # on every way out: nothing the world started outlives the run
+        process.close()  # on every way out: nothing the world started outlives the run
 
 
 def ros_command(args: argparse.Namespace) -> list[str]:
@@ -245,7 +249,7 @@ def run_online(controller: Any, world: Any, show: Callable[[dict], None]) -> int
         try:
             final = controller.run()
         except KeyboardInterrupt:
-            final = {"event": "failed", "reason": "interrupted"}
+            final = Failed("interrupted").to_json()
             show(final)
         if world is not None:
             world.end(final["event"])
@@ -286,7 +290,7 @@ def cmd_check(args: argparse.Namespace) -> int:
         text = Path(args.facts).read_text()
     except OSError as err:
         raise InputError(args.facts, 1, 1, f"cannot read file: {err.strerror}") from err
-    consts: dict[str, object] = {}
+    consts: dict[str, int | str] = {}
     for item in args.const:
         name, sep, value = item.partition("=")
         if not sep or not name.isidentifier():

@@ -3,13 +3,15 @@
 They sit beside the clone, at ``<repo>/../shared/benchmarks/contingent`` (the CI
 clone has ../shared beside it too), or where the environment variable
 HAPX_BENCHMARKS says.  Missing benchmarks fail the tests that read them, never skip
-them: a run without them would pass having checked less.
+them: a run without them would pass having checked less.  And every event a
+controller emits is checked against docs/events.schema.json.
 """
 
 from __future__ import annotations
 
 import os
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -36,3 +38,21 @@ def contingent_dir() -> Path:
 def contingent() -> Path:
     """The folder of the contingent benchmarks (contingent_dir())."""
     return contingent_dir()
+
+
+@pytest.fixture(autouse=True)
+def events_match_the_schema(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Every event a controller emits (RunCore.emit, where every event becomes its JSON
+    object) matches docs/events.schema.json (tests/eventschema.py): a mismatch fails
+    the test at the emit that made it."""
+    from hapx.control.core import RunCore
+    from tests.eventschema import check_event
+
+    emit = RunCore.emit
+
+    def checked(self: RunCore, event: Any) -> dict[str, Any]:
+        out = emit(self, event)
+        check_event(out)
+        return out
+
+    monkeypatch.setattr(RunCore, "emit", checked)

@@ -16,8 +16,10 @@ from __future__ import annotations
 import clingo
 
 from hapx.control.core import RunCore
+from hapx.model import events
 from hapx.model.literal import complement, fluent_of
 from hapx.planning.state import KnowledgeState, RollingUpdate, Update, update
+from hapx.solver.solve import Consts
 
 #: How many steps before the last one a state update re-derives: an observation
 #: at step N+1 may be explained by an exogenous action at step N-1 as well as N
@@ -36,7 +38,7 @@ class LivedPathKnowledge(RunCore):
     exo_forgotten: int
     window: int
     rederive: int
-    consts: dict[str, object]
+    consts: Consts
     goalless: str
     rolling_ok: bool
     updater: RollingUpdate | None
@@ -171,8 +173,7 @@ class LivedPathKnowledge(RunCore):
         if not observed:
             return failed
         for _, (lit, at) in sorted(observed.items(), key=lambda x: (x[1][1], x[0])):
-            self.emit({"event": "contradiction", "step": at, "literal": lit,
-                       "known": complement(lit)})
+            self.emit(events.Contradiction(at, lit, complement(lit)))
         return self._believe(step, observed) or failed
 
     def _believe(self, step: int, observed: dict[str, tuple[str, int]]) -> Update | None:

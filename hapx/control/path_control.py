@@ -39,6 +39,7 @@ from hapx.control.lived_path import REDERIVE, LivedPathKnowledge
 from hapx.control.prepare import PlanningWhileActing, observations
 from hapx.control.settings import Settings
 from hapx.control.tree_control import Controller
+from hapx.model import events
 from hapx.model.literal import complement
 from hapx.model.problem import problem_of
 from hapx.planning.explain import without_goals
@@ -57,6 +58,7 @@ from hapx.planning.state import (
     still_steps,
 )
 from hapx.planning.window import DEFAULT_WINDOW, postdiction_window
+from hapx.solver.solve import Consts
 from hapx.worlds.world import Outcome, World
 
 #: The past window of the rolling path planner when the caller does not choose one:
@@ -109,7 +111,7 @@ class OnlineController(LivedPathKnowledge, PlanningWhileActing):
         # as wide as the inspections, since a path postdicts over all of them
         self.plan_window = (self.window if self.window > DEFAULT_WINDOW
                             else min(self.window, PLAN_WINDOW))
-        self.consts = {
+        self.consts: Consts = {
             "past_window": self.window,
             "max_actions": self.s.max_actions,
             "exo_mod": self.s.exo_mod,
@@ -250,10 +252,8 @@ class OnlineController(LivedPathKnowledge, PlanningWhileActing):
 
     def _goal_reached(self, step: int) -> Event | None:
         """The goal event; the next goal set, or the final event (None: go on)."""
-        event: Event = {"event": "goal", "step": step}
-        if self.goal_queue or self.goal_index > 0:
-            event["index"] = self.goal_index
-        self.emit(event)
+        several = self.goal_queue or self.goal_index > 0
+        event = self.emit(events.Goal(step, index=self.goal_index if several else None))
         if not self.goal_queue:
             return event
         self.goal_index += 1
@@ -370,30 +370,27 @@ class OnlineController(LivedPathKnowledge, PlanningWhileActing):
     def _plan_event(
         self, plan: PathPlan, state: KnowledgeState, ms: float, acting: int | None = None
     ) -> None:
-        event = {
-                "event": "plan",
-                "horizon": plan.horizon,
-                "strength": None,
-                "m_value": plan.m_value(self.maintain),
-                "ms": round(ms, 1),
-                "exogenous": sum(  # requested (request.lp)
-                    a in self.requestable for acts in plan.actions.values() for a in acts
-                ),
-                "actions": plan.length,
-                "from": state.step,
-                "assumed": [
-                    {"literal": str(lit), "step": t} for t, lit in sorted(plan.assumed.items())
-                ],
-                # the path itself (hapx.report draws it)
-                "occurrences": [
-                    {"action": a, "step": t, "branch": 0}
-                    for t, acts in sorted(plan.actions.items())
-                    for a in acts
-                ],
-        }
-        if acting is not None:  # prepared while the actions of this step ran
-            event["acting"] = acting
-        self.emit(event)
+        self.emit(events.PathPlanEvent(
+            horizon=plan.horizon,
+            strength=None,
+            m_value=plan.m_value(self.maintain),
+            ms=round(ms, 1),
+            exogenous=sum(  # requested (request.lp)
+                a in self.requestable for acts in plan.actions.values() for a in acts
+            ),
+            actions=plan.length,
+            from_=state.step,
+            assumed=[
+                events.Assumption(str(lit), t) for t, lit in sorted(plan.assumed.items())
+            ],
+            # the path itself (hapx.report draws it)
+            occurrences=[
+                events.Occurrence(a, t, 0)
+                for t, acts in sorted(plan.actions.items())
+                for a in acts
+            ],
+            acting=acting,  # prepared while the actions of this step ran
+        ))
 
 
 def _with_goal(facts: str, goal: str) -> str:

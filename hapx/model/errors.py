@@ -30,7 +30,7 @@ class FactError(InputError):
         return "\n".join(self.messages)
 
 
-def error_atoms(facts: str, consts: Mapping[str, object] | None = None) -> list[clingo.Symbol]:
+def error_atoms(facts: str, consts: Mapping[str, int | str] | None = None) -> list[clingo.Symbol]:
     """The error/1 atoms of ``facts`` with ``consts`` (encodings/errors.lp alone: every
     rule reads facts and constants, so the grounder decides them)."""
     solver = Solver(dict(consts or {}), ["--warn=none"], defaults=False)
@@ -64,13 +64,13 @@ def message(facts: str, atom: clingo.Symbol, source: str = "<facts>") -> str:
     return f"{file}:{line}:{column}: error: {text}: {shown}"
 
 
-def fact_errors(facts: str, consts: Mapping[str, object] | None = None,
+def fact_errors(facts: str, consts: Mapping[str, int | str] | None = None,
                 source: str = "<facts>") -> list[str]:
     """The messages of every error in ``facts`` with ``consts``; [] when there is none."""
     return [message(facts, atom, source) for atom in error_atoms(facts, consts)]
 
 
-def check_facts(facts: str, consts: Mapping[str, object] | None = None,
+def check_facts(facts: str, consts: Mapping[str, int | str] | None = None,
                 source: str = "<facts>") -> None:
     """Raise FactError when ``facts`` (with ``consts``) have errors."""
     messages = fact_errors(facts, consts, source)

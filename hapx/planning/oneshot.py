@@ -21,6 +21,7 @@ from hapx.model.plan import no_plan, plan_from_atoms
 from hapx.planning.deepen import deepen
 from hapx.solver.encodings import encoding_files
 from hapx.solver.multishot import Planner, SolveResult, solve_raw
+from hapx.solver.solve import Consts
 
 
 def solve_models(
@@ -28,7 +29,7 @@ def solve_models(
     horizon: int,
     limit: int = 0,
     encodings: Sequence[str] | None = None,
-    consts: dict[str, object] | None = None,
+    consts: Consts | None = None,
     options: Sequence[str] = (),
 ) -> list[dict]:
     """Every answer set (up to ``limit``; 0 = all) of the one-shot program, as plans."""
@@ -42,7 +43,7 @@ def plan(
     max_horizon: int = 12,
     min_horizon: int = 0,
     encodings: Sequence[str] | None = None,
-    consts: dict[str, object] | None = None,
+    consts: Consts | None = None,
     options: Sequence[str] = (),
     time_limit: float | None = None,
     progress: Callable[[str], None] | None = None,
@@ -61,7 +62,7 @@ def plan(
                    lambda res: res.status, left, told)
     if found.status == "plan" and found.result is not None:
         return found.result.plan
-    return no_plan(found.status, found.horizon)
+    return no_plan("timeout" if found.status == "timeout" else "no-plan", found.horizon)
 
 
 def stderr_progress(message: str) -> None:

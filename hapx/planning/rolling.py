@@ -32,6 +32,7 @@ from hapx.planning.paths import (
 from hapx.planning.state import KnowledgeState, rolling_consts, state_externals, switch_externals
 from hapx.solver.encodings import program
 from hapx.solver.multishot import Planner
+from hapx.solver.solve import Consts
 
 
 class RollingPlanner:
@@ -49,7 +50,7 @@ class RollingPlanner:
         self,
         facts: str,
         window: int,
-        consts: dict[str, object] | None = None,
+        consts: Consts | None = None,
         options: Sequence[str] = (),
         shortest: bool | None = None,
         hints: bool = True,

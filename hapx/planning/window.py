@@ -52,7 +52,9 @@ def postdiction_window(facts: str, merged: bool = False) -> int:
     indirect = set()
     for eps in problem.effect_propositions.values():
         for ep in eps:
-            f = fluent_of(ep.effect) if ep.effect is not None else None
+            if ep.effect is None:
+                continue
+            f = fluent_of(ep.effect)
             if f in sensed and not (merged and not sensed[f] & changing):
                 indirect |= {fluent_of(c) for c in ep.conditions}
     groups = [{fluent_of(lit) for lit in members} for members in problem.oneof.values()]
