@@ -571,3 +571,21 @@ def test_ups_own_logistic_conf_solves(monkeypatch: pytest.MonkeyPatch) -> None:
     judge(judged, spec)
     judge(judged, internal)
     assert len(spec["leaves"]) == len(internal["leaves"]) >= 2
+
+
+def test_the_readme_example_runs_as_written() -> None:
+    """README.md's Unified Planning example, run in a fresh interpreter with BLOCKS2 at
+    the shared benchmark: it prints the status it says."""
+    import re
+    import subprocess
+    import sys
+
+    readme = (ROOT / "README.md").read_text()
+    section = readme[readme.index("## Unified Planning"):]
+    code = re.search(r"```python\n(.*?)```", section, re.S)
+    assert code is not None
+    program = f"BLOCKS2 = {str(Path(bench('blocks2')[0]).parent)!r}\n" + code.group(1)
+    proc = subprocess.run([sys.executable, "-c", program], cwd=ROOT, capture_output=True,
+                          text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip().endswith("SOLVED_SATISFICING"), proc.stdout
