@@ -13,7 +13,7 @@
   text and process, indexed by signature.
 
 The planner (``hapx.planning.oneshot``), the timed planner (``hapx.planning.timed``), the
-expansion's tree check (``hapx.planning.expand``), the controllers (through ``Planner``) and
+expansion's tree check (``hapx.planning.check``), the controllers (through ``Planner``) and
 the spec runner (``spec_tests/runner.py``) all solve through this module.
 """
 
