@@ -19,7 +19,8 @@ paths instead:
 
 Open nodes are independent, so they are planned in a pool of processes (``workers``,
 hapx.planning.pool) once there are several of them; a small problem never starts the
-pool.
+pool.  ``AndOrSearch`` is that search: the nodes, the plans pending, the memo and the
+counters of one expansion; ``expand`` runs it from the initial state.
 
 ``plan_strong`` then checks the tree (hapx.planning.check): the one-shot encodings
 with exactly the tree's occurrences, in pieces; the plan printed is that check's
@@ -62,6 +63,7 @@ from hapx.planning.window import postdiction_window
 __all__ = [
     "MAX_TRIES",
     "PIECE_LEAVES",
+    "AndOrSearch",
     "Expansion",
     "ExpansionError",
     "Stats",
@@ -82,6 +84,8 @@ MAX_TRIES = 12
 
 @dataclass
 class Stats:
+    """The counters of one expansion."""
+
     paths: int = 0  # path plans found
     failed: int = 0  # open nodes without a path (or with a contradictory outcome)
     memo_hits: int = 0  # open nodes whose state was solved before
@@ -92,6 +96,9 @@ class Stats:
 
 @dataclass
 class Expansion:
+    """What ``expand`` found: the tree when the status is "plan", and the window its
+    knowledge was computed under."""
+
     status: str  # "plan" | "no-plan" | "timeout"
     tree: Subtree | None
     stats: Stats
@@ -161,6 +168,9 @@ def _forbid(path: PathPlan, upto: int) -> str:
 
 @dataclass
 class _Node:
+    """A node of the tree being built: a state, the path planned from it and the
+    nodes of that path's open outcomes."""
+
     state: KnowledgeState
     parent: _Node | None
     at: int  # the sensing step in the parent's path (-1: the root)
@@ -171,6 +181,171 @@ class _Node:
     generation: int = 0  # bumped at every re-plan: older children are stale
     tries: int = 0
 
+    def live(self) -> bool:
+        """The node is still part of the tree being built (no ancestor was re-planned
+        since it was made)."""
+        node = self
+        while node.parent is not None:
+            parent = node.parent
+            if parent.children.get(node.at) is not node:
+                return False
+            node = parent
+        return True
+
+
+class AndOrSearch:
+    """The AND-OR search of one expansion from ``root``: the tree of nodes being
+    planned, the node plans pending (each with the node and the generation it was
+    asked for), the memo of solved states, the states without a path, the counters
+    and the runner of the node plans (sequential until a path has two or more open
+    outcomes; then the pool of ``workers`` processes pays)."""
+
+    def __init__(
+        self,
+        facts: str,
+        root: KnowledgeState,
+        *,
+        max_horizon: int,
+        consts: dict[str, object],
+        time_limit: float | None,
+        workers: int,
+        began: float,
+    ) -> None:
+        self.facts = facts
+        self.max_horizon = max_horizon
+        self.consts = consts
+        self.time_limit = time_limit
+        self.workers = workers
+        self.began = began  # time_limit counts from here
+        self.stats = Stats()
+        self.memo: dict[KnowledgeState, Subtree] = {}
+        self.dead: set[KnowledgeState] = set()  # no path from it, no prefix forbidden
+        self.root = _Node(root, None, -1)
+        self.pending: dict[Future, tuple[_Node, int]] = {}
+        self.runner = Runner(1)
+
+    def run(self, progress: Callable[[str], None] | None = None) -> str:
+        """Plans nodes until the root is solved, has failed or the time is up: "plan",
+        "no-plan" or "timeout" (the tree is then ``self.root.solved``)."""
+        status = "no-plan"
+        try:
+            self.start(self.root)
+            while self.pending:
+                left = self.remaining()
+                if left is not None and left <= 0:
+                    status = "timeout"
+                    break
+                done, _ = wait(list(self.pending), timeout=left, return_when=FIRST_COMPLETED)
+                if not done:
+                    status = "timeout"
+                    break
+                for fut in done:
+                    node, generation = self.pending.pop(fut)
+                    if generation != node.generation or not node.live():
+                        continue  # a stale answer: the node was re-planned meanwhile
+                    if self.received(node, fut.result()):
+                        status = "timeout"
+                        self.pending.clear()
+                        break
+                if progress and self.root.solved is None:
+                    progress(
+                        f"expansion: {self.stats.paths} paths, {self.stats.failed} failed, "
+                        f"{len(self.pending)} open ({time.perf_counter() - self.began:.1f} s)"
+                    )
+        finally:
+            self.runner.close()
+        return "plan" if self.root.solved is not None else status
+
+    def remaining(self) -> float | None:
+        """Seconds left of the time limit (None: no limit)."""
+        if self.time_limit is None:
+            return None
+        return self.time_limit - (time.perf_counter() - self.began)
+
+    def start(self, node: _Node) -> None:
+        """Solve the node from the memo, fail it as a known dead state, or plan it."""
+        if node.state in self.memo:
+            self.stats.memo_hits += 1
+            node.solved = self.memo[node.state]
+            self.settle(node)
+            return
+        if node.state in self.dead and not node.forbidden:
+            self.fail(node)
+            return
+        self.stats.tasks += 1
+        left = self.remaining()
+        fut = self.runner.submit(
+            plan_node, self.facts, node.state, list(node.forbidden), self.max_horizon,
+            self.consts, None if left is None else max(left, 0.01),
+        )
+        self.pending[fut] = (node, node.generation)
+
+    def fail(self, node: _Node) -> None:
+        """The node has no path: its parent plans another one without this prefix."""
+        self.stats.failed += 1
+        if not node.forbidden:
+            self.dead.add(node.state)
+        parent = node.parent
+        if parent is None or not node.live():
+            return
+        assert parent.path is not None
+        self.replan(parent, _forbid(parent.path, node.at))
+
+    def replan(self, node: _Node, rule: str) -> None:
+        """Plan the node again with ``rule`` forbidden too (its children are dropped)."""
+        node.tries += 1
+        node.forbidden.append(rule)
+        node.path, node.children = None, {}
+        node.generation += 1
+        if node.tries > MAX_TRIES:
+            self.fail(node)
+            return
+        self.start(node)
+
+    def settle(self, node: _Node) -> None:
+        """A node is solved: record it, and settle its parent when all are."""
+        assert node.solved is not None
+        self.memo.setdefault(node.state, node.solved)
+        parent = node.parent
+        if parent is None or not node.live():
+            return
+        if all(c.solved is not None for c in parent.children.values()):
+            assert parent.path is not None
+            parent.solved = Subtree(
+                parent.state,
+                parent.path,
+                {t: c.solved for t, c in parent.children.items()},  # type: ignore[misc]
+            )
+            self.settle(parent)
+
+    def received(self, node: _Node, result: tuple) -> bool:
+        """The node's plan (``plan_node``'s answer) taken in: its path and open children,
+        a re-plan or a failure.  True when the plan ran out of time."""
+        status, path, opens = result
+        if status == "timeout":
+            return True
+        if path is None:
+            self.fail(node)
+            return False
+        self.stats.paths += 1
+        node.path = path
+        bad = [t for t, _, st in opens if st is None]
+        if bad:
+            self.stats.failed += 1
+            self.replan(node, _forbid(path, bad[0]))
+            return False
+        node.children = {t: _Node(st, node, t) for t, _, st in opens}
+        if not node.children:
+            node.solved = Subtree(node.state, path)
+            self.settle(node)
+            return False
+        if self.runner.workers == 1 and self.workers > 1 and len(opens) > 1:
+            self.runner.workers = self.workers
+            self.stats.parallel = True
+        for child in list(node.children.values()):
+            if node.children.get(child.at) is child:
+                self.start(child)
+        return False
 
 
 def expand(
@@ -188,142 +363,22 @@ def expand(
     began = time.perf_counter()
     window = past_window if past_window and past_window > 0 else postdiction_window(facts)
     all_consts = {**(consts or {}), "past_window": window, "max_exo": 0}
-    stats = Stats()
     first = update(facts, None, [], 0, all_consts, 0)
     if first.state is None:
-        stats.ms = (time.perf_counter() - began) * 1000
-        return Expansion("no-plan", None, stats, window)
-    if workers is None:
-        workers = default_workers()
-    memo: dict[KnowledgeState, Subtree] = {}
-    dead: set[KnowledgeState] = set()
-    root = _Node(first.state, None, -1)
-    pending: dict[Future, tuple[_Node, int]] = {}
-    # sequential until a node has two or more open outcomes: then the pool pays
-    runner = Runner(1)
-
-    def remaining() -> float | None:
-        return None if time_limit is None else time_limit - (time.perf_counter() - began)
-
-    def start(node: _Node) -> None:
-        if node.state in memo:
-            stats.memo_hits += 1
-            node.solved = memo[node.state]
-            return settle(node)
-        if node.state in dead and not node.forbidden:
-            return fail(node)
-        stats.tasks += 1
-        left = remaining()
-        fut = runner.submit(
-            plan_node, facts, node.state, list(node.forbidden), max_horizon, all_consts,
-            None if left is None else max(left, 0.01),
-        )
-        pending[fut] = (node, node.generation)
-
-    def live(node: _Node) -> bool:
-        """The node is still part of the tree being built."""
-        while node.parent is not None:
-            parent = node.parent
-            if parent.children.get(node.at) is not node:
-                return False
-            node = parent
-        return True
-
-    def fail(node: _Node) -> None:
-        stats.failed += 1
-        if not node.forbidden:
-            dead.add(node.state)
-        parent = node.parent
-        if parent is None or not live(node):
-            return
-        assert parent.path is not None
-        replan(parent, _forbid(parent.path, node.at))
-
-    def replan(node: _Node, rule: str) -> None:
-        node.tries += 1
-        node.forbidden.append(rule)
-        node.path, node.children = None, {}
-        node.generation += 1
-        if node.tries > MAX_TRIES:
-            return fail(node)
-        start(node)
-
-    def settle(node: _Node) -> None:
-        """A node is solved: record it, and settle its parent when all are."""
-        assert node.solved is not None
-        memo.setdefault(node.state, node.solved)
-        parent = node.parent
-        if parent is None or not live(node):
-            return
-        if all(c.solved is not None for c in parent.children.values()):
-            assert parent.path is not None
-            parent.solved = Subtree(
-                parent.state,
-                parent.path,
-                {t: c.solved for t, c in parent.children.items()},  # type: ignore[misc]
-            )
-            settle(parent)
-
-    def received(node: _Node, result: tuple) -> str | None:
-        status, path, opens = result
-        if status == "timeout":
-            return "timeout"
-        if path is None:
-            fail(node)
-            return None
-        stats.paths += 1
-        node.path = path
-        bad = [t for t, _, st in opens if st is None]
-        if bad:
-            stats.failed += 1
-            replan(node, _forbid(path, bad[0]))
-            return None
-        node.children = {t: _Node(st, node, t) for t, _, st in opens}
-        if not node.children:
-            node.solved = Subtree(node.state, path)
-            settle(node)
-            return None
-        if runner.workers == 1 and workers > 1 and len(opens) > 1:
-            runner.workers = workers
-            stats.parallel = True
-        for child in list(node.children.values()):
-            if node.children.get(child.at) is child:
-                start(child)
-        return None
-
-    status = "no-plan"
-    try:
-        start(root)
-        while pending:
-            left = remaining()
-            if left is not None and left <= 0:
-                status = "timeout"
-                break
-            done, _ = wait(list(pending), timeout=left, return_when=FIRST_COMPLETED)
-            if not done:
-                status = "timeout"
-                break
-            for fut in done:
-                node, generation = pending.pop(fut)
-                if generation != node.generation or not live(node):
-                    continue  # a stale answer: the node was re-planned meanwhile
-                if received(node, fut.result()) == "timeout":
-                    status = "timeout"
-                    pending.clear()
-                    break
-            if progress and root.solved is None:
-                progress(
-                    f"expansion: {stats.paths} paths, {stats.failed} failed, "
-                    f"{len(pending)} open ({time.perf_counter() - began:.1f} s)"
-                )
-    finally:
-        runner.close()
-    stats.ms = (time.perf_counter() - began) * 1000
-    if root.solved is not None:
-        return Expansion("plan", root.solved, stats, window)
-    return Expansion(status, None, stats, window)
-
-
+        return Expansion("no-plan", None, Stats(ms=(time.perf_counter() - began) * 1000),
+                         window)
+    search = AndOrSearch(
+        facts,
+        first.state,
+        max_horizon=max_horizon,
+        consts=all_consts,
+        time_limit=time_limit,
+        workers=default_workers() if workers is None else workers,
+        began=began,
+    )
+    status = search.run(progress)
+    search.stats.ms = (time.perf_counter() - began) * 1000
+    return Expansion(status, search.root.solved, search.stats, window)
 
 
 def plan_strong(
