@@ -191,7 +191,7 @@ def job_online(
     from hapx import api
     from hapx.control.settings import Settings
     from hapx.control.tree_control import Controller
-    from hapx.worlds.world import SimulatedWorld
+    from hapx.worlds.simulated import SimulatedWorld
 
     facts = api.translate(domain, problem)
     settings = Settings(
@@ -247,7 +247,7 @@ def job_path_online(
     from hapx.control.path_control import OnlineController
     from hapx.control.settings import Settings
     from hapx.solver.solve import TOTALS
-    from hapx.worlds.world import SimulatedWorld
+    from hapx.worlds.simulated import SimulatedWorld
 
     facts = api.translate(domain, problem)
     settings = Settings(

@@ -26,7 +26,7 @@ import json
 import sys
 
 from hapx.worlds.process import answer  # the protocol's server side
-from hapx.worlds.world import SimulatedWorld, load_world
+from hapx.worlds.simulated import SimulatedWorld, load_world
 from translator import InputError, translate_files
 
 

@@ -151,7 +151,7 @@ def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | 
     from hapx.control.settings import Settings
     from hapx.story import story_line
     from hapx.worlds.process import ProcessWorld, WorldFault, fluents_of
-    from hapx.worlds.world import load_world
+    from hapx.worlds.simulated import load_world
     from translator import translate_goals
 
     facts = translate(args.domain, args.problem, args.closed_init)
@@ -229,7 +229,7 @@ def cmd_ros_world(args: argparse.Namespace) -> int:
     """``ros-world``: the simulated world of a world file, served as a ROS node."""
     from hapx.api import translate
     from hapx.ros import DEFAULT_NS, serve
-    from hapx.worlds.world import load_world
+    from hapx.worlds.simulated import load_world
 
     facts = translate(args.domain, args.problem, args.closed_init)
     world = load_world(facts, args.world, domain=args.domain, problem=args.problem,

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from hapx.worlds.world import SimulatedWorld
+from hapx.worlds.simulated import SimulatedWorld
 
 
 class Recorder:

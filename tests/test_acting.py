@@ -15,7 +15,8 @@ from hapx.api import translate
 from hapx.cli import main
 from hapx.control.path_control import OnlineController
 from hapx.control.tree_control import Controller, Settings
-from hapx.worlds.world import Outcome, SimulatedWorld
+from hapx.worlds.simulated import SimulatedWorld
+from hapx.worlds.world import Outcome
 
 REPO = Path(__file__).resolve().parents[1]
 

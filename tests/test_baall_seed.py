@@ -8,7 +8,7 @@ import pytest
 from hapx.api import translate
 from hapx.control.path_control import make_controller
 from hapx.control.tree_control import Settings
-from hapx.worlds.world import SimulatedWorld
+from hapx.worlds.simulated import SimulatedWorld
 
 DOMAIN = "domains/baall_seed/domain.pddl"
 PROBLEM = "domains/baall_seed/problem.pddl"

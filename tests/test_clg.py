@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 
 from hapx.api import translate
-from hapx.worlds.world import is_pddl_world, load_world
+from hapx.worlds.simulated import is_pddl_world, load_world
 from tests.conftest import contingent_dir
 from translator import InputError, hidden_state, translate_files, translate_text
 

@@ -43,7 +43,7 @@ from hapx.api import translate
 from hapx.control.path_control import OnlineController
 from hapx.control.tree_control import Controller, Settings
 from hapx.solver.solve import facts_of
-from hapx.worlds.world import SimulatedWorld
+from hapx.worlds.simulated import SimulatedWorld
 from tests.recorder import Recorder
 from tests.reference import Problem
 from tests.strategies import GenProblem, fluent, neg, problems

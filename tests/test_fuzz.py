@@ -21,7 +21,7 @@ from hypothesis import strategies as st
 
 from hapx.api import translate
 from hapx.planning.explain import read_narrative
-from hapx.worlds.world import load_world
+from hapx.worlds.simulated import load_world
 from tests.conftest import contingent_dir
 from translator import InputError, translate_files, translate_text
 

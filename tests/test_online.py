@@ -6,7 +6,7 @@ import pytest
 
 from hapx.api import translate
 from hapx.control.tree_control import Controller, Settings
-from hapx.worlds.world import SimulatedWorld
+from hapx.worlds.simulated import SimulatedWorld
 
 DOOR = ("domains/door/domain.pddl", "domains/door/problem.pddl")
 

@@ -25,7 +25,7 @@ from hapx.api import translate
 from hapx.control.path_control import OnlineController, make_controller
 from hapx.control.tree_control import Controller, Settings
 from hapx.model.problem import problem_of
-from hapx.worlds.world import SimulatedWorld
+from hapx.worlds.simulated import SimulatedWorld
 from tests.conftest import contingent_dir
 from tests.recorder import Recorder
 from tests.reference import Problem, check_plan, failure_message

@@ -23,7 +23,7 @@ from hypothesis import strategies as st
 from hapx.control.tree_control import Controller, Settings
 from hapx.solver.encodings import encoding_files
 from hapx.solver.multishot import solve_raw
-from hapx.worlds.world import SimulatedWorld
+from hapx.worlds.simulated import SimulatedWorld
 from tests.recorder import Recorder
 from tests.reference import Problem, check_plan
 from tests.strategies import GenProblem, problems

@@ -234,7 +234,7 @@ def test_the_bound_is_a_lower_bound_from_every_lived_state() -> None:
         from hapx.control.path_control import OnlineController
         from hapx.control.tree_control import Settings
         from hapx.planning.paths import lower_bound
-        from hapx.worlds.world import SimulatedWorld
+        from hapx.worlds.simulated import SimulatedWorld
 
         picked = true_state(gp, pick)
         if picked is None:
@@ -268,7 +268,7 @@ def test_the_case_study_bound_knows_the_broken_door() -> None:
     from hapx.control.path_control import OnlineController
     from hapx.control.tree_control import Settings
     from hapx.planning.paths import lower_bound
-    from hapx.worlds.world import SimulatedWorld
+    from hapx.worlds.simulated import SimulatedWorld
 
     facts = translate("domains/baall/domain.pddl", "domains/baall/problem.pddl")
     world = SimulatedWorld.from_file(facts, "domains/baall/world.lp")

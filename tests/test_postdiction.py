@@ -12,7 +12,7 @@ from hapx.control.settings import Settings
 from hapx.model.postdiction import Postdictions, postdicted_in
 from hapx.render import plan_tree_text
 from hapx.solver.solve import facts_of
-from hapx.worlds.world import SimulatedWorld
+from hapx.worlds.simulated import SimulatedWorld
 
 DOMAIN = "domains/baall/domain.pddl"
 PROBLEM = "domains/baall/problem.pddl"

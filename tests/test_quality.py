@@ -13,7 +13,7 @@ from hapx.api import plan_facts, translate
 from hapx.control.path_control import make_controller
 from hapx.control.tree_control import Settings
 from hapx.planning.paths import PathPlan
-from hapx.worlds.world import SimulatedWorld
+from hapx.worlds.simulated import SimulatedWorld
 
 REPO = Path(__file__).resolve().parents[1]
 KITCHEN = [str(REPO / "domains/kitchen/domain.pddl"), str(REPO / "domains/kitchen/problem.pddl")]

@@ -11,7 +11,7 @@ import pytest
 from hapx.api import plan_facts, translate
 from hapx.control.path_control import make_controller
 from hapx.control.tree_control import Settings
-from hapx.worlds.world import SimulatedWorld
+from hapx.worlds.simulated import SimulatedWorld
 from translator import InputError, translate_text
 
 REPO = Path(__file__).resolve().parents[1]

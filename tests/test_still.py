@@ -26,7 +26,8 @@ from hapx.planning.state import (
     update,
 )
 from hapx.solver.solve import facts_of
-from hapx.worlds.world import SimulatedWorld, WorldError
+from hapx.worlds.simulated import SimulatedWorld
+from hapx.worlds.world import WorldError
 from tests.strategies import GenProblem, problems
 from tests.test_online_paths import true_state
 

@@ -16,7 +16,7 @@ from hypothesis import strategies as st
 
 from hapx.api import translate
 from hapx.control.tree_control import Controller, Settings
-from hapx.worlds.world import SimulatedWorld
+from hapx.worlds.simulated import SimulatedWorld
 
 REPO = Path(__file__).resolve().parents[1]
 COMMUTE = REPO / "domains" / "commute"

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from hapx.worlds.world import Outcome, SimulatedWorld, World, WorldError
+from hapx.worlds.simulated import SimulatedWorld
+from hapx.worlds.world import Outcome, World, WorldError
 from tests.door import DOOR
 from translator import InputError
 

@@ -25,7 +25,7 @@ from hapx.api import translate
 from hapx.control.path_control import OnlineController
 from hapx.control.tree_control import Controller, Settings
 from hapx.worlds.process import ProcessWorld, WorldFault, fluents_of
-from hapx.worlds.world import SimulatedWorld
+from hapx.worlds.simulated import SimulatedWorld
 
 ROOT = Path(__file__).resolve().parents[1]
 FAULTY = ROOT / "tests" / "worlds" / "faulty_world.py"

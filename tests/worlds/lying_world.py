@@ -12,7 +12,7 @@ import runpy
 import sys
 from pathlib import Path
 
-from hapx.worlds.world import load_world
+from hapx.worlds.simulated import load_world
 from translator import translate_files
 
 # examples/ is no package: its server's serve() by path
