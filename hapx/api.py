@@ -17,7 +17,7 @@ from typing import Any
 
 from hapx.model.errors import check_facts
 from hapx.model.problem import problem_of
-from hapx.planning import expand, oneshot
+from hapx.planning import oneshot
 from hapx.solver.encodings import program
 from translator import translate_files
 
@@ -75,6 +75,10 @@ def plan_facts(
             if not fits and progress:
                 progress(f"--optimize: {why}; planning by expansion, not optimised")
     if not one_shot:
+        # imported here: the expansion brings its process pool (multiprocessing), which
+        # a program that only plans weak plans or controls online never needs
+        from hapx.planning import expand
+
         return expand.plan_strong(
             facts,
             horizon=horizon,

@@ -19,8 +19,6 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from hapx.model.events import Failed
-
 if TYPE_CHECKING:
     from hapx.report import RunReport
 
@@ -149,6 +147,7 @@ def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | 
     from hapx.api import translate
     from hapx.control.path_control import make_controller
     from hapx.control.settings import Settings
+    from hapx.model import events
     from hapx.story import story_line
     from hapx.worlds.process import ProcessWorld, WorldFault, fluents_of
     from hapx.worlds.simulated import load_world
@@ -209,7 +208,7 @@ def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | 
         process = ProcessWorld(argv, timeout=args.world_timeout,
                                deadline=time.perf_counter() + budget, fluents=fluents_of(facts))
     except WorldFault as fault:
-        show(Failed(f"world fault: {fault}").to_json())
+        show(events.Failed(f"world fault: {fault}").to_json())
         return finish(EXIT_NO_PLAN)
     try:
         controller = make_controller(facts, process, settings, on_event=show, goals=goals)
@@ -240,6 +239,8 @@ def cmd_ros_world(args: argparse.Namespace) -> int:
 def run_online(controller: Any, world: Any, show: Callable[[dict], None]) -> int:
     """Run the controller to its last event (``goal`` or ``failed``); an interrupt
     (Ctrl-C, SIGTERM) is a ``failed`` event too.  ``world``: a ProcessWorld to tell."""
+    from hapx.model import events
+
     def terminate(signum: int, frame: object) -> None:
         raise KeyboardInterrupt
 
@@ -249,7 +250,7 @@ def run_online(controller: Any, world: Any, show: Callable[[dict], None]) -> int
         try:
             final = controller.run()
         except KeyboardInterrupt:
-            final = Failed("interrupted").to_json()
+            final = events.Failed("interrupted").to_json()
             show(final)
         if world is not None:
             world.end(final["event"])
