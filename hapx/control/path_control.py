@@ -47,6 +47,7 @@ from hapx.planning.paths import (
     SHORTEST,
     PathPlan,
     PathResult,
+    lower_bound,
     plan_path,
     reachability,
     shortest_applies,
@@ -65,6 +66,10 @@ from hapx.worlds.world import Outcome, World
 #: the same as DEFAULT_WINDOW (the smallest the case study needs), since a re-plan's
 #: cost grows with the window.
 PLAN_WINDOW = 2
+
+#: Layers of relaxed reachability asked for when the bound is beyond the horizon: more
+#: than any problem's literals, so that the layers reach their fixpoint first.
+UNBOUNDED = 1_000_000
 
 #: Up to this many ground actions the controller keeps one ground program per run
 #: (rolling.lp: the state as externals, a decision is a solve); beyond, it grounds a
@@ -352,20 +357,30 @@ class OnlineController(LivedPathKnowledge, PlanningWhileActing):
             if res.status == "timeout":
                 self.fail("time budget exhausted while planning")
             elif res.bound is None:
-                self.fail(
-                    f"no plan from step {state.step}: the goal cannot become known"
-                    " (relaxed reachability)"
-                )
+                self.fail(self._unreachable(state))
             else:
                 self.fail(
                     f"no plan from step {state.step} up to horizon"
-                    f" {state.step + self.s.max_horizon}"
+                    f" {state.step + self.s.max_horizon}; a longer one may have a plan"
+                    " (--max-horizon)"
                 )
             return None
         plan = res.plan
         self.plan = plan
         self._plan_event(plan, state, ms)
         return plan
+
+    def _unreachable(self, state: KnowledgeState) -> str:
+        """Why no path exists when relaxed reachability gives no bound within the
+        horizon: proven (its fixpoint lacks the goal), or the bound lies beyond
+        ``max_horizon`` (then the message names it and the option that lifts it)."""
+        beyond = lower_bound(self.facts, state, UNBOUNDED)
+        if beyond is None:
+            return (f"no plan from step {state.step}: the goal cannot become known"
+                    " (relaxed reachability reaches a fixpoint without it)")
+        return (f"no plan from step {state.step}: the goal needs at least {beyond} steps"
+                f" (relaxed reachability), more than the horizon bound {self.s.max_horizon}"
+                " allows; raise it with --max-horizon")
 
     def _plan_event(
         self, plan: PathPlan, state: KnowledgeState, ms: float, acting: int | None = None

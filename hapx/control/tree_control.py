@@ -37,6 +37,9 @@ from hapx.planning.explain import abnormality_knowledge, explain
 from hapx.solver.multishot import Planner
 from hapx.worlds.world import Outcome, World
 
+#: What a failed search up to the horizon bound does not prove.
+LONGER = "a longer one may have a plan (--max-horizon)"
+
 
 class Controller(RunCore):
     """The tree strategy: one multi-shot solver over the whole narrative."""
@@ -118,7 +121,8 @@ class Controller(RunCore):
             if status != "no-plan":
                 return self.fail("time budget exhausted while planning")
             return self.fail(
-                self._deadline_reason(0, 0, 0) or f"no plan up to horizon {self.s.max_horizon}"
+                self._deadline_reason(0, 0, 0)
+                or f"no plan up to horizon {self.s.max_horizon}; {LONGER}"
             )
         self._plan_event(model, (time.perf_counter() - t0) * 1000)
         self.model = model
@@ -208,7 +212,7 @@ class Controller(RunCore):
             if status == "no-plan":
                 self._explain_failure(step, branch)
                 reason = self._deadline_reason(step, branch, old.horizon) or (
-                    f"no plan from step {step} up to horizon {self.s.max_horizon}"
+                    f"no plan from step {step} up to horizon {self.s.max_horizon}; {LONGER}"
                 )
             self.fail(reason)
             return None
