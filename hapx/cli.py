@@ -127,7 +127,9 @@ def build_parser() -> Parser:
                     help="seconds the --world-cmd process has for each answer (default 10)")
     on.add_argument("--state", type=int, metavar="N",
                     help="the N-th hidden state of a CLG --world (1-based; default 1)")
-    on.add_argument("--max-horizon", type=int, default=20)
+    on.add_argument("--max-horizon", type=int, default=None, metavar="N",
+                    help="steps a path may look ahead (default: 20, and more when the "
+                         "relaxed bound of a state needs more, within --budget)")
     on.add_argument("--branches", type=int, default=4,
                     help="branch ids 0..N (splits on the path; default 4)")
     on.add_argument(

@@ -162,7 +162,8 @@ def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | 
                          "(not --tree, --optimize or --from-scratch)")
     budget = limit if limit is not None else args.budget
     settings = Settings(
-        max_horizon=args.max_horizon,
+        max_horizon=Settings.max_horizon if args.max_horizon is None else args.max_horizon,
+        grow_horizon=args.max_horizon is None,
         max_branch=args.branches,
         max_actions=args.concurrency,
         optimize=args.optimize,

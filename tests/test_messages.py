@@ -56,3 +56,14 @@ def test_a_goal_that_cannot_become_known_is_said_so(tmp_path: Path) -> None:
     reason = _reason(facts, "", max_horizon=20)
     assert "cannot become known" in reason and "fixpoint" in reason
     assert "--max-horizon" not in reason
+
+
+def test_a_growing_horizon_reaches_the_goal_where_the_bound_stops_the_run() -> None:
+    """Settings.grow_horizon (``hapx online`` without --max-horizon): a state whose
+    relaxed bound lies beyond max_horizon is searched up to that bound and some more."""
+    facts = translate(str(BAALL / "domain.pddl"), str(BAALL / "problem.pddl"))
+    world = (BAALL / "world.lp").read_text()
+    ctl = make_controller(facts, SimulatedWorld(facts, world),
+                          Settings(max_actions=1, budget=3600, max_horizon=3, grow_horizon=True))
+    assert ctl.run()["event"] == "goal"
+    assert max(e["horizon"] - e["from"] for e in ctl.events if e["event"] == "plan") > 3

@@ -71,6 +71,12 @@ PLAN_WINDOW = 2
 #: than any problem's literals, so that the layers reach their fixpoint first.
 UNBOUNDED = 1_000_000
 
+#: With Settings.grow_horizon, the steps searched beyond a relaxed bound that exceeds
+#: max_horizon: at least this many, or a quarter of the bound; and the horizon grows
+#: (doubling) to at most GROW_LIMIT times max_horizon, within the run's budget.
+AHEAD_OF_BOUND = 5
+GROW_LIMIT = 8
+
 #: Up to this many ground actions the controller keeps one ground program per run
 #: (rolling.lp: the state as externals, a decision is a solve); beyond, it grounds a
 #: program per decision with the state as facts, which the grounder simplifies to
@@ -313,8 +319,11 @@ class OnlineController(LivedPathKnowledge, PlanningWhileActing):
         self._plan_event(plan, state, ms, acting)
         return plan
 
-    def _search(self, state: KnowledgeState, stop: threading.Event | None = None) -> PathResult:
-        """A path from ``state`` to the goal (the rolling program, or one per state)."""
+    def _search(self, state: KnowledgeState, stop: threading.Event | None = None,
+                horizon: int | None = None) -> PathResult:
+        """A path from ``state`` to the goal (the rolling program, or one per state), at
+        most ``horizon`` steps ahead (None: Settings.max_horizon)."""
+        most = self.s.max_horizon if horizon is None else horizon
         remaining = max(self.remaining(), 0.0)
         if self.rolling_ok:
             if self.rolling is None:  # one ground program for the rest of this goal
@@ -325,7 +334,7 @@ class OnlineController(LivedPathKnowledge, PlanningWhileActing):
                 )
             return self.rolling.plan(
                 state,
-                max_horizon=self.s.max_horizon,
+                max_horizon=most,
                 timeout=remaining,
                 schedule=self.schedule,
                 goal=self.goal_lits,
@@ -337,7 +346,7 @@ class OnlineController(LivedPathKnowledge, PlanningWhileActing):
         return plan_path(
             self.facts,
             state,
-            max_horizon=self.s.max_horizon,
+            max_horizon=most,
             consts=self.consts,
             options=self.s.options,
             timeout=remaining,
@@ -349,6 +358,16 @@ class OnlineController(LivedPathKnowledge, PlanningWhileActing):
 
     def _new_plan(self, state: KnowledgeState, since: float) -> PathPlan | None:
         res = self._search(state)
+        most = self.s.max_horizon
+        while (self.s.grow_horizon and res.plan is None and res.status != "timeout"
+               and most < GROW_LIMIT * self.s.max_horizon):
+            # the relaxed bound beyond the horizon, or no path within it: look further
+            beyond = res.bound if res.bound is not None else lower_bound(
+                self.facts, state, UNBOUNDED)
+            if beyond is None:
+                break  # proven: the goal cannot become known
+            most = max(2 * most, beyond + max(AHEAD_OF_BOUND, beyond // 4))
+            res = self._search(state, horizon=most)
         ms = (time.perf_counter() - since) * 1000
         self.decision_ms.append(ms)
         if self.plan is not None:  # every plan after the first
@@ -361,8 +380,7 @@ class OnlineController(LivedPathKnowledge, PlanningWhileActing):
             else:
                 self.fail(
                     f"no plan from step {state.step} up to horizon"
-                    f" {state.step + self.s.max_horizon}; a longer one may have a plan"
-                    " (--max-horizon)"
+                    f" {state.step + most}; a longer one may have a plan (--max-horizon)"
                 )
             return None
         plan = res.plan

@@ -38,6 +38,11 @@ class Settings:
     # The path controller: at most this many steps in the whole run (0: no limit; the
     # budget still ends it).  max_horizon bounds each path (steps ahead of the state).
     max_steps: int = 0
+    # The path controller: when no path is found within max_horizon (the relaxed bound
+    # of hapx.planning.reach beyond it, or no plan up to it), search further, up to
+    # path_control.GROW_LIMIT times max_horizon, within the budget, unless the goal is
+    # proven unreachable (``hapx online`` without --max-horizon); False: a hard bound.
+    grow_horizon: bool = False
     # The path controller: merge the steps over which the world stood still (sensing
     # and idle steps of a problem without exogenous actions) with the step after them,
     # so that the window counts only the steps at which something may have changed
