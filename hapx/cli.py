@@ -52,7 +52,15 @@ def build_parser() -> Parser:
             "--closed-init",
             action="store_true",
             default=None,
-            help="unlisted fluents are known false (contingent PDDL)",
+            help="unlisted fluents are known false (the default for contingent PDDL: a "
+                 "domain with :contingent, a problem with oneof, or, unknown or :hidden)",
+        )
+        q.add_argument(
+            "--open-init",
+            dest="closed_init",
+            action="store_const",
+            const=False,
+            help="unlisted fluents are unknown, also in contingent PDDL",
         )
 
     t = sub.add_parser("translate", help="print the ASP facts of a problem")

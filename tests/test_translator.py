@@ -95,7 +95,7 @@ def test_static_predicates_are_evaluated_away() -> None:
 def test_when_with_conjunctive_effect_gives_one_ep_per_literal() -> None:
     got = facts("""(:predicates (p) (q) (r) (s))
                    (:action go :effect (when (and (p) (q)) (and (r) (not (s)))))""",
-                "(:init (unknown (p)) (unknown (q)))")
+                "(:init (unknown (p)) (unknown (q)))", closed_init=False)
     assert got == [
         "a(go).", "fl(p).", "fl(q).", "fl(r).", "fl(s).",
         "hasCond(ep(go,0),p).", "hasCond(ep(go,0),q).",
@@ -228,13 +228,24 @@ def test_closed_world_leaves_out_atoms_nothing_mentions() -> None:
     ]
 
 
-def test_closed_world_follows_contingent_requirement() -> None:
+def test_closed_world_follows_contingent_pddl() -> None:
+    """Closed world when the domain declares :contingent or the problem says what is
+    not known as CLG problems do (oneof, or, unknown, :hidden); open world otherwise,
+    and either way when the caller says so (--closed-init, --open-init)."""
     args = (CLOSED_DOMAIN, CLOSED_PROBLEM, "p1 p2 p3 - pos")
     contingent = "(:requirements :strips :contingent)"
-    assert facts(*args, requirements=contingent) == facts(*args, closed_init=True)
-    assert facts(*args) == facts(*args, closed_init=False)
-    assert facts(*args, requirements=contingent, closed_init=False) == facts(*args)
-    assert "init(neg(seen(p1)))." not in facts(*args)
+    closed = facts(*args, closed_init=True)
+    assert facts(*args, requirements=contingent) == closed
+    assert facts(*args) == closed  # its oneof and unknown make it contingent PDDL
+    assert facts(*args, requirements=contingent, closed_init=False) == facts(
+        *args, closed_init=False)
+    assert "init(neg(seen(p1)))." not in facts(*args, closed_init=False)
+    # nothing said of what is not known: the h-approximation's open world
+    plain = (CLOSED_DOMAIN, "(:init (at p1))", "p1 p2 p3 - pos")
+    assert facts(*plain) == facts(*plain, closed_init=False)
+    assert "init(neg(seen(p1)))." not in facts(*plain)
+    hidden = (CLOSED_DOMAIN, "(:init (at p1)) (:hidden (seen p1))", "p1 p2 p3 - pos")
+    assert facts(*hidden) == facts(*hidden, closed_init=True)
 
 
 # -- monitoring and exogenous actions ------------------------------------------

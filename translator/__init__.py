@@ -33,7 +33,8 @@ class Translation:
 def translate_text(domain_text: str, problem_text: str,
                    domain_name: str = "domain.pddl", problem_name: str = "problem.pddl",
                    closed_init: bool | None = None) -> Translation:
-    """Translate domain and problem texts; ``closed_init=None``: closed iff :contingent."""
+    """Translate domain and problem texts; ``closed_init=None``: closed iff contingent PDDL
+    (translator.ground.contingent)."""
     reader = Reader()
     reader.read_domain(parse(domain_text, domain_name), domain_name)
     reader.read_problem(parse(problem_text, problem_name), problem_name)

@@ -1,4 +1,4 @@
-"""``python -m translator DOMAIN PROBLEM [--closed-init] [-o FILE]``."""
+"""``python -m translator DOMAIN PROBLEM [--closed-init | --open-init] [-o FILE]``."""
 
 from __future__ import annotations
 
@@ -15,8 +15,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("domain")
     parser.add_argument("problem")
     parser.add_argument("--closed-init", action="store_true", default=None,
-                        help="unlisted fluents are false initially (default: only "
-                             "for domains with :contingent)")
+                        help="unlisted fluents are false initially (default: for "
+                             "contingent PDDL: a domain with :contingent, a problem with "
+                             "oneof, or, unknown or :hidden)")
+    parser.add_argument("--open-init", dest="closed_init", action="store_const", const=False,
+                        help="unlisted fluents are unknown initially, also in contingent PDDL")
     parser.add_argument("-o", "--output", metavar="FILE", help="write the facts to FILE")
     args = parser.parse_args(argv)
     try:

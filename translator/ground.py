@@ -186,10 +186,20 @@ def _check_disjoint(owner: dict[str, tuple[str, ActionSchema]], effect: str,
                             f"the effect {effect} (their effects must be disjoint)")
 
 
+def contingent(task: Task) -> bool:
+    """Whether ``task`` is contingent PDDL, whose ``:init`` is closed world (an unlisted
+    fluent is false unless ``oneof``, ``or`` or ``unknown`` names it): the domain
+    declares ``:contingent``, or the problem says what is not known the way CLG
+    problems do (``oneof``, ``or``, ``unknown``, a ``:hidden`` section).  Otherwise the
+    h-approximation's open world: an unlisted fluent is unknown."""
+    return (":contingent" in task.requirements or task.hidden
+            or any(fact.kind != "lit" for fact in task.init))
+
+
 def _init_facts(g: Grounder, closed_init: bool | None,
                 lit: Callable[[Lit], str], relevant: set[Atom]) -> set[str]:
     task = g.task
-    closed = ":contingent" in task.requirements if closed_init is None else closed_init
+    closed = contingent(task) if closed_init is None else closed_init
     facts: set[str] = set()
     listed: dict[Atom, bool] = {}  # atom -> its listed value
     open_atoms: set[Atom] = set()  # atoms in oneof, or, unknown

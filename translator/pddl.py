@@ -100,6 +100,7 @@ class Task:
     init: list[InitFact] = field(default_factory=list)
     goals: list[Goal] = field(default_factory=list)
     deadlines: list[Deadline] = field(default_factory=list)
+    hidden: bool = False  # the problem has a (:hidden ...) section (CLG)
 
     def is_subtype(self, typ: str, ancestor: str) -> bool:
         while True:
@@ -473,6 +474,7 @@ class Reader:
             if section.head() not in known:
                 raise self.error(section, f"unknown problem section {section.head()} "
                                  f"(expected one of {', '.join(known)})")
+        self.task.hidden = any(s.head() == ":hidden" for s in sections)
         domains = [s for s in sections if s.head() == ":domain"]
         if not domains:
             raise self.error(nodes[0], "missing (:domain NAME)")
