@@ -10,6 +10,10 @@
   one open door (``oneof``).  Start and goal are in the middle column of rows 1 and 3;
   a strong plan has ``n`` leaves (one per door position), so it needs ``n - 1`` branch ids
   besides the root.
+* ``clg_doors(n)``: the CLG family ``doors-n`` itself (the shared doors5 and doors15):
+  an ``n`` by ``n`` grid (``n`` odd), every odd row open, every even row a wall with
+  exactly one open door (``oneof``); from the middle of row 1 to the middle of row ``n``.
+  ``tests/test_families.py`` checks that it gives the shared instances' facts.
 
 Each function writes ``domain.pddl`` and ``problem.pddl`` (and ``world.lp`` for the flat)
 into a directory and returns their paths.
@@ -66,6 +70,28 @@ def doors_problem(n: int) -> str:
     )
 
 
+def clg_doors_problem(n: int) -> str:
+    """The problem ``doors-n`` of the CLG benchmarks (see the module text)."""
+    if n < 3 or n % 2 == 0:
+        raise ValueError(f"doors-{n}: the family has odd sizes from 3 on")
+    rows = cols = range(1, n + 1)
+    cells = [f"p{r}-{c}" for r in rows for c in cols]
+    adj = [_both("adj", f"p{r}-{c}", f"p{r + 1}-{c}") for r in rows[:-1] for c in cols]
+    adj += [_both("adj", f"p{r}-{c}", f"p{r}-{c + 1}") for r in rows for c in cols[:-1]]
+    mid = (n + 1) // 2
+    doors = []
+    for r in rows:
+        row = " ".join(f"(opened p{r}-{c})" for c in cols)
+        doors.append(row if r % 2 else f"(oneof {row})")
+    init = "\n     ".join([f"(at p1-{mid})", *adj, *doors])
+    return (
+        f"(define (problem doors-{n}) (:domain doors)\n"
+        f"  (:objects {' '.join(cells)} - pos)\n"
+        f"  (:init (and\n     {init}))\n"
+        f"  (:goal (and (at p{n}-{mid}))))\n"
+    )
+
+
 def _write(out: Path, domain: Path, problem: str, world: str | None = None) -> dict[str, str]:
     out.mkdir(parents=True, exist_ok=True)
     paths = {"domain": str(out / "domain.pddl"), "problem": str(out / "problem.pddl")}
@@ -84,3 +110,7 @@ def flat(n: int, out: Path) -> dict[str, str]:
 
 def doors(n: int, out: Path) -> dict[str, str]:
     return _write(out, DOORS_DOMAIN, doors_problem(n))
+
+
+def clg_doors(n: int, out: Path) -> dict[str, str]:
+    return _write(out, DOORS_DOMAIN, clg_doors_problem(n))

@@ -1,0 +1,34 @@
+"""The instance generators of bench/families.py give the shared instances' facts at
+their sizes, so that the sizes beyond them are the same family."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import pytest
+
+from hapx.api import translate
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "bench"))
+import families  # noqa: E402 (bench/ is not a package)
+
+
+def _facts(domain: str, problem: str) -> set[str]:
+    return {line for line in translate(domain, problem).splitlines() if line.strip()}
+
+
+@pytest.mark.parametrize("n", [5, 15])
+def test_clg_doors_is_the_shared_family(n: int, contingent: Path, tmp_path: Path) -> None:
+    made = families.clg_doors(n, tmp_path)
+    shared = contingent / f"doors{n}"
+    mine = _facts(made["domain"], made["problem"])
+    theirs = _facts(str(shared / "domain.pddl"), str(shared / "problem.pddl"))
+    assert mine == theirs
+    assert sum(f.startswith("oneof(") for f in mine) == n * (n // 2)  # a door per wall
+
+
+def test_clg_doors_has_odd_sizes_only(tmp_path: Path) -> None:
+    with pytest.raises(ValueError, match="odd sizes"):
+        families.clg_doors(4, tmp_path)
