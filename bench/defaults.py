@@ -3,9 +3,9 @@ grows, Settings.grow_horizon), one sampled true state each, as a markdown table.
 
     .venv/bin/python bench/defaults.py doors15 wumpus10 doors7 doors9 doors11
 
-A name is a shared instance (../shared/benchmarks/contingent/NAME) or ``doorsN`` made by
-bench/families.py's clg_doors.  Each run is in this process (no process start), with a
-budget of 300 s.
+A name is a shared instance (../shared/benchmarks/contingent/NAME), or ``doorsN`` or
+``wumpusN`` made by bench/families.py's clg_doors and clg_wumpus.  Each run is in this
+process (no process start), with a budget of 300 s.
 """
 
 from __future__ import annotations
@@ -28,10 +28,12 @@ def files(name: str) -> tuple[str, str]:
     shared = CONTINGENT / name
     if shared.is_dir():
         return str(shared / "domain.pddl"), str(shared / "problem.pddl")
-    if name.startswith("doors") and name[5:].isdigit():
-        made = families.clg_doors(int(name[5:]), Path(tempfile.mkdtemp()))
-        return made["domain"], made["problem"]
-    raise SystemExit(f"bench/defaults.py: no instance {name} (shared or doorsN)")
+    for family, make in (("doors", families.clg_doors), ("wumpus", families.clg_wumpus)):
+        size = name.removeprefix(family)
+        if name.startswith(family) and size.isdigit():
+            made = make(int(size), Path(tempfile.mkdtemp()))
+            return made["domain"], made["problem"]
+    raise SystemExit(f"bench/defaults.py: no instance {name} (shared, doorsN or wumpusN)")
 
 
 def run(name: str) -> str:

@@ -14,6 +14,11 @@
   an ``n`` by ``n`` grid (``n`` odd), every odd row open, every even row a wall with
   exactly one open door (``oneof``); from the middle of row 1 to the middle of row ``n``.
   ``tests/test_families.py`` checks that it gives the shared instances' facts.
+* ``clg_wumpus(n)``: the CLG family ``wumpus-n`` (the shared wumpus05 and wumpus10): an
+  ``n`` by ``n`` grid from ``p1-1`` to the gold at ``pn-n``; on each anti-diagonal pair
+  ``p(i)-(i+1)``, ``p(i+1)-i`` (i = 2 .. n-1) exactly one cell is safe, the other holds
+  the wumpus or a pit; stench and breeze tell of them in the cells beside them.  The
+  domain lists the grid as constants, so it is written too.
 
 Each function writes ``domain.pddl`` and ``problem.pddl`` (and ``world.lp`` for the flat)
 into a directory and returns their paths.
@@ -28,6 +33,7 @@ ROOT = Path(__file__).resolve().parents[1]
 BAALL_DOMAIN = ROOT / "domains" / "baall" / "domain.pddl"
 CONTINGENT = ROOT.parent / "shared" / "benchmarks" / "contingent"  # ../shared, as in the brief
 DOORS_DOMAIN = CONTINGENT / "doors5" / "domain.pddl"
+WUMPUS_DOMAIN = CONTINGENT / "wumpus05" / "domain.pddl"
 
 
 def _both(pred: str, a: str, b: str) -> str:
@@ -114,3 +120,66 @@ def doors(n: int, out: Path) -> dict[str, str]:
 
 def clg_doors(n: int, out: Path) -> dict[str, str]:
     return _write(out, DOORS_DOMAIN, clg_doors_problem(n))
+
+
+def _grid(n: int) -> list[tuple[int, int]]:
+    return [(r, c) for r in range(1, n + 1) for c in range(1, n + 1)]
+
+
+def _cell(r: int, c: int) -> str:
+    return f"p{r}-{c}"
+
+
+def clg_wumpus_domain(n: int) -> str:
+    """wumpus05's domain with the grid of size ``n`` as its constants."""
+    text = WUMPUS_DOMAIN.read_text()
+    start = text.index("(:constants")
+    end = text.index(")", start) + 1
+    cells = "\n    ".join(_cell(r, c) for r, c in _grid(n))
+    return text[:start] + f"(:constants\n    {cells}\n     - pos\n   )" + text[end:]
+
+
+def clg_wumpus_problem(n: int) -> str:
+    """The problem ``wumpus-n`` of the CLG benchmarks (see the module text)."""
+    if n < 3:
+        raise ValueError(f"wumpus-{n}: the family has sizes from 3 on")
+    grid = _grid(n)
+
+    def beside(r: int, c: int) -> list[tuple[int, int]]:
+        return [(r + dr, c + dc) for dr, dc in ((1, 0), (-1, 0), (0, 1), (0, -1))
+                if 1 <= r + dr <= n and 1 <= c + dc <= n]
+
+    pairs = [((i, i + 1), (i + 1, i)) for i in range(2, n)]
+    unsure = {cell for pair in pairs for cell in pair}
+    init = [f"(at {_cell(1, 1)})", "(alive)"]
+    init += [_both("adj", _cell(r, c), _cell(r2, c2))
+             for r, c in grid for r2, c2 in beside(r, c) if (r2, c2) > (r, c)]
+    init.append(f"(gold-at {_cell(n, n)})")
+    init += [f"(safe {_cell(*cell)})" for cell in grid if cell not in unsure]
+    init += [f"(oneof (safe {_cell(*a)}) (safe {_cell(*b)}))" for a, b in pairs]
+    for cell in sorted(unsure):
+        x = _cell(*cell)
+        init += [f"(or (not (safe {x})) (not (wumpus-at {x})))",
+                 f"(or (not (safe {x})) (not (pit-at {x})))",
+                 f"(or (safe {x}) (wumpus-at {x}) (pit-at {x}))"]
+    for sense, danger in (("stench", "wumpus-at"), ("breeze", "pit-at")):
+        for cell in grid:
+            near = [u for u in beside(*cell) if u in unsure]
+            if cell in unsure or not near:
+                continue
+            x = _cell(*cell)
+            init.append(f"(or (not ({sense} {x})) "
+                        + " ".join(f"({danger} {_cell(*u)})" for u in near) + ")")
+            init += [f"(or ({sense} {x}) (not ({danger} {_cell(*u)})))" for u in near]
+    body = "\n     ".join(init)
+    return (f"(define (problem wumpus-{n}) (:domain wumpus)\n"
+            f"  (:init (and\n     {body}))\n"
+            "  (:goal (and (got-the-treasure) (alive))))\n")
+
+
+def clg_wumpus(n: int, out: Path) -> dict[str, str]:
+    out.mkdir(parents=True, exist_ok=True)
+    paths = {"domain": str(out / "domain.pddl"), "problem": str(out / "problem.pddl")}
+    Path(paths["domain"]).write_text(clg_wumpus_domain(n), encoding="utf-8")
+    Path(paths["problem"]).write_text(clg_wumpus_problem(n), encoding="utf-8")
+    return paths

@@ -32,3 +32,29 @@ def test_clg_doors_is_the_shared_family(n: int, contingent: Path, tmp_path: Path
 def test_clg_doors_has_odd_sizes_only(tmp_path: Path) -> None:
     with pytest.raises(ValueError, match="odd sizes"):
         families.clg_doors(4, tmp_path)
+
+
+def _groups(facts: set[str]) -> tuple[set[str], dict[str, list[tuple[str, ...]]]]:
+    """The facts without oneof/2 and orClause/2, and those groups as sets of literals
+    (their numbers follow the order the file lists them in)."""
+    import re
+
+    plain, groups = set(), {"oneof": {}, "orClause": {}}
+    for fact in facts:
+        m = re.fullmatch(r"(oneof|orClause)\((\d+),(.*)\)\.", fact)
+        if m:
+            groups[m.group(1)].setdefault(m.group(2), set()).add(m.group(3))
+        else:
+            plain.add(fact)
+    return plain, {k: sorted(tuple(sorted(g)) for g in v.values()) for k, v in groups.items()}
+
+
+@pytest.mark.parametrize("n", [5, 10])
+def test_clg_wumpus_is_the_shared_family(n: int, contingent: Path, tmp_path: Path) -> None:
+    made = families.clg_wumpus(n, tmp_path)
+    shared = contingent / f"wumpus{n:02d}"
+    mine = _groups(_facts(made["domain"], made["problem"]))
+    theirs = _groups(_facts(str(shared / "domain.pddl"), str(shared / "problem.pddl")))
+    assert mine[0] == theirs[0]
+    assert mine[1] == theirs[1]  # the same groups, numbered in another order
+    assert len(mine[1]["oneof"]) == n - 2
