@@ -3,8 +3,8 @@ grows, Settings.grow_horizon), one sampled true state each, as a markdown table.
 
     .venv/bin/python bench/defaults.py doors15 wumpus10 doors7 doors9 doors11
 
-A name is a shared instance (../shared/benchmarks/contingent/NAME), or ``doorsN`` or
-``wumpusN`` made by bench/families.py's clg_doors and clg_wumpus.  Each run is in this
+A name is a shared instance (../shared/benchmarks/contingent/NAME), or ``doorsN``,
+``wumpusN`` or ``medpksN`` made by bench/families.py's generators.  Each run is in this
 process (no process start), with a budget of 300 s.
 """
 
@@ -28,12 +28,14 @@ def files(name: str) -> tuple[str, str]:
     shared = CONTINGENT / name
     if shared.is_dir():
         return str(shared / "domain.pddl"), str(shared / "problem.pddl")
-    for family, make in (("doors", families.clg_doors), ("wumpus", families.clg_wumpus)):
+    for family, make in (("doors", families.clg_doors), ("wumpus", families.clg_wumpus),
+                         ("medpks", families.clg_medpks)):
         size = name.removeprefix(family)
         if name.startswith(family) and size.isdigit():
             made = make(int(size), Path(tempfile.mkdtemp()))
             return made["domain"], made["problem"]
-    raise SystemExit(f"bench/defaults.py: no instance {name} (shared, doorsN or wumpusN)")
+    raise SystemExit(f"bench/defaults.py: no instance {name} (shared, doorsN, wumpusN "
+                     "or medpksN)")
 
 
 def run(name: str) -> str:

@@ -19,6 +19,9 @@
   ``p(i)-(i+1)``, ``p(i+1)-i`` (i = 2 .. n-1) exactly one cell is safe, the other holds
   the wumpus or a pit; stench and breeze tell of them in the cells beside them.  The
   domain lists the grid as constants, so it is written too.
+* ``clg_medpks(n)``: the CLG family ``medicalPKS-n`` (the shared medpks010): one of the
+  illnesses ``i0 .. in`` (``oneof``), a stain that shows illness ``ik`` as stain ``sk``,
+  and a medicine per illness that cures it into ``i0``; the goal is ``i0``, alive.
 
 Each function writes ``domain.pddl`` and ``problem.pddl`` (and ``world.lp`` for the flat)
 into a directory and returns their paths.
@@ -182,4 +185,39 @@ def clg_wumpus(n: int, out: Path) -> dict[str, str]:
     paths = {"domain": str(out / "domain.pddl"), "problem": str(out / "problem.pddl")}
     Path(paths["domain"]).write_text(clg_wumpus_domain(n), encoding="utf-8")
     Path(paths["problem"]).write_text(clg_wumpus_problem(n), encoding="utf-8")
+    return paths
+
+
+def clg_medpks_domain(n: int) -> str:
+    """The domain ``medicalPKS-n`` of the CLG benchmarks (see the module text)."""
+    ill = " ".join(f"i{k}" for k in range(n + 1))
+    stains = " ".join(f"s{k}" for k in range(n + 1))
+    medicate = "\n".join(
+        f"(:action medicate{k} :precondition (and (ndead) (ill i{k}))"
+        f" :effect (when (ill i{k}) (ill i0)))" for k in range(1, n + 1))
+    shows = "\n  ".join(f"(when (ill i{k}) (stain s{k}))" for k in range(1, n + 1))
+    return (f"(define (domain medicalPKS{n})\n(:requirements :contingent)\n"
+            f"(:constants {ill} - ILLNESS\n{stains} - STAIN)\n"
+            "(:predicates (ndead) (stained) (stain ?i - STAIN) (ill ?i - ILLNESS))\n"
+            "(:action inspect-stain :parameters (?i - STAIN)\n"
+            "   :precondition (and (ndead) (stained)) :observe (stain ?i))\n"
+            f"{medicate}\n"
+            "(:action stain :parameters () :precondition (ndead)\n"
+            f" :effect (and (stained)\n  {shows})))\n")
+
+
+def clg_medpks_problem(n: int) -> str:
+    ill = " ".join(f"(ill i{k})" for k in range(n + 1))
+    return (f"(define (problem medicalPKS{n}) (:domain medicalPKS{n})\n"
+            f" (:init (stain s0) (ndead) (oneof {ill}))\n"
+            " (:goal (and (ill i0) (ndead))))\n")
+
+
+def clg_medpks(n: int, out: Path) -> dict[str, str]:
+    if n < 1:
+        raise ValueError(f"medpks-{n}: the family has sizes from 1 on")
+    out.mkdir(parents=True, exist_ok=True)
+    paths = {"domain": str(out / "domain.pddl"), "problem": str(out / "problem.pddl")}
+    Path(paths["domain"]).write_text(clg_medpks_domain(n), encoding="utf-8")
+    Path(paths["problem"]).write_text(clg_medpks_problem(n), encoding="utf-8")
     return paths

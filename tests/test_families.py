@@ -58,3 +58,11 @@ def test_clg_wumpus_is_the_shared_family(n: int, contingent: Path, tmp_path: Pat
     assert mine[0] == theirs[0]
     assert mine[1] == theirs[1]  # the same groups, numbered in another order
     assert len(mine[1]["oneof"]) == n - 2
+
+
+def test_clg_medpks_is_the_shared_family(contingent: Path, tmp_path: Path) -> None:
+    made = families.clg_medpks(10, tmp_path)
+    shared = contingent / "medpks010"
+    mine = _facts(made["domain"], made["problem"])
+    assert mine == _facts(str(shared / "domain.pddl"), str(shared / "problem.pddl"))
+    assert sum(f.startswith("oneof(") for f in mine) == 11
