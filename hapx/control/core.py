@@ -49,6 +49,11 @@ def idle_atom(step: int, branch: int) -> clingo.Symbol:
     return clingo.Function("idle", [clingo.Number(step), clingo.Number(branch)])
 
 
+def refused_facts(actions: Iterable[str]) -> str:
+    """The ``refused/1`` facts of requests the world did not carry out (request.lp)."""
+    return "".join(f"refused({a}).\n" for a in actions)
+
+
 def sensed_atom(literal: str, step: int) -> clingo.Symbol:
     return clingo.Function("sensed", [clingo.parse_term(literal), clingo.Number(step)])
 
@@ -164,7 +169,7 @@ class RunCore:
             self.requestable.discard(action)
             self.exogenous.add(action)
             self.refused.append(action)
-        self.facts = self.facts + "".join(f"refused({a}).\n" for a in refused)
+        self.facts = self.facts + refused_facts(refused)
         if not any(a.match("exec", 3) and tuple(a.arguments[1:]) == here for a in left):
             self.feed([idle_atom(step, branch)])
 

@@ -34,7 +34,7 @@ from typing import Any
 import clingo
 
 from hapx.control.acting import thinks
-from hapx.control.core import Event
+from hapx.control.core import Event, refused_facts
 from hapx.control.lived_path import REDERIVE, LivedPathKnowledge
 from hapx.control.prepare import PlanningWhileActing, observations
 from hapx.control.settings import Settings
@@ -253,7 +253,7 @@ class OnlineController(LivedPathKnowledge, PlanningWhileActing):
         """RunCore.refuse; the goal-less programs do not count on them either, and the
         rolling programs are made anew."""
         super().refuse(step, branch, refused)
-        self.goalless += "".join(f"refused({a}).\n" for a in refused)
+        self.goalless += refused_facts(refused)
         self.rolling = None
         self.updater = None
 
@@ -269,8 +269,7 @@ class OnlineController(LivedPathKnowledge, PlanningWhileActing):
             return event
         self.goal_index += 1
         goal = self.goal_queue.pop(0)
-        self.facts = _with_goal(self.base_facts, goal) + "".join(
-            f"refused({a}).\n" for a in self.refused)
+        self.facts = _with_goal(self.base_facts, goal) + refused_facts(self.refused)
         self.goal_lits = problem_of(self.facts).goal_literals
         self.done = set()
         # the same ground programs: the state update has no goal, and the rolling
@@ -359,11 +358,17 @@ class OnlineController(LivedPathKnowledge, PlanningWhileActing):
     def _new_plan(self, state: KnowledgeState, since: float) -> PathPlan | None:
         res = self._search(state)
         most = self.s.max_horizon
+        relaxed: list[int | None] = []  # the relaxed bound without a horizon, once asked
+
+        def unbounded() -> int | None:
+            if not relaxed:
+                relaxed.append(lower_bound(self.facts, state, UNBOUNDED))
+            return relaxed[0]
+
         while (self.s.grow_horizon and res.plan is None and res.status != "timeout"
                and most < GROW_LIMIT * self.s.max_horizon):
             # the relaxed bound beyond the horizon, or no path within it: look further
-            beyond = res.bound if res.bound is not None else lower_bound(
-                self.facts, state, UNBOUNDED)
+            beyond = res.bound if res.bound is not None else unbounded()
             if beyond is None:
                 break  # proven: the goal cannot become known
             most = max(2 * most, beyond + max(AHEAD_OF_BOUND, beyond // 4))
@@ -376,7 +381,7 @@ class OnlineController(LivedPathKnowledge, PlanningWhileActing):
             if res.status == "timeout":
                 self.fail("time budget exhausted while planning")
             elif res.bound is None:
-                self.fail(self._unreachable(state))
+                self.fail(self._unreachable(state, unbounded()))
             else:
                 self.fail(
                     f"no plan from step {state.step} up to horizon"
@@ -388,11 +393,11 @@ class OnlineController(LivedPathKnowledge, PlanningWhileActing):
         self._plan_event(plan, state, ms)
         return plan
 
-    def _unreachable(self, state: KnowledgeState) -> str:
+    def _unreachable(self, state: KnowledgeState, beyond: int | None) -> str:
         """Why no path exists when relaxed reachability gives no bound within the
-        horizon: proven (its fixpoint lacks the goal), or the bound lies beyond
-        ``max_horizon`` (then the message names it and the option that lifts it)."""
-        beyond = lower_bound(self.facts, state, UNBOUNDED)
+        horizon: ``beyond``, its bound without a horizon, is None (proven: its fixpoint
+        lacks the goal), or lies beyond ``max_horizon`` (then the message names it and
+        the option that lifts it)."""
         if beyond is None:
             return (f"no plan from step {state.step}: the goal cannot become known"
                     " (relaxed reachability reaches a fixpoint without it)")
