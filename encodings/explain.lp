@@ -44,8 +44,9 @@ explains(A,T,B) :- exoHappened(A,T,B), hasEP(A,E), hasEff(E,LC), sensed(LC,T1),
                    compl(L,LC), knows(L,T,T1,B), T = T1-1, time(T1).
 :- exoHappened(A,T,B), not explains(A,T,B), T = T1-1, time(T1).
 occ(A,T,B) :- exoHappened(A,T,B), time(T).
-% A consequence of the concurrency rule (hapx_base.lp: no two EPs with the same or
-% complementary effect literals at one node), written down: when somebody closes a
+% A consequence of the concurrency rule (hapx_base.lp: no two actions with the same
+% effect literal at one node, and complementary effects only from EPs that no world
+% fires together), written down: when somebody closes a
 % door at the very step T the agent opens it, exoclosed cannot be abduced at T beside
 % doOpen (complementary effects), and where the door was known closed at T rule (8)
 % does not even propose it; the closed door seen at T+1 is then read by negative

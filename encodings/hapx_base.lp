@@ -218,6 +218,8 @@ show_past = 0) sets 0.
 #include "heuristic.lp".
 #include "weakpath.lp".
 #include "show.lp".
+% The mutex groups and the exclusive pairs of EPs (the concurrency rule, below).
+#include "invariants.lp".
 time(start..horizon) :- not inputError.
 br(0..max_branch).
 % The same errors in the multi-shot form, which has no time/1 to empty (the Python
@@ -292,11 +294,13 @@ app(E,T,T1,B1) :- apply(E,T,B), T1 = T+1, nextBr(T,B,B1), uBr(T1,B1), time(T1).
 % An action occurs only where all its executability conditions are known (also when
 % the narrative says it was executed).
 :- occ(A,T,B), hasPre(A,L), not knows(L,T,T,B), time(T).
-% No two EPs with the same effect literal, and no two EPs with complementary effect
-% literals, are applied at the same node: postdiction would be unsound (SPEC §4).
-% (Counted per literal, not compared pairwise: linear in the number of EPs; and only
-% for the literals that two EPs have, multiEffect/1: the count is the costliest rule
-% of a step to ground, and where it cannot fail it need not be ground at all.)
+% The concurrency rule (SPEC §4).  No two actions with the same effect literal occur at
+% one node (several EPs of one action may share it: PDDL `when` effects); two EPs with
+% complementary effects are applied at one node only when no world fires both
+% (exclusive/2, invariants.lp).  (Counted per literal, not compared pairwise, wherever
+% the literal allows: linear in the number of EPs; and only for the literals that two
+% actions have, multiEffect/1: the count is the costliest rule of a step to ground,
+% and where it cannot fail it need not be ground at all.)
 %*! effectAt(L,T,B)
 Some EP with effect literal L is applied at node (T,B).
 Args:
@@ -305,14 +309,38 @@ Args:
   - B: a branch (0 is the root)
 *%
 effectAt(L,T,B) :- apply(E,T,B), hasEff(E,L), time(T).
+%*! actionEffect(A,L)
+Action A has an EP with effect literal L.
+Args:
+  - A: an action (a/1)
+  - L: a literal, F or neg(F)
+*%
+actionEffect(A,L) :- hasEP(A,E), hasEff(E,L).
 %*! multiEffect(L)
-At least two EPs (of any actions) have effect literal L.
+At least two actions have an EP with effect literal L.
 Args:
   - L: a literal, F or neg(F)
 *%
-multiEffect(L) :- hasEff(E1,L), hasEff(E2,L), E1 < E2.
-:- effectAt(L,T,B), multiEffect(L), #count{ E : apply(E,T,B), hasEff(E,L) } > 1, time(T).
-:- effectAt(L,T,B), effectAt(LC,T,B), compl(L,LC), time(T).
+multiEffect(L) :- actionEffect(A1,L), actionEffect(A2,L), A1 < A2.
+:- effectAt(L,T,B), multiEffect(L), #count{ A : occ(A,T,B), actionEffect(A,L) } > 1, time(T).
+% Complementary effects: where no pair of EPs on F and neg(F) is exclusive, one
+% constraint per literal; otherwise one per pair that is not exclusive (clash/2).
+%*! apartEffect(F)
+Some EP with effect F and some EP with effect neg(F) are exclusive (exclusive/2).
+Args:
+  - F: a fluent (fl/1)
+*%
+apartEffect(F) :- hasEff(E1,F), hasEff(E2,neg(F)), exclusive(E1,E2).
+%*! clash(E1,E2)
+E1 (effect F) and E2 (effect neg(F)) may fire in one world, and F has exclusive pairs
+(apartEffect/1): E1 and E2 are never applied at one node.
+Args:
+  - E1: an effect proposition with a positive effect
+  - E2: an effect proposition with the complementary effect
+*%
+clash(E1,E2) :- apartEffect(F), hasEff(E1,F), hasEff(E2,neg(F)), not exclusive(E1,E2).
+:- effectAt(F,T,B), effectAt(neg(F),T,B), fl(F), not apartEffect(F), time(T).
+:- apply(E1,T,B), apply(E2,T,B), clash(E1,E2), time(T).
 
 % At most max_actions actions of the agent per node (when max_actions > 0).
 :- uBr(T,B), max_actions > 0, #count{ A : occ(A,T,B), not ea(A) } > max_actions, time(T).
@@ -459,6 +487,21 @@ knowsInit(L,T1,B) :- orClause(G,L), uBr(T1,B), time(T1),
                      knowsInit(LC,T1,B) : orClause(G,L2), L2 != L, compl(L2,LC).
 :- knowsInit(F,T1,B), knowsInit(neg(F),T1,B), uBr(T1,B), time(T1).
 
+% - T2 at every step, for a oneof group that every action keeps exactly-one and some
+%   action changes (oneGroup/1, changedGroup/1; a group that no action changes has
+%   its initial members at every step, through knowsInit/3 above) ----
+%*! changedGroup(G)
+Some EP makes a member of oneof group G true or false.
+Args:
+  - G: a oneof group
+*%
+changedGroup(G) :- addsMember(G,_,_).
+changedGroup(G) :- deletesMember(G,_,_).
+knows(LC,T,T1,B) :- oneGroup(G), changedGroup(G), oneof(G,L), knows(L,T,T1,B), oneof(G,L2),
+                    L2 != L, compl(L2,LC), time(T1).
+knows(L,T,T1,B)  :- oneGroup(G), changedGroup(G), oneof(G,L), recall(T,T1), uBr(T1,B),
+                    time(T1), knows(LC,T,T1,B) : oneof(G,L2), L2 != L, compl(L2,LC).
+
 % - knowledge is never forgotten (persistence, T3; with fixed_past = 0, knowsInit/3
 %   keeps what is known of a fixed fluent instead) ----
 knows(L,T,T1,B) :- knows(L,T,T1-1,B), uBr(T1,B), recall(T,T1), not fixedLit(L), time(T1),
@@ -535,22 +578,51 @@ Args:
 *%
 pastStep(T,T+1,T1) :- recall(T,T1), T < T1, time(T1).
 
+%*! multiEP(A,L)
+Action A has several EPs with effect literal L (PDDL `when` effects on one literal).
+Args:
+  - A: an action (a/1)
+  - L: a literal, F or neg(F)
+*%
+multiEP(A,L) :- hasEP(A,E1), hasEP(A,E2), hasEff(E1,L), hasEff(E2,L), E1 < E2.
+%*! soleEP(E)
+E is the only EP of its action with its effect literal.
+Args:
+  - E: an effect proposition, ep(A,I)
+*%
+soleEP(E) :- hasEP(A,E), hasEff(E,L), not multiEP(A,L).
+%*! appMulti(A,L,T,T1,B)
+At step T1 in branch B it is known that action A, which has several EPs with effect L
+(some with conditions), was applied at step T.
+Args:
+  - A: an action (multiEP/2)
+  - L: the effect literal
+  - T: the step of the action
+  - T1: the step at which it is known
+  - B: a branch (0 is the root)
+*%
+appMulti(A,L,T,T1,B) :- appCond(E,T,T1,B), hasEff(E,L), hasEP(A,E), multiEP(A,L), time(T1).
+
 % Inertia (T4, T5) asks that *every* applied EP with an effect on L be known not to
-% fire.  At most one EP with a given effect literal is applied at a node (the
-% concurrency constraint above; on a child's path its ancestors' nodes), so "every"
-% is "none was applied, or the one applied is known not to fire": plain rules
-% instead of one with a conditional literal (the same answer sets, and they ground much
-% faster).  A literal that is no EP's effect needs no look-up of appEff/4 at all
-% (effectLit/1), and the step before comes from pastStep/3, not from T2-1: appEff/4 is
-% recursive with knows/4 (through occ/3), and gringo makes an atom of every appEff/4
-% it looks up before the rest of the body holds (many atoms that no rule derives).
+% fire.  Only one action with a given effect literal occurs at a node (the
+% concurrency rule above; on a child's path its ancestors' nodes), so "every" is
+% "none was applied, or the one applied is known not to fire, or the applying action
+% has several and each is known not to fire": plain rules for the first two, a
+% conditional literal only for the third (the same answer sets as hpx.lp's one rule,
+% and they ground much faster).  A literal that is no EP's effect needs no look-up of
+% appEff/4 at all (effectLit/1), and the step before comes from pastStep/3, not from
+% T2-1: appEff/4 is recursive with knows/4 (through occ/3), and gringo makes an atom of
+% every appEff/4 it looks up before the rest of the body holds (many atoms that no
+% rule derives).
 % - forward inertia (T4): L persists from T to T+1 when every applied EP with the
 %   complementary effect is known not to fire ----
 knows(L,T+1,T1,B) :- knows(L,T,T1,B), T < T1, time(T1), compl(L,LC), not effectLit(LC).
 knows(L,T+1,T1,B) :- knows(L,T,T1,B), T < T1, time(T1), effectCompl(L,LC),
                      not appEff(LC,T,T1,B).
 knows(L,T+1,T1,B) :- knows(L,T,T1,B), T < T1, time(T1), compl(L,LC),
-                     hasEff(E,LC), appCond(E,T,T1,B), kNotFire(E,T,T1,B).
+                     hasEff(E,LC), soleEP(E), appCond(E,T,T1,B), kNotFire(E,T,T1,B).
+knows(L,T+1,T1,B) :- knows(L,T,T1,B), T < T1, time(T1), compl(L,LC), appMulti(A,LC,T,T1,B),
+                     kNotFire(E,T,T1,B) : hasEP(A,E), hasEff(E,LC).
 
 % - backward inertia (T5): L held at T if it holds at T+1 and every applied EP with
 %   effect L is known not to fire at T ----
@@ -559,7 +631,9 @@ knows(L,T,T1,B) :- knows(L,T2,T1,B), pastStep(T,T2,T1), not effectLit(L), not fi
 knows(L,T,T1,B) :- knows(L,T2,T1,B), pastStep(T,T2,T1), effectLit(L), time(T1),
                    not appEff(L,T,T1,B).
 knows(L,T,T1,B) :- knows(L,T2,T1,B), pastStep(T,T2,T1), time(T1),
-                   hasEff(E,L), appCond(E,T,T1,B), kNotFire(E,T,T1,B).
+                   hasEff(E,L), soleEP(E), appCond(E,T,T1,B), kNotFire(E,T,T1,B).
+knows(L,T,T1,B) :- knows(L,T2,T1,B), pastStep(T,T2,T1), time(T1), appMulti(A,L,T,T1,B),
+                   kNotFire(E,T,T1,B) : hasEP(A,E), hasEff(E,L).
 
 % - causation (T6a): an applied EP whose conditions are all known makes its effect
 %   known after the step (an EP without conditions: no conditional literal to ground) ----
@@ -567,10 +641,15 @@ knows(L,T+1,T1,B) :- app(E,T,T1,B), hasEff(E,L), not condEP(E), time(T1).
 knows(L,T+1,T1,B) :- appCond(E,T,T1,B), hasEff(E,L), time(T1),
                      knows(C,T,T1,B) : hasCond(E,C).
 
-% - positive postdiction (T6b): the effect changed from false to true, so the (only)
-%   EP with that effect fired and all its conditions held ----
-knows(C,T,T1,B) :- appCond(E,T,T1,B), hasEff(E,L), compl(L,LC), hasCond(E,C),
+% - positive postdiction (T6b): the effect changed from false to true, so an applied EP
+%   with that effect fired; when it is the only one (soleEP/1, and one action per
+%   effect literal at a node), or every other one is known not to fire, its
+%   conditions held ----
+knows(C,T,T1,B) :- appCond(E,T,T1,B), hasEff(E,L), soleEP(E), compl(L,LC), hasCond(E,C),
                    knows(LC,T,T1,B), knows(L,T+1,T1,B), time(T1).
+knows(C,T,T1,B) :- appCond(E,T,T1,B), hasEff(E,L), hasEP(A,E), multiEP(A,L), compl(L,LC),
+                   hasCond(E,C), knows(LC,T,T1,B), knows(L,T+1,T1,B), time(T1),
+                   kNotFire(E2,T,T1,B) : hasEP(A,E2), hasEff(E2,L), E2 != E.
 
 % - negative postdiction (T6c): the effect is false after the step and all conditions
 %   but one held, so the remaining condition was false ----

@@ -83,10 +83,13 @@ onPath(E,T,B1) :- onPath(E,T,B), nextBr(S,B,B1), T <= S.
 app(E,T,T1,B)  :- onPath(E,T,B), uBr(T1,B), T < T1.
 
 %# Concurrency (SPEC §4) -------------------------------------------------------------------
-% No two EPs with the same effect literal, and no two with complementary effect literals,
-% are applied at one node.
-:- apply(E1,T,B), apply(E2,T,B), E1 != E2, hasEff(E1,L), hasEff(E2,L).
-:- apply(E1,T,B), apply(E2,T,B), hasEff(E1,L), hasEff(E2,LC), compl(L,LC).
+% No two actions with the same effect literal occur at one node (several EPs of one
+% action may share it); two EPs with complementary effect literals are applied at one
+% node only when no world fires both (exclusive/2: complementary conditions, or two
+% members of a mutex group, invariants.lp).
+:- occ(A1,T,B), occ(A2,T,B), A1 != A2, hasEP(A1,E1), hasEP(A2,E2), hasEff(E1,L), hasEff(E2,L).
+:- apply(E1,T,B), apply(E2,T,B), hasEff(E1,L), hasEff(E2,LC), compl(L,LC), not exclusive(E1,E2).
+#include "invariants.lp".
 
 %# T7: sensing -------------------------------------------------------------------------------
 % An action that senses F at a node where F is not known-whether; at most one per node.
@@ -129,6 +132,13 @@ knows(L,0,T1,B)  :- oneof(G,L), uBr(T1,B),
                     knows(LC,0,T1,B) : oneof(G,L2), L2 != L, compl(L2,LC).
 knows(L,0,T1,B)  :- orClause(G,L), uBr(T1,B),
                     knows(LC,0,T1,B) : orClause(G,L2), L2 != L, compl(L2,LC).
+
+% T2 at every step, for a oneof group that every action keeps exactly-one (oneGroup/1,
+% invariants.lp): exactly one member holds at every step, not only initially.
+knows(LC,T,T1,B) :- oneGroup(G), oneof(G,L), knows(L,T,T1,B), oneof(G,L2), L2 != L,
+                    compl(L2,LC).
+knows(L,T,T1,B)  :- oneGroup(G), oneof(G,L), uBr(T1,B), time(T), T <= T1,
+                    knows(LC,T,T1,B) : oneof(G,L2), L2 != L, compl(L2,LC).
 
 % T3: knowledge is never forgotten.
 knows(L,T,T1+1,B) :- knows(L,T,T1,B), uBr(T1+1,B).

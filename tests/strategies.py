@@ -133,3 +133,92 @@ def problems(draw) -> GenProblem:
         facts.add(f"{kind}({draw(st.sampled_from(pool))}).")
 
     return GenProblem("\n".join(sorted(facts)) + "\n", tuple(normal + ab), tuple(actions))
+
+
+# -- the concurrency rule: several EPs per literal, complementary EPs over mutex groups --
+
+CELLS = ["at(c1)", "at(c2)", "at(c3)", "at(c4)"]
+FEATURES = ["wall", "lamp"]
+
+
+@dataclass(frozen=True)
+class GridProblem(GenProblem):
+    """A GenProblem in localize's pattern; ``group_kept``: the generator kept the
+    cells' oneof group an exactly-one invariant (every move makes the cell it leaves
+    false and the one it enters true)."""
+
+    group_kept: bool = True
+
+
+@st.composite
+def grid_problems(draw) -> GridProblem:
+    """Localize's pattern (SPEC §4's concurrency rule): a robot in one of 2-4 cells (a
+    oneof group), 1-2 move actions whose EPs, one pair per cell, make the next cell
+    true and the cell left false (complementary effects on a cell, apart only because
+    the robot is in one cell); a ``check`` action with one EP per cell for each of 1-2
+    features (several EPs of one action with one effect literal, some with the
+    complementary one); a sensor per feature; sometimes an abnormality that breaks
+    the check, or a broken move that leaves the group (it makes a cell true without
+    making the one it leaves false, or the other way round: then the group is no
+    mutex and the moves' complementary EPs must not share a node)."""
+    n_cells = draw(st.integers(2, 4))
+    cells = CELLS[:n_cells]
+    feats = FEATURES[: draw(st.integers(1, 2))]
+    ab = draw(st.booleans())
+    facts: set[str] = {f"fl({f})." for f in cells + feats}
+    if ab:
+        facts |= {"fl(ab_a0).", "abnormal(ab_a0)."}
+    members = cells if draw(st.integers(0, 4)) else cells[1:] if n_cells > 2 else cells
+    for c in members:
+        facts.add(f"oneof(0,{c}).")
+    for c in cells:
+        if c not in members:
+            facts.add(f"init(neg({c})).")
+    for f in feats:
+        state = draw(st.sampled_from(["true", "false", "unknown"]))
+        if state != "unknown":
+            facts.add(f"init({f})." if state == "true" else f"init(neg({f})).")
+
+    kept = True
+    n_moves = draw(st.integers(1, 2))
+    actions = [f"move{m}" for m in range(n_moves)] + ["check"] + [f"sense({f})" for f in feats]
+    for a in actions:
+        facts.add(f"a({a}).")
+    for m in range(n_moves):
+        a = f"move{m}"
+        i = 0
+        for c in members:
+            target = draw(st.sampled_from(members))
+            if target == c:
+                continue
+            add = del_ = True
+            if draw(st.integers(0, 9)) == 0:
+                add, del_ = draw(st.sampled_from([(True, False), (False, True)]))
+                kept = False
+            for eff, on in ((target, add), (f"neg({c})", del_)):
+                if on:
+                    e = f"ep({a},{i})"
+                    i += 1
+                    facts |= {f"hasEP({a},{e}).", f"hasEff({e},{eff}).", f"hasCond({e},{c})."}
+        if draw(st.integers(0, 3)) == 0:
+            facts.add(f"hasPre({a},{_lit(draw, feats)}).")
+    i = 0
+    for c in members:
+        for f in feats:
+            value = draw(st.sampled_from(["on", "off", "none", "on"]))
+            if value == "none":
+                continue
+            e = f"ep(check,{i})"
+            i += 1
+            facts |= {f"hasEP(check,{e}).", f"hasCond({e},{c}).",
+                      f"hasEff({e},{f if value == 'on' else f'neg({f})'}).", }
+            if ab and draw(st.booleans()):
+                facts.add(f"hasCond({e},neg(ab_a0)).")
+    for f in feats:
+        facts.add(f"hasKP(sense({f}),{f}).")
+
+    kind = draw(st.sampled_from(["goal", "goal", "sGoal"]))
+    target = draw(st.sampled_from(members + feats))
+    facts.add(f"{kind}({target}).")
+    fluents = tuple(cells + feats + (["ab_a0"] if ab else []))
+    return GridProblem("\n".join(sorted(facts)) + "\n", fluents, tuple(actions), kept)
