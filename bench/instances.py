@@ -40,17 +40,6 @@ BRANCHES = {
     "wumpus10": (7, "default; up to 2^8 cases"),
 }
 
-STATE_PROGRAM = """
-{ bench_true(F) } :- fl(F).
-bench_holds(F) :- bench_true(F).
-bench_holds(neg(F)) :- fl(F), not bench_true(F).
-:- init(L), not bench_holds(L).
-:- oneof(G,_), #count { L : oneof(G,L), bench_holds(L) } != 1.
-:- orClause(G,_), not bench_holds(L) : orClause(G,L).
-#show bench_true/1.
-"""
-
-
 
 def instances(quick: bool) -> list[Path]:
     names = ["blocks2", "blocks3"] if quick else sorted(BRANCHES)
@@ -58,22 +47,8 @@ def instances(quick: bool) -> list[Path]:
 
 
 def sample_states(facts: str, count: int) -> list[list[str]]:
-    """Up to ``count`` distinct true initial states allowed by init/oneof/orClause:
-    random models of STATE_PROGRAM (clasp with random decisions and signs)."""
-    from hapx.solver.solve import Solver
+    """Up to ``count`` distinct true initial states allowed by init/oneof/orClause
+    (hapx.worlds.sample: the states ``hapx sweep --sample`` runs too)."""
+    from hapx.worlds.sample import sample_states as sample
 
-    states: list[list[str]] = []
-    for seed in range(1, 10 * count + 1):
-        opts = [f"--seed={seed}", "--rand-freq=1", "--sign-def=rnd"]
-        solver = Solver(given_options=opts, models=1, defaults=False)
-        solver.add(facts + STATE_PROGRAM)
-        solver.ground()
-        res = solver.solve()
-        if not res.found:
-            break
-        state = sorted(str(s.arguments[0]) for s in res.atoms)
-        if state not in states:
-            states.append(state)
-        if len(states) == count:
-            break
-    return states
+    return sample(facts, count)

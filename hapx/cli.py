@@ -1,4 +1,4 @@
-"""hapx command line: translate, plan, explain, online (SPEC §3).
+"""hapx command line: translate, plan, explain, online (SPEC §3), sweep (SPEC §6).
 
 The console script ``hapx`` (pyproject.toml) and ``tools/run.py`` both call ``main``;
 ``hapx encodings`` prints the directory of the drop-in encodings
@@ -30,6 +30,7 @@ from hapx.commands import (
     cmd_plan,
     cmd_report,
     cmd_ros_world,
+    cmd_sweep,
     cmd_translate,
 )
 
@@ -62,6 +63,53 @@ def build_parser() -> Parser:
             const=False,
             help="unlisted fluents are unknown, also in contingent PDDL",
         )
+
+    def planning_args(q: argparse.ArgumentParser, budget_help: str) -> None:
+        """The options of online planning, the same for ``online`` and ``sweep``."""
+        q.add_argument("--max-horizon", type=int, default=None, metavar="N",
+                       help="steps a path may look ahead (default: 20, and more when the "
+                            "relaxed bound of a state needs more, within --budget)")
+        q.add_argument("--branches", type=int, default=4,
+                       help="branch ids 0..N (splits on the path; default 4)")
+        q.add_argument("--concurrency", type=int, default=0,
+                       help="at most N own actions per step (0: no limit)")
+        q.add_argument("--optimize", action="store_true", help="choose plans by quality.lp")
+        q.add_argument("--past-window", type=int, default=-1, metavar="W",
+                       help="knowledge about at most W steps back (-1: no bound, the seed's)")
+        q.add_argument(
+            "--opt-budget",
+            type=float,
+            default=1.0,
+            help="seconds of optimisation per re-plan after the first plan",
+        )
+        q.add_argument("--budget", type=float, default=120.0, help=budget_help)
+        q.add_argument(
+            "--from-scratch",
+            action="store_true",
+            help="re-ground and re-solve from scratch after every event (baseline)",
+        )
+        q.add_argument("--goals", metavar="FILE",
+                       help="goals that arrive while running, one a line (SPEC §5)")
+        q.add_argument(
+            "--tree",
+            action="store_true",
+            help="plan branching trees over the whole narrative instead of paths from the "
+            "knowledge state (implied by --optimize, --from-scratch and time)",
+        )
+        q.add_argument(
+            "--think",
+            action=argparse.BooleanOptionalAction,
+            default=None,
+            help="plan while the robot acts: the tree controller extends the horizon and "
+            "keeps a stronger plan, the path controller prepares the plan for the sensing "
+            "outcome its path does not assume (default: when the world takes time: "
+            "--act-seconds > 0, or a --world-cmd that reports took > 0)",
+        )
+        q.add_argument("--exo-mod", type=int, default=10,
+                       help="the seed's bound: a plan of horizon H has at most H mod N "
+                            "exogenous actions (default 10)")
+        q.add_argument("--max-exo", type=int, default=-1,
+                       help="at most N exogenous actions instead (-1: the seed's bound)")
 
     t = sub.add_parser("translate", help="print the ASP facts of a problem")
     problem_args(t)
@@ -135,40 +183,9 @@ def build_parser() -> Parser:
                     help="seconds the --world-cmd process has for each answer (default 10)")
     on.add_argument("--state", type=int, metavar="N",
                     help="the N-th hidden state of a CLG --world (1-based; default 1)")
-    on.add_argument("--max-horizon", type=int, default=None, metavar="N",
-                    help="steps a path may look ahead (default: 20, and more when the "
-                         "relaxed bound of a state needs more, within --budget)")
-    on.add_argument("--branches", type=int, default=4,
-                    help="branch ids 0..N (splits on the path; default 4)")
-    on.add_argument(
-        "--concurrency", type=int, default=0, help="at most N own actions per step (0: no limit)"
-    )
-    on.add_argument("--optimize", action="store_true", help="choose plans by quality.lp")
-    on.add_argument("--past-window", type=int, default=-1, metavar="W",
-                    help="knowledge about at most W steps back (-1: no bound, the seed's)")
-    on.add_argument(
-        "--opt-budget",
-        type=float,
-        default=1.0,
-        help="seconds of optimisation per re-plan after the first plan",
-    )
-    on.add_argument("--budget", type=float, default=120.0, help="wall-clock budget (s)")
-    on.add_argument(
-        "--from-scratch",
-        action="store_true",
-        help="re-ground and re-solve from scratch after every event (baseline)",
-    )
     on.add_argument("--json", action="store_true", help="one SPEC §3 event per line")
     on.add_argument("--report", metavar="FILE",
                     help="write an HTML report of the run (timeline, plans, pictures)")
-    on.add_argument("--goals", metavar="FILE",
-                    help="goals that arrive while running, one a line (SPEC §5)")
-    on.add_argument(
-        "--tree",
-        action="store_true",
-        help="plan branching trees over the whole narrative instead of paths from the "
-        "knowledge state (implied by --optimize, --from-scratch and time)",
-    )
     on.add_argument(
         "--act-seconds",
         type=float,
@@ -177,20 +194,34 @@ def build_parser() -> Parser:
         help="the simulated --world takes S real seconds for each step at which the robot "
         "acts (default 0: instantly); the controller plans meanwhile (--think)",
     )
-    on.add_argument(
-        "--think",
-        action=argparse.BooleanOptionalAction,
-        default=None,
-        help="plan while the robot acts: the tree controller extends the horizon and "
-        "keeps a stronger plan, the path controller prepares the plan for the sensing "
-        "outcome its path does not assume (default: when the world takes time: "
-        "--act-seconds > 0, or a --world-cmd that reports took > 0)",
-    )
-    on.add_argument("--exo-mod", type=int, default=10,
-                    help="the seed's bound: a plan of horizon H has at most H mod N "
-                         "exogenous actions (default 10)")
-    on.add_argument("--max-exo", type=int, default=-1,
-                    help="at most N exogenous actions instead (-1: the seed's bound)")
+    planning_args(on, "wall-clock budget (s)")
+
+    sw = sub.add_parser("sweep", help="online once per hidden state of an instance, on Ray "
+                        "(SPEC §6): a record per state, a summary")
+    problem_args(sw)
+    states = sw.add_mutually_exclusive_group(required=True)
+    states.add_argument("--world", metavar="HIDDEN.pddl",
+                        help="a CLG file of (:hidden ...) states (or a problem with them)")
+    states.add_argument("--sample", type=int, metavar="N",
+                        help="N distinct initial states drawn from the problem's own oneof "
+                             "and or groups instead (the same N states on every run)")
+    sw.add_argument("--states", metavar="A-B",
+                    help="the states A..B (1-based; default: all of --world's, or 1-N)")
+    sw.add_argument("--address", metavar="ADDR",
+                    help="the Ray cluster to run on (ray.init(address=ADDR); default: a "
+                         "local Ray of this machine's cores)")
+    sw.add_argument("-o", "--output", metavar="RESULTS.jsonl",
+                    help="append a record per state (one JSON object a line); a re-run "
+                         "runs only the states without a record")
+    sw.add_argument("--retry-failed", action="store_true",
+                    help="run the states whose record in -o is not goal again too")
+    sw.add_argument("--report", metavar="SWEEP.html",
+                    help="write an HTML page of the sweep (summary, histogram, states)")
+    sw.add_argument("--workers", type=int, metavar="N",
+                    help="Ray actors at a time (default and most: one per CPU of the Ray "
+                         "cluster)")
+    planning_args(sw, "wall-clock budget of each state (s): a state that uses it up is a "
+                      "timeout (default 120)")
 
     rw = sub.add_parser("ros-world", help="serve a world file as a ROS node (docs/ROS.md), "
                         "for `online --ros`")
@@ -298,6 +329,8 @@ def main(argv: list[str] | None = None) -> int:
             return cmd_explain(args)
         if args.command == "online":
             return cmd_online(args, clingo_args, limit)
+        if args.command == "sweep":
+            return cmd_sweep(args, clingo_args, limit)
         if args.command == "ros-world":
             return cmd_ros_world(args)
         if args.command == "incremental":

@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
+    from hapx.control.settings import Settings
     from hapx.report import RunReport
 
 EXIT_OK, EXIT_NO_PLAN, EXIT_INPUT, EXIT_TIMEOUT = 0, 1, 2, 3
@@ -143,32 +144,34 @@ def cmd_explain(args: argparse.Namespace) -> int:
     return EXIT_OK if result["status"] == "explained" else EXIT_NO_PLAN
 
 
-def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | None) -> int:
-    from hapx.api import translate
-    from hapx.control.path_control import make_controller
-    from hapx.control.settings import Settings
-    from hapx.model import events
-    from hapx.story import story_line
-    from hapx.worlds.process import ProcessWorld, WorldFault, fluents_of
-    from hapx.worlds.simulated import load_world
+def online_goals(args: argparse.Namespace) -> list[str]:
+    """The goals of ``--goals FILE`` (SPEC §5; none without it), for ``online`` and
+    ``sweep``."""
     from translator import translate_goals
 
-    facts = translate(args.domain, args.problem, args.closed_init)
     goals = []
     if args.goals:
         goals = translate_goals(args.domain, args.problem, args.goals, args.closed_init)
     if goals and (args.tree or args.optimize or args.from_scratch):
-        raise UsageError("hapx online: error: --goals needs path plans "
+        raise UsageError(f"hapx {args.command}: error: --goals needs path plans "
                          "(not --tree, --optimize or --from-scratch)")
-    budget = limit if limit is not None else args.budget
-    settings = Settings(
+    return goals
+
+
+def online_settings(args: argparse.Namespace, clingo_args: list[str],
+                    limit: float | None) -> Settings:
+    """The controller's settings of the planning options (hapx.cli's planning_args),
+    for ``online`` and ``sweep``; clingo's ``--time-limit`` is the budget when given."""
+    from hapx.control.settings import Settings
+
+    return Settings(
         max_horizon=Settings.max_horizon if args.max_horizon is None else args.max_horizon,
         grow_horizon=args.max_horizon is None,
         max_branch=args.branches,
         max_actions=args.concurrency,
         optimize=args.optimize,
         opt_budget=args.opt_budget,
-        budget=budget,
+        budget=limit if limit is not None else args.budget,
         from_scratch=args.from_scratch,
         past_window=args.past_window,
         options=clingo_args,
@@ -177,6 +180,20 @@ def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | 
         paths=False if args.tree else None,
         think=args.think,
     )
+
+
+def cmd_online(args: argparse.Namespace, clingo_args: list[str], limit: float | None) -> int:
+    from hapx.api import translate
+    from hapx.control.path_control import make_controller
+    from hapx.model import events
+    from hapx.story import story_line
+    from hapx.worlds.process import ProcessWorld, WorldFault, fluents_of
+    from hapx.worlds.simulated import load_world
+
+    facts = translate(args.domain, args.problem, args.closed_init)
+    goals = online_goals(args)
+    settings = online_settings(args, clingo_args, limit)
+    budget = settings.budget
 
     report = None
     if args.report:
@@ -235,6 +252,62 @@ def cmd_ros_world(args: argparse.Namespace) -> int:
     world = load_world(facts, args.world, domain=args.domain, problem=args.problem,
                        state=args.state, act_seconds=args.act_seconds)
     return serve(world, args.ros_ns or DEFAULT_NS, label=args.world)
+
+
+def cmd_sweep(args: argparse.Namespace, clingo_args: list[str], limit: float | None) -> int:
+    """``sweep``: ``online`` once per hidden state, on Ray (hapx.sweep, SPEC §6); the
+    records on stdout as they come, the summary last."""
+    from hapx.api import translate
+    from hapx.sweep import SweepError, hidden_worlds, parse_states, sampled_worlds, sweep
+    from hapx.sweep import write_report as write_sweep_report
+
+    states = None
+    if args.states is not None:
+        try:
+            states = parse_states(args.states)
+        except ValueError as err:
+            raise UsageError(f"hapx sweep: error: {err}") from None
+    if args.sample is not None and args.sample < 1:
+        raise UsageError(f"hapx sweep: error: --sample {args.sample}: expected a number >= 1")
+    if args.workers is not None and args.workers < 1:
+        raise UsageError(f"hapx sweep: error: --workers {args.workers}: expected a number >= 1")
+    if not 0 < args.budget < float("inf"):
+        raise UsageError(f"hapx sweep: error: --budget {args.budget}: expected seconds > 0")
+    facts = translate(args.domain, args.problem, args.closed_init)
+    goals = online_goals(args)
+    settings = online_settings(args, clingo_args, limit)
+
+    def warn(message: str) -> None:
+        print(f"hapx sweep: {message}", file=sys.stderr)
+
+    if args.world is not None:
+        from hapx.worlds.simulated import is_pddl_world
+
+        if not is_pddl_world(args.world):
+            raise UsageError(f"hapx sweep: error: --world {args.world}: expected a CLG file "
+                             "of (:hidden ...) states (.pddl)")
+        worlds = hidden_worlds(args.domain, args.problem, args.world, states)
+    else:
+        try:
+            worlds = sampled_worlds(facts, args.sample, states, warn)
+        except ValueError as err:
+            raise UsageError(f"hapx sweep: error: {err}") from None
+
+    def show(record: dict) -> None:
+        print(json.dumps(record), flush=True)
+
+    try:
+        summary = sweep(facts, worlds, settings, goals=goals, address=args.address,
+                        output=args.output, retry_failed=args.retry_failed,
+                        workers=args.workers, on_record=show, progress=sys.stderr)
+    except SweepError as err:
+        print(f"hapx sweep: error: {err}", file=sys.stderr)
+        return EXIT_NO_PLAN
+    if args.report:
+        write_sweep_report(summary, args.report, f"hapx sweep: {Path(args.problem).name}",
+                           command_line())
+    print(json.dumps(summary.to_json()), flush=True)
+    return EXIT_OK if summary.all_goal else EXIT_NO_PLAN
 
 
 def run_online(controller: Any, world: Any, show: Callable[[dict], None]) -> int:

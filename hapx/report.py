@@ -447,6 +447,133 @@ def write_report(report: RunReport, path: str | Path) -> Path:
     return path
 
 
+
+# -- the page of a sweep (hapx sweep --report, hapx.sweep) --------------------------------
+
+#: Bars of the histogram of seconds per state: about the square root of the states,
+#: within these bounds.
+HISTOGRAM_BINS = (5, 30)
+
+SWEEP_STYLE = """
+table.states td.n { text-align: right; }
+.histogram { max-width: 100%; height: auto; display: block; }
+.histogram text { font: 11px system-ui, sans-serif; fill: #333; }
+.result-goal { color: #1a7f37; }
+.result-failed, .result-timeout, .result-crashed { color: #b42318; font-weight: bold; }
+"""
+
+
+def _bins(values: list[float]) -> tuple[float, int]:
+    """The width and number of the histogram's bars over 0 .. max(values)."""
+    low, high = HISTOGRAM_BINS
+    count = min(high, max(low, math.ceil(math.sqrt(len(values)))))
+    top = max(values, default=0.0)
+    return (top / count if top > 0 else 1.0), count
+
+
+def histogram_svg(records: list[dict[str, Any]], width: int = 720, height: int = 260) -> str:
+    """Seconds per state as an inline SVG histogram: the states that reached the goal
+    green, the others red on top of them."""
+    seconds = [float(r["seconds"]) for r in records if r.get("seconds") is not None]
+    step, count = _bins(seconds)
+    goal, other = [0] * count, [0] * count
+    for r in records:
+        if r.get("seconds") is None:
+            continue
+        i = min(count - 1, int(float(r["seconds"]) / step))
+        (goal if r["result"] == "goal" else other)[i] += 1
+    tallest = max((g + o for g, o in zip(goal, other, strict=True)), default=0) or 1
+    left, right, top, bottom = 44, 12, 12, 36
+    w, h = width - left - right, height - top - bottom
+    bar = w / count
+    parts = [f'<svg class="histogram" xmlns="http://www.w3.org/2000/svg" '
+             f'viewBox="0 0 {width} {height}" width="{width}" height="{height}" '
+             'role="img" aria-label="histogram of seconds per state">']
+    for k in range(tallest + 1):  # the count axis: a tick per state, at most ten
+        if tallest > 10 and k % math.ceil(tallest / 10):
+            continue
+        y = top + h - h * k / tallest
+        parts.append(f'<line x1="{left}" x2="{left + w}" y1="{y:.1f}" y2="{y:.1f}" '
+                     'stroke="#eee"/>')
+        parts.append(f'<text x="{left - 6}" y="{y + 4:.1f}" text-anchor="end">{k}</text>')
+    for i in range(count):
+        x = left + i * bar
+        for n, below, colour, kind in ((goal[i], 0, "#4caf50", "goal"),
+                                       (other[i], goal[i], "#e05252", "not goal")):
+            if not n:
+                continue
+            y = top + h - h * (below + n) / tallest
+            parts.append(f'<rect x="{x + 1:.1f}" y="{y:.1f}" width="{max(bar - 2, 1):.1f}" '
+                         f'height="{h * n / tallest:.1f}" fill="{colour}">'
+                         f'<title>{n} state(s), {kind}: {i * step:.2f}-{(i + 1) * step:.2f} s'
+                         '</title></rect>')
+    for i in range(count + 1):  # the seconds axis: the bars' edges
+        if count > 10 and i % 2:
+            continue
+        x = left + i * bar
+        parts.append(f'<text x="{x:.1f}" y="{top + h + 16}" text-anchor="middle">'
+                     f'{i * step:.2f}</text>')
+    parts.append(f'<line x1="{left}" x2="{left + w}" y1="{top + h}" y2="{top + h}" '
+                 'stroke="#333"/>')
+    parts.append(f'<text x="{left + w / 2:.1f}" y="{height - 4}" text-anchor="middle">'
+                 'seconds per state</text>')
+    parts.append("</svg>")
+    return "\n".join(parts)
+
+
+def sweep_html(records: list[dict[str, Any]], summary: dict[str, Any], title: str,
+               command: str = "") -> str:
+    """The HTML page of a sweep (SPEC §6): its summary, a histogram of seconds per
+    state and a table of the states, self-contained like the run report."""
+
+    def num(value: object, digits: int = 2) -> str:
+        if value is None:
+            return "–"
+        return f"{value:.{digits}f}" if isinstance(value, float) else html.escape(str(value))
+
+    counts = {k: sum(1 for r in records if r["result"] == k)
+              for k in ("goal", "failed", "timeout", "crashed")}
+    every = summary["states"] and summary["goal"] == summary["states"]
+    outcome = (f'<span class="outcome {"ok" if every else "bad"}">'
+               f'{summary["goal"]} of {summary["states"]} states reached the goal</span>')
+    rest = ", ".join(f"{n} {k}" for k, n in counts.items() if n and k != "goal")
+    lines = []
+    if command:
+        lines.append(f'<p class="meta">command: <code>{html.escape(command)}</code></p>')
+    lines.append(f'<p class="meta">{outcome}{"; " + rest if rest else ""}; seconds per '
+                 f'state: median {num(summary["median_s"])}, mean {num(summary["mean_s"])}, '
+                 f'max {num(summary["max_s"])}</p>')
+    rows = []
+    for r in sorted(records, key=lambda r: r["state"]):
+        rows.append(
+            f'<tr><td class="n">{r["state"]}</td>'
+            f'<td class="result-{html.escape(r["result"])}">{html.escape(r["result"])}</td>'
+            f'<td class="n">{num(r.get("seconds"))}</td><td class="n">{num(r.get("steps"))}</td>'
+            f'<td class="n">{num(r.get("plans"))}</td>'
+            f'<td class="n">{num(r.get("peak_mb"), 0)}</td>'
+            f'<td>{_e(r.get("reason", ""))}</td></tr>')
+    parts = [
+        "<!DOCTYPE html>",
+        '<html lang="en"><head><meta charset="utf-8">',
+        '<meta name="viewport" content="width=device-width, initial-scale=1">',
+        f"<title>{html.escape(title)}</title>",
+        f"<style>{STYLE}{SWEEP_STYLE}</style>",
+        "</head><body>",
+        f"<h1>{html.escape(title)}</h1>",
+        *lines,
+        '<h2 id="histogram">Seconds per state</h2>',
+        histogram_svg(records),
+        '<h2 id="states">States</h2>',
+        '<table class="states"><thead><tr><th>state</th><th>result</th><th>seconds</th>'
+        "<th>steps</th><th>plans</th><th>peak RSS (MB)</th><th>reason</th></tr></thead>"
+        "<tbody>",
+        *rows,
+        "</tbody></table>",
+        "</body></html>",
+    ]
+    return "\n".join(parts) + "\n"
+
+
 # -- a headless browser (tests, and the screenshot in docs/) ------------------------------
 
 #: The browser's names on PATH (Debian's package ``chromium``; others' names after it).

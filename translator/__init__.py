@@ -8,16 +8,17 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 from .errors import InputError
-from .ground import ground
+from .ground import Grounder, atom_term, ground
 from .pddl import Lit, Reader
 from .sexpr import Node, SList, Symbol, parse, read_source
 
-__all__ = ["HiddenLiteral", "InputError", "Translation", "hidden_state", "translate_files",
-           "translate_goals", "translate_text"]
+__all__ = ["HiddenLiteral", "InputError", "Translation", "hidden_count", "hidden_state",
+           "hidden_states", "translate_files", "translate_goals", "translate_text"]
 
 
 @dataclass(frozen=True)
@@ -57,7 +58,7 @@ def translate_goals(domain_path: str | Path, problem_path: str | Path,
     One goal per line, written like the body of ``(:goal ...)``: ``weak (at kitchen)``,
     ``(and (at bathroom) (open d4))``; blank lines and ``;`` comments are skipped.
     A goal literal must be a fluent of the problem (one its facts know as fl/1)."""
-    from .ground import Grounder, lit_term
+    from .ground import lit_term
 
     reader = Reader()
     reader.read_domain(parse(read_source(domain_path), str(domain_path)), str(domain_path))
@@ -115,8 +116,19 @@ def hidden_state(domain_path: str | Path, problem_path: str | Path,
     Literals are read against the domain and problem (declared predicates, arities,
     objects and types); only fluents are returned.  A static literal must agree with
     ``:init`` (the world cannot differ from what the problem fixes)."""
-    from .ground import Grounder, atom_term
+    return hidden_states(domain_path, problem_path, hidden_path, [state])[0]
 
+
+def hidden_count(hidden_path: str | Path) -> int:
+    """How many ``(:hidden ...)`` clauses a CLG file has (0: none)."""
+    name = str(hidden_path)
+    return len(_hidden_clauses(parse(read_source(hidden_path), name), name))
+
+
+def hidden_states(domain_path: str | Path, problem_path: str | Path,
+                  hidden_path: str | Path, states: Sequence[int]) -> list[list[HiddenLiteral]]:
+    """The hidden states numbered ``states`` (1-based) of a CLG file, as ``hidden_state``
+    reads one, the domain, problem and file read once for all of them (a sweep, SPEC §6)."""
     reader = Reader()
     reader.read_domain(parse(read_source(domain_path), str(domain_path)), str(domain_path))
     reader.read_problem(parse(read_source(problem_path), str(problem_path)), str(problem_path))
@@ -125,20 +137,27 @@ def hidden_state(domain_path: str | Path, problem_path: str | Path,
     if not clauses:
         raise InputError(name, 1, 1, "no hidden state: expected a problem with a "
                          "(:hidden LITERAL...) section or a file of (:hidden ...) clauses")
-    if not 1 <= state <= len(clauses):
-        raise InputError(name, 1, 1, f"--state {state}: the file has {len(clauses)} hidden "
-                         f"state(s), numbered from 1")
+    for state in states:
+        if not 1 <= state <= len(clauses):
+            raise InputError(name, 1, 1, f"--state {state}: the file has {len(clauses)} "
+                             "hidden state(s), numbered from 1")
     reader.file = name
+    grounder = Grounder(reader.task)
+    return [_hidden_literals(reader, grounder, clauses[state - 1], name) for state in states]
+
+
+def _hidden_literals(reader: Reader, grounder: Grounder, clause: SList,
+                     name: str) -> list[HiddenLiteral]:
+    """The fluent literals of one ``(:hidden ...)`` clause, checked against the problem."""
     checked = len(reader._arg_types)
     literals: list[tuple[Node, Lit]] = []
-    for item in _flatten_and(clauses[state - 1].items[1:]):
+    for item in _flatten_and(clause.items[1:]):
         literals.append((item, reader._literal(item, None)))
     task = reader.task
     for obj, typ, pos in reader._arg_types[checked:]:
         if not task.is_subtype(task.objects[obj], typ):
             raise InputError.at(pos, f"{obj} is of type {task.objects[obj]}, "
                                 f"but a {typ} is expected here")
-    grounder = Grounder(task)
     out: list[HiddenLiteral] = []
     for node, lit in literals:
         if grounder.is_fluent(lit):
