@@ -14,11 +14,14 @@ Sections (``--only`` picks some, ``--quick`` runs a small subset as a smoke test
 * ``configs``:  clingo's configurations and parallel mode on the case study's re-plan;
 * ``expand``:   strong plans by expansion (hapx.planning.expand) and their one-shot check;
 * ``ground``:   where a first path plan's time goes: the multi-shot slices of
-  rolling.lp against one-shot grounding of the same encodings (CPU time).
+  rolling.lp against one-shot grounding of the same encodings (CPU time);
+* ``sweep``:    ``hapx sweep`` (hapx.sweep, on Ray) over 100 hidden states of doors5.
 
-Every measurement runs in a child process (a job of bench/jobs.py; ``run.py --one JSON``
-runs one here, one JSON object a line on stdout) with a hard time limit, so that peak
-memory is per instance and a crash or a runaway grounding costs one row, not the run.
+Every measurement but the sweep's runs in a child process (a job of bench/jobs.py;
+``run.py --one JSON`` runs one here, one JSON object a line on stdout) with a hard time
+limit, so that peak memory is per instance and a crash or a runaway grounding costs one
+row, not the run; the sweep's states run in Ray's worker processes, which hapx.sweep
+restarts when one dies or hangs.
 A partial run (``--quick``/``--only``) writes RESULTS-partial.md instead, so it never
 overwrites the full results.
 
@@ -42,6 +45,7 @@ import sections_case
 import sections_contingent
 import sections_families
 import sections_paths
+import sections_sweep
 from instances import BENCH, ROOT
 from tables import table
 
@@ -59,6 +63,7 @@ SECTIONS: dict[str, Callable[[argparse.Namespace], str]] = {
     "configs": sections_case.section_configs,
     "expand": sections_contingent.section_expand,
     "ground": sections_paths.section_ground,
+    "sweep": sections_sweep.section_sweep,
 }
 
 

@@ -29,6 +29,9 @@ A small inline script sets ``data-fits`` on ``<body>`` after loading ("yes" when
 the page is no wider than the window) and ``data-svgs`` (how many plan pictures
 were drawn, with a size) and ``data-height`` (the page's height in pixels): tests and the
 screenshot in docs/ read them from the DOM of a headless browser.
+
+``sweep_html`` is the page of a sweep (``hapx sweep --report``, hapx.sweep): its
+summary, a histogram of seconds per state drawn as inline SVG, a table of the states.
 """
 
 from __future__ import annotations
@@ -558,6 +561,7 @@ def sweep_html(records: list[dict[str, Any]], summary: dict[str, Any], title: st
         '<meta name="viewport" content="width=device-width, initial-scale=1">',
         f"<title>{html.escape(title)}</title>",
         f"<style>{STYLE}{SWEEP_STYLE}</style>",
+        f"<script>{SCRIPT}</script>",
         "</head><body>",
         f"<h1>{html.escape(title)}</h1>",
         *lines,
