@@ -575,7 +575,7 @@ def _drive(facts: str, settings: Settings, goals: tuple[str, ...], todo: deque[S
                 elif now - slot.since >= (START_LIMIT if slot.world is None else hard):
                     replace = True
                     if slot.world is not None:
-                        lost(slot, "timeout", f"no answer within {hard:.0f} s: worker killed")
+                        lost(slot, "timeout", f"no answer within {hard:.1f} s: worker killed")
                     else:
                         failed_starts += 1
                         if failed_starts >= START_FAILURES:

@@ -166,3 +166,22 @@ def test_a_missing_world_file_is_bad_input(doors5: tuple[str, str, str], tmp_pat
     missing = tmp_path / "nowhere.pddl"
     assert main(["sweep", domain, problem, "--world", str(missing)]) == 2
     assert f"{missing}:1:1: error: cannot read file" in capsys.readouterr().err
+
+
+def test_a_worker_that_does_not_answer_is_killed(ray_started: None,
+                                                 doors5: tuple[str, str, str],
+                                                 capsys: pytest.CaptureFixture[str],
+                                                 monkeypatch: pytest.MonkeyPatch) -> None:
+    """The driver's own limit on a state (its budget, a quarter more and HARD_GRACE),
+    here made shorter than any run: the worker is killed and the state is a timeout."""
+    import hapx.sweep
+
+    monkeypatch.setattr(hapx.sweep, "HARD_GRACE", -1.0)  # 1.25 * 0.8 - 1: no time at all
+    domain, problem, hidden = doors5
+    status, lines, err = sweep(capsys, domain, problem, "--world", hidden, "--states", "2-3",
+                               "--budget", "0.8")
+    assert status == 1, err
+    assert sorted((r["state"], r["result"]) for r in lines[:-1]) == [(2, "timeout"),
+                                                                     (3, "timeout")]
+    assert all(r["reason"].endswith("worker killed") for r in lines[:-1])
+    assert lines[-1]["states"] == 2 and lines[-1]["goal"] == 0
