@@ -14,7 +14,9 @@ Sections (``--only`` picks some, ``--quick`` runs a small subset as a smoke test
 * ``configs``:  clingo's configurations and parallel mode on the case study's re-plan;
 * ``expand``:   strong plans by expansion (hapx.planning.expand) and their one-shot check;
 * ``ground``:   where a first path plan's time goes: the multi-shot slices of
-  rolling.lp against one-shot grounding of the same encodings (CPU time).
+  rolling.lp against one-shot grounding of the same encodings (CPU time);
+* ``clg``:      every CLG family (bench/families.py) at growing sizes, online against
+  3 of its hidden states with hapx's defaults, beside K-replanner (sections_clg.py).
 
 Every measurement runs in a child process (a job of bench/jobs.py; ``run.py --one JSON``
 runs one here, one JSON object a line on stdout) with a hard time limit, so that peak
@@ -39,6 +41,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 import sections_case
+import sections_clg
 import sections_contingent
 import sections_families
 import sections_paths
@@ -59,6 +62,7 @@ SECTIONS: dict[str, Callable[[argparse.Namespace], str]] = {
     "configs": sections_case.section_configs,
     "expand": sections_contingent.section_expand,
     "ground": sections_paths.section_ground,
+    "clg": sections_clg.section_clg,
 }
 
 
