@@ -16,6 +16,8 @@ Sections (``--only`` picks some, ``--quick`` runs a small subset as a smoke test
 * ``ground``:   where a first path plan's time goes: the multi-shot slices of
   rolling.lp against one-shot grounding of the same encodings (CPU time);
 * ``sweep``:    ``hapx sweep`` (hapx.sweep, on Ray) over 100 hidden states of doors5.
+* ``clg``:      every CLG family (bench/families.py) at growing sizes, online against
+  3 of its hidden states with hapx's defaults, beside K-replanner (sections_clg.py).
 
 Every measurement but the sweep's runs in a child process (a job of bench/jobs.py;
 ``run.py --one JSON`` runs one here, one JSON object a line on stdout) with a hard time
@@ -42,6 +44,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 import sections_case
+import sections_clg
 import sections_contingent
 import sections_families
 import sections_paths
@@ -64,6 +67,7 @@ SECTIONS: dict[str, Callable[[argparse.Namespace], str]] = {
     "expand": sections_contingent.section_expand,
     "ground": sections_paths.section_ground,
     "sweep": sections_sweep.section_sweep,
+    "clg": sections_clg.section_clg,
 }
 
 
