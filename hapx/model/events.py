@@ -209,6 +209,45 @@ class NodeStart(Record):
 
 
 @dataclasses.dataclass(slots=True)
+class GraphNode(Record):
+    """A node of a plan graph: an occurrence of ``action`` (null: a terminal node,
+    where the path ends; a goal node when ``graph.goal`` lists it), at ``step``
+    (the earliest step at which some path of the plan reaches it)."""
+
+    id: int
+    action: str | None
+    step: int
+
+
+@dataclasses.dataclass(slots=True)
+class GraphEdge(Record):
+    """An edge of a plan graph: after node ``from`` comes node ``to``, when the
+    sensing at ``from`` had the result ``literal`` (null: ``from`` does not split),
+    ``steps`` steps later (1: the next step, 0: at the same step, a concurrent action;
+    more: idle steps between, or the steps to a terminal node where the path's
+    knowledge of the goal is reached)."""
+
+    from_: int = dataclasses.field(metadata=FROM)
+    to: int = dataclasses.field()
+    literal: str | None = dataclasses.field()
+    steps: int = dataclasses.field()
+
+
+@dataclasses.dataclass(slots=True)
+class PlanGraph(Record):
+    """A plan as a graph (SPEC §6): equal sub-plans are one set of nodes.  Node 0 is
+    the root; ``goal``: the terminal nodes at which the goal is known; ``size``: the
+    number of nodes (CPOR's plan size: action nodes and goal nodes); ``unfolded``: the
+    number of action occurrences of the tree it unfolds to."""
+
+    nodes: list[GraphNode]
+    edges: list[GraphEdge]
+    goal: list[int]
+    size: int
+    unfolded: int
+
+
+@dataclasses.dataclass(slots=True)
 class PlanObject(Record):
     """A plan (``plan --json``): its horizon and figures (``strength`` and ``m_value`` in
     percent, ``exogenous`` the exogenous occurrences, ``actions`` the agent's), the
@@ -231,6 +270,7 @@ class PlanObject(Record):
     time_bound: str | None = optional()
     deadlines: list[Deadline] | None = optional()
     ms: float | None = optional()
+    graph: PlanGraph | None = optional()
 
 
 @dataclasses.dataclass(slots=True)

@@ -37,14 +37,17 @@ program derives on that path (hapx.planning.state).
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Hashable, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, wait
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import clingo
 
-from hapx.model.literal import complement
+from hapx.model.events import PlanGraph
+from hapx.model.graph import GraphBuilder, fits, sensing_last
+from hapx.model.literal import complement, fluent_of
 from hapx.model.plan import no_plan
+from hapx.model.problem import problem_of
 from hapx.planning.check import (
     PIECE_LEAVES,
     ExpansionError,
@@ -164,6 +167,161 @@ def _forbid(path: PathPlan, upto: int) -> str:
     return ":- " + ", ".join(body) + ".\n"
 
 
+# -- knowledge states as memo keys ----------------------------------------------------
+
+
+class StateKeys:
+    """The memo key of a knowledge state: equal keys, equal futures.
+
+    Two states with equal keys derive the same knowledge after the same steps and
+    sensing results (so a sub-plan from one is a sub-plan from the other, and the
+    check derives the same knowledge on both), because the key keeps everything of
+    the state that a later step reads (hapx.planning.state: the window's knowledge and
+    applied EPs, knowsInit/touched, the still steps), with two exceptions:
+
+    * steps are relative to the state's own step, when the initial step is out of the
+      past window (``step - initial_step() > window``: no later step recalls it, and
+      a program of the state then reads no absolute step), so equal states at
+      different steps are one key; otherwise the key keeps the absolute step;
+    * then too, knowsInit/touched of a *dead* group of fluents are left out: fluents
+      linked by oneof/or groups (transitively) of which every one is touched.  An
+      initial literal reaches the present only through an untouched fluent
+      (hapx_base.lp: knowsInit and knows now are linked for untouched fluents, and
+      oneof/or propagation stays inside a group); a touched fluent stays touched; and
+      knowledge about the initial step, out of the window, is never derived again.
+      What is left out can therefore never make a difference.
+    """
+
+    def __init__(self, facts: str, window: int) -> None:
+        problem = problem_of(facts)
+        parent: dict[str, str] = {}
+
+        def find(f: str) -> str:
+            while parent.setdefault(f, f) != f:
+                f = parent[f]
+            return f
+
+        for group in [*problem.oneof.values(), *problem.or_clauses.values()]:
+            fluents = [fluent_of(lit) for lit in group]
+            for f in fluents[1:]:
+                parent[find(f)] = find(fluents[0])
+        self.component = {f: find(f) for f in parent}
+        self.members: dict[str, set[str]] = {}
+        for f, c in self.component.items():
+            self.members.setdefault(c, set()).add(f)
+        self.window = window
+
+    def relative(self, state: KnowledgeState) -> bool:
+        """Whether no later step recalls the initial step (the state may be shifted)."""
+        initial = state.initial_step()
+        return initial is None or state.step - initial > self.window
+
+    def key(self, state: KnowledgeState) -> Hashable:
+        if not self.relative(state):
+            return ("at", state)
+        k = state.step
+        dead = {
+            c for c, fs in self.members.items() if fs <= state.touched
+        }
+        alive = (lambda f: self.component.get(f) not in dead)
+        return (
+            "relative",
+            frozenset((lit, t - k) for lit, t in state.knows),
+            frozenset((e, t - k) for e, t in state.applied),
+            frozenset(lit for lit in state.initial if alive(fluent_of(lit))),
+            frozenset(f for f in state.touched if alive(f)),
+            frozenset(t - k for t in state.still),
+            state.still_from - k if state.still_from > 0 else None,
+            state.still_before,
+        )
+
+
+def shift_state(state: KnowledgeState, delta: int) -> KnowledgeState:
+    """The state ``delta`` steps later (for a relative key, ``StateKeys``)."""
+    return replace(
+        state,
+        step=state.step + delta,
+        knows=frozenset((lit, t + delta) for lit, t in state.knows),
+        applied=frozenset((e, t + delta) for e, t in state.applied),
+        still=frozenset(t + delta for t in state.still),
+        still_from=state.still_from + delta if state.still_from > 0 else 0,
+    )
+
+
+def shift_path(path: PathPlan, delta: int) -> PathPlan:
+    return replace(
+        path,
+        start=path.start + delta,
+        horizon=path.horizon + delta,
+        goal_at=path.goal_at + delta,
+        actions={t + delta: a for t, a in path.actions.items()},
+        assumed={t + delta: lit for t, lit in path.assumed.items()},
+        projected={t + delta: frozenset((lit, u + delta) for lit, u in known)
+                   for t, known in path.projected.items()},
+    )
+
+
+def shift_tree(tree: Subtree, delta: int, state: KnowledgeState | None = None,
+               done: dict[tuple[int, int], Subtree] | None = None) -> Subtree:
+    """The subtree ``delta`` steps later (its shared subtrees shifted once);
+    ``state``: the new root's own state (the key's, not the shifted one)."""
+    if delta == 0 and state is None:
+        return tree
+    done = {} if done is None else done
+    if state is None and (id(tree), delta) in done:
+        return done[(id(tree), delta)]
+    out = Subtree(
+        state if state is not None else shift_state(tree.state, delta),
+        shift_path(tree.path, delta),
+        {t + delta: shift_tree(c, delta, None, done) for t, c in tree.children.items()},
+    )
+    if state is None:
+        done[(id(tree), delta)] = out
+    return out
+
+
+# -- the tree of paths as a graph -----------------------------------------------------
+
+
+def graph_of(tree: Subtree, sensors: dict[str, tuple[str, ...]]) -> PlanGraph:
+    """The plan graph (hapx.model.graph) of an expanded tree, without unfolding it: a
+    subtree the memo shares is visited once per step it is entered at."""
+    builder = GraphBuilder()
+    seen: dict[tuple[int, int], tuple[int, int, bool]] = {}
+
+    def first(st: Subtree, t: int) -> tuple[int, int, bool]:
+        """The graph node of the first action of ``st``'s path at or after ``t`` (or
+        its goal), its step, and whether it is the goal."""
+        key = (id(st), t)
+        if key in seen:
+            return seen[key]
+        p = st.path
+        x = t
+        while x < p.horizon and not p.actions_at(x):
+            x += 1
+        if x >= p.horizon:
+            found = (builder.terminal(True, x), x, True)
+        else:
+            if x in p.assumed:
+                lit = p.assumed[x]
+                child = st.children[x]
+                pos, neg = (st, child) if not lit.startswith("neg(") else (child, st)
+                fluent = fluent_of(lit)
+                targets = [(fluent, pos), (f"neg({fluent})", neg)]
+            else:
+                fluent, targets = None, [(None, st)]
+            out = []
+            for result, sub in targets:
+                to, at, goal = first(sub, x + 1)
+                out.append((result, to, 1 if goal else at - x))
+            acts = sensing_last(p.actions_at(x), fluent, sensors)
+            found = (builder.chain(acts, x, out), x, False)
+        seen[key] = found
+        return found
+
+    return builder.graph(first(tree, tree.state.step)[0])
+
+
 # -- the AND-OR search ----------------------------------------------------------------
 
 
@@ -219,8 +377,13 @@ class AndOrSearch:
         self.workers = workers
         self.began = began  # time_limit counts from here
         self.stats = Stats()
-        self.memo: dict[KnowledgeState, Subtree] = {}
-        self.dead: set[KnowledgeState] = set()  # no path from it, no prefix forbidden
+        self.keys = StateKeys(facts, int(consts.get("past_window", 0) or 0))
+        # state key -> a subtree solved from such a state (the shallowest found)
+        self.memo: dict[Hashable, Subtree] = {}
+        # state key -> the most steps left with which such a state had no path (no
+        # prefix forbidden): with as many steps left or fewer it has none either
+        self.dead: dict[Hashable, int] = {}
+        self.shifted: dict[tuple[int, int], Subtree] = {}  # shift_tree's shared copies
         self.root = _Node(root, None, -1)
         self.pending: dict[Future, tuple[_Node, int]] = {}
         self.runner = Runner(1)
@@ -263,14 +426,32 @@ class AndOrSearch:
             return None
         return self.time_limit - (time.perf_counter() - self.began)
 
+    def left(self, node: _Node) -> int:
+        """The steps the node has left before the horizon."""
+        return self.max_horizon - node.state.step
+
+    def reused(self, node: _Node) -> Subtree | None:
+        """A solved subtree of an equal state that fits in the steps the node has left
+        (shifted to the node's step), or None.  The horizon does not matter otherwise:
+        a sub-plan from a state is one from an equal state, whatever bound it was
+        searched under."""
+        hit = self.memo.get(self.keys.key(node.state))
+        if hit is None:
+            return None
+        delta = node.state.step - hit.state.step
+        if hit.depth + delta > self.max_horizon:
+            return None
+        return shift_tree(hit, delta, done=self.shifted)
+
     def start(self, node: _Node) -> None:
         """Solve the node from the memo, fail it as a known dead state, or plan it."""
-        if node.state in self.memo:
+        hit = self.reused(node)
+        if hit is not None:
             self.stats.memo_hits += 1
-            node.solved = self.memo[node.state]
+            node.solved = hit
             self.settle(node)
             return
-        if node.state in self.dead and not node.forbidden:
+        if not node.forbidden and self.dead.get(self.keys.key(node.state), -1) >= self.left(node):
             self.fail(node)
             return
         self.stats.tasks += 1
@@ -285,7 +466,8 @@ class AndOrSearch:
         """The node has no path: its parent plans another one without this prefix."""
         self.stats.failed += 1
         if not node.forbidden:
-            self.dead.add(node.state)
+            key = self.keys.key(node.state)
+            self.dead[key] = max(self.dead.get(key, -1), self.left(node))
         parent = node.parent
         if parent is None or not node.live():
             return
@@ -306,7 +488,11 @@ class AndOrSearch:
     def settle(self, node: _Node) -> None:
         """A node is solved: record it, and settle its parent when all are."""
         assert node.solved is not None
-        self.memo.setdefault(node.state, node.solved)
+        key = self.keys.key(node.state)
+        known = self.memo.get(key)
+        if known is None or (node.solved.depth - node.state.step
+                             < known.depth - known.state.step):
+            self.memo[key] = node.solved
         parent = node.parent
         if parent is None or not node.live():
             return
@@ -409,13 +595,20 @@ def plan_strong(
     if found.tree is None:
         return no_plan("timeout" if found.status == "timeout" else "no-plan", most)
     depth = found.tree.depth if horizon is None else horizon
+    graph = graph_of(found.tree, problem_of(facts).sensors)
+    if not fits(graph):
+        raise ExpansionError(
+            f"the expanded plan unfolds to {graph.unfolded} occurrences, more than "
+            "hapx.model.graph.UNFOLD_LIMIT: the check needs its tree"
+        )
     plan = check_split(facts, found.tree, depth, found.window, consts, workers=workers)
+    plan["graph"] = graph.to_json()
     splits = plan["branches"]
     s = found.stats
     if progress:
         progress(
             f"expansion: {s.paths} paths, {s.failed} failed, {s.memo_hits} reused, "
-            f"{len(splits) + 1} leaves, horizon {depth}, checked "
+            f"{len(splits) + 1} leaves, {graph.size} graph nodes, horizon {depth}, checked "
             f"({time.perf_counter() - began:.2f} s)"
         )
     return plan
