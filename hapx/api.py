@@ -16,6 +16,7 @@ from collections.abc import Callable, Sequence
 from typing import Any
 
 from hapx.model.errors import check_facts
+from hapx.model.plan import with_graph
 from hapx.model.problem import problem_of
 from hapx.planning import oneshot
 from hapx.solver.encodings import program
@@ -98,7 +99,7 @@ def plan_facts(
         "max_actions": max_actions,
         "strong_goals": 0 if weak else 1,
     }
-    return oneshot.plan(
+    return with_graph(oneshot.plan(
         facts,
         horizon=horizon,
         max_horizon=max_horizon,
@@ -107,7 +108,7 @@ def plan_facts(
         options=options,
         time_limit=time_limit,
         progress=progress,
-    )
+    ), facts)
 
 
 #: The one-shot optimiser grounds every action at every step in every branch: up to

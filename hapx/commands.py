@@ -97,6 +97,10 @@ def cmd_plan(args: argparse.Namespace, clingo_args: list[str], limit: float | No
         **({} if args.timed else {"one_shot": True if args.one_shot else None,
                                   "past_window": args.past_window}),
     )
+    if args.timed:
+        from hapx.model.plan import with_graph
+
+        with_graph(result, facts)
     if args.json:
         print(json.dumps(result))
     elif args.timed:

@@ -125,7 +125,9 @@ def plan_graph(
     marked_label: str = "",
     id_prefix: str = "",
 ) -> graphviz.Digraph:
-    """The plan as a ``graphviz.Digraph``: nodes (step, branch), labelled splits.
+    """The plan as a ``graphviz.Digraph``: nodes (step, branch), labelled splits; a
+    plan with a ``graph`` (SPEC §6) is drawn as that graph (``graph_nodes``) unless a
+    run's path is marked on it (``lived``, ``marked``: a run lives nodes of the tree).
 
     A path plan (``hapx.control.path_control``) starts at ``plan["start"]`` and labels the edge
     after a sensing step with the result it assumes (``plan["assumed"]``).  For a
@@ -139,6 +141,9 @@ def plan_graph(
         node_attr={"shape": "box", "style": "rounded", "fontsize": "11"},
         edge_attr={"fontsize": "10"},
     )
+    if plan.get("graph") and not lived and marked is None and plan.get("status") == "plan":
+        graph_nodes(dot, plan, id_prefix)
+        return dot
     root = plan_tree(plan)
     if root is None:
         dot.node("none", plan_tree_text(plan).strip(), shape="plaintext")
@@ -192,6 +197,32 @@ def plan_graph(
 
     add(root)
     return dot
+
+
+def graph_nodes(dot: graphviz.Digraph, plan: dict[str, Any], id_prefix: str = "") -> None:
+    """The plan's graph (SPEC §6 ``graph``) into ``dot``: a node per action occurrence
+    (its action and the earliest step it is reached at), the edges after a sensing
+    labelled with its results, the goal node a green double circle (a terminal node
+    without the goal: red, dashed)."""
+    graph = plan["graph"]
+    title = f"plan graph: {_summary(plan)}, {graph['size']} nodes"
+    dot.attr(label=title, labelloc="t")
+    goal = set(graph["goal"])
+    for n in graph["nodes"]:
+        name = f"{id_prefix}g{n['id']}"
+        if n["action"] is not None:
+            dot.node(name, f"{n['action']}\\nstep {n['step']}",
+                     **({"id": name} if id_prefix else {}))
+        elif n["id"] in goal:
+            dot.node(name, "GOAL", shape="doublecircle", style="filled",
+                     fillcolor="palegreen", color="darkgreen",
+                     **({"id": name} if id_prefix else {}))
+        else:
+            dot.node(name, "no goal", style="filled,dashed", fillcolor="mistyrose",
+                     color="red3", **({"id": name} if id_prefix else {}))
+    for e in graph["edges"]:
+        attrs = {"label": e["literal"]} if e["literal"] else {}
+        dot.edge(f"{id_prefix}g{e['from']}", f"{id_prefix}g{e['to']}", **attrs)
 
 
 def plan_dot(plan: dict[str, Any]) -> str:

@@ -35,6 +35,7 @@ from typing import Any, Literal
 import clingo
 
 from hapx.model.events import Branch, Knowledge, Leaf, NoPlan, Occurrence, PlanObject
+from hapx.model.graph import graph_of_tree
 from hapx.model.literal import complement
 from hapx.model.postdiction import postdicted_in
 from hapx.model.problem import problem_of
@@ -270,6 +271,17 @@ def plan_object(atoms: Iterable[clingo.Symbol | str], horizon: int,
         leaves=[Leaf(b, b in wgoal) for b in sorted(leaves)],
         knowledge=[Knowledge(lit, t, t1, b) for b, t1, t, lit in knowledge],
     )
+
+
+def with_graph(plan: dict[str, Any], facts: str | None = None) -> dict[str, Any]:
+    """``plan`` (changed in place) with SPEC §6's ``graph`` of its tree when it has none
+    (hapx.model.graph; ``facts``: to put a step's sensing action last)."""
+    if plan.get("status") == "plan" and "graph" not in plan:
+        root = plan_tree(plan)
+        if root is not None:
+            sensors = problem_of(facts).sensors if facts is not None else None
+            plan["graph"] = graph_of_tree(root, sensors).to_json()
+    return plan
 
 
 def no_plan(status: Literal["no-plan", "timeout"], horizon: int | None) -> dict:

@@ -183,13 +183,18 @@ class StateKeys:
       past window (``step - initial_step() > window``: no later step recalls it, and
       a program of the state then reads no absolute step), so equal states at
       different steps are one key; otherwise the key keeps the absolute step;
-    * then too, knowsInit/touched of a *dead* group of fluents are left out: fluents
-      linked by oneof/or groups (transitively) of which every one is touched.  An
-      initial literal reaches the present only through an untouched fluent
-      (hapx_base.lp: knowsInit and knows now are linked for untouched fluents, and
-      oneof/or propagation stays inside a group); a touched fluent stays touched; and
-      knowledge about the initial step, out of the window, is never derived again.
-      What is left out can therefore never make a difference.
+    * then too, knowsInit/touched of a *settled* group of fluents are left out:
+      fluents linked by oneof/or groups (transitively) of which every one is touched
+      or has its initial value known.  An initial literal reaches the present only
+      through an untouched fluent (hapx_base.lp: knowsInit and knows now are linked
+      for untouched fluents, oneof/or propagation stays inside a group), and there is
+      nothing left to learn about the untouched ones: their initial value is known,
+      and so is their present value (the same literal, linked), which the key keeps;
+      a touched fluent stays touched, and knowledge about the initial step, out of
+      the window, is never derived again.  An untouched fluent of a settled group
+      that a later step touches loses no knowledge that inertia would not keep (its
+      value is known now, and only an applied EP that may change it blocks inertia,
+      which touches it).  What is left out can therefore never make a difference.
     """
 
     def __init__(self, facts: str, window: int) -> None:
@@ -220,10 +225,12 @@ class StateKeys:
         if not self.relative(state):
             return ("at", state)
         k = state.step
-        dead = {
-            c for c, fs in self.members.items() if fs <= state.touched
-        }
-        alive = (lambda f: self.component.get(f) not in dead)
+        fixed = {fluent_of(lit) for lit in state.initial} | state.touched
+        dead = {c for c, fs in self.members.items() if fs <= fixed}
+
+        def alive(fluent: str) -> bool:
+            return self.component.get(fluent) not in dead
+
         return (
             "relative",
             frozenset((lit, t - k) for lit, t in state.knows),
@@ -302,6 +309,7 @@ def graph_of(tree: Subtree, sensors: dict[str, tuple[str, ...]]) -> PlanGraph:
         if x >= p.horizon:
             found = (builder.terminal(True, x), x, True)
         else:
+            targets: list[tuple[str | None, Subtree]]
             if x in p.assumed:
                 lit = p.assumed[x]
                 child = st.children[x]
