@@ -119,7 +119,7 @@ def test_a_plan_object_is_todays_and_matches_the_schema() -> None:
 
     plan = plan_facts(translate(*DOOR))
     assert list(plan) == ["status", "horizon", "strength", "m_value", "exogenous", "actions",
-                          "occurrences", "branches", "leaves", "knowledge"]
+                          "occurrences", "branches", "leaves", "knowledge", "graph"]
     check_plan(plan)
     assert events.PlanObject.from_json(plan).to_json() == plan
     event = events.PlanEvent.of(plan, 12.34, 0, 0).to_json()
