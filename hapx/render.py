@@ -127,7 +127,8 @@ def plan_graph(
 ) -> graphviz.Digraph:
     """The plan as a ``graphviz.Digraph``: nodes (step, branch), labelled splits; a
     plan with a ``graph`` (SPEC §6) is drawn as that graph (``graph_nodes``) unless a
-    run's path is marked on it (``lived``, ``marked``: a run lives nodes of the tree).
+    run's path is marked on it (``lived``, ``marked``: a run lives nodes of the tree)
+    or it is timed (the start times are a tree node's, ``starts``).
 
     A path plan (``hapx.control.path_control``) starts at ``plan["start"]`` and labels the edge
     after a sensing step with the result it assumes (``plan["assumed"]``).  For a
@@ -141,7 +142,8 @@ def plan_graph(
         node_attr={"shape": "box", "style": "rounded", "fontsize": "11"},
         edge_attr={"fontsize": "10"},
     )
-    if plan.get("graph") and not lived and marked is None and plan.get("status") == "plan":
+    if (plan.get("graph") and not lived and marked is None and not plan.get("starts")
+            and plan.get("status") == "plan"):
         graph_nodes(dot, plan, id_prefix)
         return dot
     root = plan_tree(plan)

@@ -31,6 +31,7 @@ PLAN_KEYS = {
     "branches",
     "leaves",
     "knowledge",
+    "graph",  # SPEC §6: beside the tree keys
 }
 EVENTS = {"plan", "exec", "sensed", "postdicted", "explained", "goal", "failed"}
 

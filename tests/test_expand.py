@@ -18,6 +18,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from hapx.api import plan_facts, translate
+from hapx.model.graph import tree_of_plan, unfold
 from hapx.planning.expand import (
     ExpansionError,
     Subtree,
@@ -285,6 +286,8 @@ def expand_and_judge(gp: GenProblem, stats: dict) -> None:
     assert found.tree is not None
     occ, splits = assemble(found.tree)
     literal = check_tree(facts, occ, splits, plan["horizon"], found.window, literal=True)
+    assert unfold(plan["graph"], 0) == tree_of_plan(plan)
+    plan = {k: v for k, v in plan.items() if k != "graph"}  # the checks print no graph
     assert literal == plan
     stats["literal"] += 1
     # and the check in pieces of one leaf each has the same model, mapped to the tree
@@ -355,6 +358,8 @@ def test_door_rows_expand_to_sound_branching_trees() -> None:
         assert found.tree is not None
         occ, splits = assemble(found.tree)
         whole = check_tree(facts, occ, splits, plan["horizon"], found.window)
+        assert unfold(plan["graph"], 0) == tree_of_plan(plan)
+        plan = {k: v for k, v in plan.items() if k != "graph"}  # the checks print no graph
         assert whole == plan == check_split(facts, found.tree, plan["horizon"],
                                             found.window, leaves_per_piece=1, workers=1)
         stats["plans"] += 1
