@@ -13,7 +13,8 @@
 * ``clg_doors(n)``: the CLG family ``doors-n`` itself (the shared doors5 and doors15):
   an ``n`` by ``n`` grid (``n`` odd), every odd row open, every even row a wall with
   exactly one open door (``oneof``); from the middle of row 1 to the middle of row ``n``.
-  ``clg_doors_hidden(n, count)`` writes hidden states of it (``hapx sweep --world``).
+  ``clg_doors_hidden(n)`` are its hidden states (``Hidden``: every combination, or a
+  sample; ``hapx sweep --world``).
   ``tests/test_families.py`` checks that it gives the shared instances' facts.
 * ``clg_wumpus(n)``: the CLG family ``wumpus-n`` (the shared wumpus05 and wumpus10): an
   ``n`` by ``n`` grid from ``p1-1`` to the gold at ``pn-n``; on each anti-diagonal pair
@@ -118,20 +119,6 @@ def clg_doors_problem(n: int) -> str:
         f"  (:goal (and (at p{n}-{mid}))))\n"
     )
 
-
-def clg_doors_hidden(n: int, count: int) -> str:
-    """``count`` hidden states of ``doors-n`` in the CLG style, one ``(:hidden ...)``
-    clause a line: the open door of each wall (the even rows).  State i (from 0) opens
-    column ``(i // n**j) % n + 1`` of the j-th wall, so the first ``n**walls`` states
-    are every combination once, and more states go round them again."""
-    if n < 3 or n % 2 == 0:
-        raise ValueError(f"doors-{n}: the family has odd sizes from 3 on")
-    walls = range(2, n + 1, 2)
-    lines = []
-    for i in range(count):
-        doors = " ".join(f"(opened p{r}-{(i // n ** j) % n + 1})" for j, r in enumerate(walls))
-        lines.append(f"(:hidden {doors})\n")
-    return "".join(lines)
 
 def _write(out: Path, domain: Path, problem: str, world: str | None = None) -> dict[str, str]:
     out.mkdir(parents=True, exist_ok=True)

@@ -1,7 +1,7 @@
 """Section 8 of bench/RESULTS.md: ``hapx sweep`` over many hidden states of one
 instance (hapx.sweep, SPEC §6).
 
-doors5 against 100 hidden states (bench/families.py's ``clg_doors_hidden``: its 25
+doors5 against 100 hidden states (bench/families.py's ``clg_doors_hidden(5)``: its 25
 door combinations, four times round), each state a run of the online controller
 with ``hapx online``'s defaults and the benchmark's budget, on a local Ray with one
 worker per core.  The sweep runs in this process through ``hapx.sweep.sweep``, the
@@ -41,7 +41,10 @@ def section_sweep(args: argparse.Namespace) -> str:
     domain, problem = str(d / "domain.pddl"), str(d / "problem.pddl")
     GENERATED.mkdir(parents=True, exist_ok=True)
     hidden = GENERATED / f"{SWEEP_INSTANCE}_hidden{count}.pddl"
-    hidden.write_text(families.clg_doors_hidden(5, count), encoding="utf-8")
+    doors = families.clg_doors_hidden(5)
+    every = list(doors.all())  # the door combinations in turn, again and again
+    hidden.write_text(doors.text([every[i % len(every)] for i in range(count)]),
+                      encoding="utf-8")
     results = GENERATED / f"sweep-{SWEEP_INSTANCE}.jsonl"
     results.unlink(missing_ok=True)  # this run's records only
     began = time.perf_counter()
