@@ -55,6 +55,8 @@ def plan_facts(
     one_shot: bool | None = None,
     past_window: int = -1,
     workers: int | None = None,
+    ray: bool = False,
+    address: str | None = None,
 ) -> dict:
     """Plan for facts that are already translated.
 
@@ -65,7 +67,10 @@ def plan_facts(
     problem is small enough (``one_shot_fits``); otherwise the plan comes from
     expansion, not optimised, and ``progress`` says so.  ``past_window``: -1 lets
     the one-shot planner keep the whole past and expansion choose its window
-    (hapx.planning.window.postdiction_window)."""
+    (hapx.planning.window.postdiction_window).  ``workers``: the expansion's processes
+    (None: up to 2); ``ray`` (or an ``address``): Ray actors instead, of a local Ray or
+    of the cluster at ``address`` (hapx.raylayer.RayRunner).  The plan is the same
+    either way."""
     # malformed facts: their messages (FactError, an InputError), not an empty answer
     check_facts(facts, {"max_branch": max_branch, **({"horizon": horizon} if horizon else {})})
     if one_shot is None:
@@ -79,17 +84,28 @@ def plan_facts(
         # imported here: the expansion brings its process pool (multiprocessing), which
         # a program that only plans weak plans or controls online never needs
         from hapx.planning import expand
+        from hapx.planning.pool import default_workers
 
-        return expand.plan_strong(
-            facts,
-            horizon=horizon,
-            max_horizon=max_horizon,
-            past_window=past_window if past_window > 0 else None,
-            consts={"max_actions": max_actions},
-            time_limit=time_limit,
-            workers=workers,
-            progress=progress,
-        )
+        pool = None
+        if ray or address is not None:
+            from hapx.raylayer import RayRunner
+
+            pool = RayRunner(default_workers() if workers is None else workers, address)
+        try:
+            return expand.plan_strong(
+                facts,
+                horizon=horizon,
+                max_horizon=max_horizon,
+                past_window=past_window if past_window > 0 else None,
+                consts={"max_actions": max_actions},
+                time_limit=time_limit,
+                workers=workers,
+                progress=progress,
+                pool=pool,
+            )
+        finally:
+            if pool is not None:
+                pool.close()
     if past_window > 0:
         options = [*options, "-c", f"past_window={past_window}"]
     # exogenous actions a plan may request, with their bound

@@ -140,6 +140,15 @@ def build_parser() -> Parser:
         help="durations and deadlines with clingo-dl (encodings/time.lp): start times, "
         "makespan (minimised last with --optimize)",
     )
+    pl.add_argument("--workers", type=int, metavar="N",
+                    help="processes (with --ray: Ray actors) for the expansion's path plans "
+                         "and its check (default: up to 2; 1: all in this process)")
+    pl.add_argument("--ray", action="store_true",
+                    help="run the expansion's workers as Ray actors (a local Ray of this "
+                         "machine's cores) instead of a process pool")
+    pl.add_argument("--address", metavar="ADDR",
+                    help="the Ray cluster for the expansion's workers (ray.init(address=ADDR); "
+                         "implies --ray)")
     pl.add_argument("--json", action="store_true", help="print the SPEC §3 JSON object")
     pl.add_argument(
         "--dot", metavar="FILE", help="write the plan tree as Graphviz (.dot/.png/.svg)"

@@ -78,6 +78,13 @@ def cmd_plan(args: argparse.Namespace, clingo_args: list[str], limit: float | No
     from hapx.planning.oneshot import stderr_progress
     from hapx.render import plan_tree_text
 
+    if args.workers is not None and args.workers < 1:
+        raise UsageError(f"hapx plan: error: --workers {args.workers}: expected a number >= 1")
+    on_ray = args.ray or args.address is not None
+    if on_ray and (args.timed or args.one_shot):
+        raise UsageError(f"hapx plan: error: --{'ray' if args.ray else 'address'} runs the "
+                         f"expansion's workers; --{'timed' if args.timed else 'one-shot'} "
+                         "plans in this process")
     facts = translate(args.domain, args.problem, args.closed_init)
     solve: Callable[..., dict[str, Any]] = plan_facts
     if args.timed:
@@ -96,7 +103,8 @@ def cmd_plan(args: argparse.Namespace, clingo_args: list[str], limit: float | No
         time_limit=limit,
         progress=None if args.quiet else stderr_progress,
         **({} if args.timed else {"one_shot": True if args.one_shot else None,
-                                  "past_window": args.past_window}),
+                                  "past_window": args.past_window, "workers": args.workers,
+                                  "ray": on_ray, "address": args.address}),
     )
     if args.timed:
         from hapx.model.plan import with_graph

@@ -42,7 +42,6 @@ the worker with SIGKILL at the first action it executes for state N.
 from __future__ import annotations
 
 import json
-import logging
 import os
 import resource
 import signal
@@ -55,6 +54,7 @@ from pathlib import Path
 from typing import IO, Any
 
 from hapx.control.settings import Settings
+from hapx.raylayer import first_line, kept, start_ray
 from translator import HiddenLiteral, InputError
 
 __all__ = ["HARD_GRACE", "ResultsFile", "StateWorld", "Summary", "Worker", "hidden_worlds",
@@ -370,48 +370,7 @@ class Progress:
             self.stream.flush()
 
 
-# -- Ray ------------------------------------------------------------------------------------
-
-
-def start_ray(address: str | None = None) -> bool:
-    """Ray for a sweep: ``ray.init(address=ADDR)``, or a local Ray of this machine's
-    cores (no dashboard, the workers' output not passed on, quiet) whose workers import
-    the same hapx as this process.  A Ray already started in this process is kept.
-    Whether this call started it (and so should shut it down)."""
-    import ray
-
-    _errors_to_stderr()
-    if ray.is_initialized():
-        return False
-    quiet = {"log_to_driver": False, "logging_level": logging.ERROR}
-    if address is not None:
-        ray.init(address=address, **quiet)  # type: ignore[arg-type]
-        return True
-    import hapx
-
-    root = str(Path(hapx.__file__).resolve().parents[1])  # hapx and translator
-    path = os.pathsep.join(p for p in (root, os.environ.get("PYTHONPATH")) if p)
-    ray.init(address="local", num_cpus=len(os.sched_getaffinity(0)), include_dashboard=False,
-             runtime_env={"env_vars": {"PYTHONPATH": path}}, **quiet)  # type: ignore[arg-type]
-    return True
-
-
-def _errors_to_stderr() -> None:
-    """Ray's driver prints the messages of its raylet (a worker that died, with what
-    may have killed it) on standard output, from a thread of its own, whenever they
-    arrive; a sweep's standard output is its records and summary, so they go to
-    standard error instead."""
-    from ray._private import worker
-
-    original = getattr(worker, "print_to_stdstream", None)
-    if original is None or getattr(original, "hapx_stderr", False):
-        return
-
-    def to_stderr(data: dict[str, Any], ignore_prefix: bool) -> None:
-        original({**data, "is_err": True}, ignore_prefix)
-
-    to_stderr.hapx_stderr = True  # type: ignore[attr-defined]
-    worker.print_to_stdstream = to_stderr
+# -- Ray (started, or connected to, by hapx.raylayer) ----------------------------------------
 
 
 @dataclass
@@ -422,18 +381,6 @@ class _Slot:
     ref: Any = None
     world: StateWorld | None = None
     since: float = 0.0
-
-
-#: Workers left idle by the sweeps of this process while Ray keeps running (a Ray this
-#: module did not start: tests, a caller's), for the next sweep: a worker's start costs
-#: seconds.  Keyed by the Ray session they belong to.
-_POOL: dict[str, list[_Slot]] = {}
-
-
-def _session() -> str:
-    import ray
-
-    return str(ray.get_runtime_context().gcs_address)
 
 
 def _setup_key(facts: str, settings: Settings, goals: tuple[str, ...],
@@ -504,7 +451,7 @@ def _drive(facts: str, settings: Settings, goals: tuple[str, ...], todo: deque[S
     facts_ref = ray.put(facts)  # one copy in the object store for every actor
     hard = settings.budget * 1.25 + HARD_GRACE
     failed_starts = 0
-    pool = [] if started else _POOL.setdefault(_session(), [])
+    pool = [] if started else kept("sweep")
 
     def prepare(slot: _Slot) -> _Slot:
         """The slot's worker gets the sweep's set-up."""
@@ -557,16 +504,16 @@ def _drive(facts: str, settings: Settings, goals: tuple[str, ...], todo: deque[S
                     except (RayActorError, GetTimeoutError) as err:
                         value, replace = None, True
                         if slot.world is not None:
-                            lost(slot, "crashed", f"worker died: {_first_line(err)}")
+                            lost(slot, "crashed", f"worker died: {first_line(err)}")
                         else:
                             failed_starts += 1
                             if failed_starts >= START_FAILURES:
                                 raise SweepError(f"Ray workers do not start: "
-                                                 f"{_first_line(err)}") from None
+                                                 f"{first_line(err)}") from None
                     except RayError as err:  # any other fault of Ray or of the call
                         value, replace = None, True
                         if slot.world is not None:
-                            lost(slot, "crashed", f"{type(err).__name__}: {_first_line(err)}")
+                            lost(slot, "crashed", f"{type(err).__name__}: {first_line(err)}")
                     if not replace:
                         if slot.world is None:
                             failed_starts = 0
@@ -600,11 +547,6 @@ def _drive(facts: str, settings: Settings, goals: tuple[str, ...], todo: deque[S
             ray.shutdown()
         else:
             pool.extend(idle)
-
-
-def _first_line(err: BaseException) -> str:
-    text = str(err).strip()
-    return text.splitlines()[0] if text else type(err).__name__
 
 
 def write_report(summary: Summary, path: str, title: str, command: str) -> None:

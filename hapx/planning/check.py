@@ -37,7 +37,7 @@ import clingo
 from hapx.model.literal import fluent_of
 from hapx.model.plan import plan_from_atoms
 from hapx.planning.paths import PathPlan
-from hapx.planning.pool import Runner, default_workers
+from hapx.planning.pool import Runner, Tasks, default_workers
 from hapx.planning.state import KnowledgeState
 from hapx.solver.atoms import split_atom
 from hapx.solver.encodings import encoding_files
@@ -390,9 +390,11 @@ def check_split(
     *,
     leaves_per_piece: int = PIECE_LEAVES,
     workers: int | None = None,
+    pool: Tasks | None = None,
 ) -> dict:
     """``check_tree`` of the whole tree, as pieces of at most ``leaves_per_piece``
-    leaves checked in a pool of ``workers`` processes (see the comment above): the
+    leaves checked in a pool of ``workers`` processes, or in ``pool`` (a caller's
+    runner, not closed here), when there are several (see the comment above): the
     same plan object, ExpansionError when any piece fails."""
     whole = _number(tree, horizon)
     ids = {(t, s): b for (t, b), s in whole.sigs.items()}
@@ -401,7 +403,8 @@ def check_split(
     all_consts = {**(consts or {}), "strong_goals": 1, "past_window": window}
     if workers is None:
         workers = default_workers()
-    runner = Runner(workers if len(cuts) > 1 else 1)
+    here = Runner(workers if len(cuts) > 1 else 1)
+    runner: Tasks = pool if pool is not None and len(cuts) > 1 else here
     futures = [
         runner.submit(_check_piece, restricted, _number(tree, horizon, cut), horizon,
                       all_consts, ids, len(cut))
@@ -423,7 +426,9 @@ def check_split(
                 if seen.setdefault(node, got) != got:
                     raise ExpansionError(f"two pieces disagree about the node {node}")
     finally:
-        runner.close()
+        for fut in futures:
+            fut.cancel()  # a failed piece: the others are not waited for
+        here.close()
     for got in seen.values():
         atoms += got
     return _compared(plan_from_atoms(atoms, horizon), whole.splits)

@@ -38,7 +38,8 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Hashable, Sequence
-from concurrent.futures import FIRST_COMPLETED, Future, wait
+from concurrent.futures import Future
+from concurrent.futures import TimeoutError as FutureTimeout
 from dataclasses import dataclass, field, replace
 
 import clingo
@@ -59,7 +60,7 @@ from hapx.planning.check import (
     check_tree,
 )
 from hapx.planning.paths import PathPlan, plan_path
-from hapx.planning.pool import Runner, default_workers
+from hapx.planning.pool import Runner, Tasks, default_workers
 from hapx.planning.state import KnowledgeState, update
 from hapx.planning.window import postdiction_window
 from hapx.solver.solve import Consts
@@ -365,7 +366,8 @@ class AndOrSearch:
     planned, the node plans pending (each with the node and the generation it was
     asked for), the memo of solved states, the states without a path, the counters
     and the runner of the node plans (sequential until a path has two or more open
-    outcomes; then the pool of ``workers`` processes pays)."""
+    outcomes; then the pool of ``workers`` processes pays, or the caller's ``pool``:
+    Ray's actors, hapx.raylayer)."""
 
     def __init__(
         self,
@@ -377,6 +379,7 @@ class AndOrSearch:
         time_limit: float | None,
         workers: int,
         began: float,
+        pool: Tasks | None = None,
     ) -> None:
         self.facts = facts
         self.max_horizon = max_horizon
@@ -393,12 +396,23 @@ class AndOrSearch:
         self.dead: dict[Hashable, int] = {}
         self.shifted: dict[tuple[int, int], Subtree] = {}  # shift_tree's shared copies
         self.root = _Node(root, None, -1)
+        # the plans asked for, oldest first: future -> the node, its generation then
         self.pending: dict[Future, tuple[_Node, int]] = {}
-        self.runner = Runner(1)
+        # the node plans run here until a path has two or more open outcomes, then in
+        # ``pool`` (the caller's, which the caller closes) or this runner's processes
+        self.local = Runner(1)
+        self.pool = pool
+        self.runner: Tasks = self.local
 
     def run(self, progress: Callable[[str], None] | None = None) -> str:
         """Plans nodes until the root is solved, has failed or the time is up: "plan",
-        "no-plan" or "timeout" (the tree is then ``self.root.solved``)."""
+        "no-plan" or "timeout" (the tree is then ``self.root.solved``).
+
+        The answers are taken in the order their plans were asked for, whichever
+        finishes first: what the search does next (the memo, the dead states, the next
+        plans asked for) then depends on the answers alone, so the tree is the same
+        with one process, the pool or Ray's actors.  A worker that has finished goes on
+        with the plans asked for meanwhile."""
         status = "no-plan"
         try:
             self.start(self.root)
@@ -407,25 +421,28 @@ class AndOrSearch:
                 if left is not None and left <= 0:
                     status = "timeout"
                     break
-                done, _ = wait(list(self.pending), timeout=left, return_when=FIRST_COMPLETED)
-                if not done:
+                fut = next(iter(self.pending))  # the oldest plan asked for
+                try:
+                    answer = fut.result(timeout=left)
+                except FutureTimeout:
                     status = "timeout"
                     break
-                for fut in done:
-                    node, generation = self.pending.pop(fut)
-                    if generation != node.generation or not node.live():
-                        continue  # a stale answer: the node was re-planned meanwhile
-                    if self.received(node, fut.result()):
-                        status = "timeout"
-                        self.pending.clear()
-                        break
+                node, generation = self.pending.pop(fut)
+                if generation != node.generation or not node.live():
+                    continue  # a stale answer: the node was re-planned meanwhile
+                if self.received(node, answer):
+                    status = "timeout"
+                    self.pending.clear()
+                    break
                 if progress and self.root.solved is None:
                     progress(
                         f"expansion: {self.stats.paths} paths, {self.stats.failed} failed, "
                         f"{len(self.pending)} open ({time.perf_counter() - self.began:.1f} s)"
                     )
         finally:
-            self.runner.close()
+            for fut in self.pending:
+                fut.cancel()
+            self.local.close()
         return "plan" if self.root.solved is not None else status
 
     def remaining(self) -> float | None:
@@ -534,9 +551,12 @@ class AndOrSearch:
             node.solved = Subtree(node.state, path)
             self.settle(node)
             return False
-        if self.runner.workers == 1 and self.workers > 1 and len(opens) > 1:
-            self.runner.workers = self.workers
+        if not self.stats.parallel and self.workers > 1 and len(opens) > 1:
             self.stats.parallel = True
+            if self.pool is not None:
+                self.runner = self.pool
+            else:
+                self.local.workers = self.workers
         for child in list(node.children.values()):
             if node.children.get(child.at) is child:
                 self.start(child)
@@ -552,9 +572,12 @@ def expand(
     time_limit: float | None = None,
     workers: int | None = None,
     progress: Callable[[str], None] | None = None,
+    pool: Tasks | None = None,
 ) -> Expansion:
     """The AND-OR expansion of path plans from the initial state: a tree whose every
-    leaf knows the goal by step ``max_horizon``."""
+    leaf knows the goal by step ``max_horizon``.  ``pool``: where the node plans run
+    once there are several (the caller's runner, not closed here; None: a pool of
+    ``workers`` processes)."""
     began = time.perf_counter()
     window = past_window if past_window and past_window > 0 else postdiction_window(facts)
     all_consts = {**(consts or {}), "past_window": window, "max_exo": 0}
@@ -570,6 +593,7 @@ def expand(
         time_limit=time_limit,
         workers=default_workers() if workers is None else workers,
         began=began,
+        pool=pool,
     )
     status = search.run(progress)
     search.stats.ms = (time.perf_counter() - began) * 1000
@@ -586,9 +610,11 @@ def plan_strong(
     time_limit: float | None = None,
     workers: int | None = None,
     progress: Callable[[str], None] | None = None,
+    pool: Tasks | None = None,
 ) -> dict:
     """A strong plan by expansion, checked (SPEC §3 plan object).  ``horizon``: the
-    plan's horizon exactly (leaves that know the goal earlier stay idle)."""
+    plan's horizon exactly (leaves that know the goal earlier stay idle).  ``pool``:
+    the runner of the node plans and of the check's pieces (``expand``'s)."""
     began = time.perf_counter()
     most = horizon if horizon is not None else max_horizon
     found = expand(
@@ -599,6 +625,7 @@ def plan_strong(
         time_limit=time_limit,
         workers=workers,
         progress=progress,
+        pool=pool,
     )
     if found.tree is None:
         return no_plan("timeout" if found.status == "timeout" else "no-plan", most)
@@ -609,7 +636,8 @@ def plan_strong(
             f"the expanded plan unfolds to {graph.unfolded} occurrences, more than "
             "hapx.model.graph.UNFOLD_LIMIT: the check needs its tree"
         )
-    plan = check_split(facts, found.tree, depth, found.window, consts, workers=workers)
+    plan = check_split(facts, found.tree, depth, found.window, consts, workers=workers,
+                       pool=pool)
     plan["graph"] = graph.to_json()
     splits = plan["branches"]
     s = found.stats

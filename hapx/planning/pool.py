@@ -5,6 +5,11 @@ A task is a module-level function and picklable arguments; its answer comes back
 ``Future`` either way, so the caller waits on futures alone and does not know where the
 task ran.  The pool starts only at the first task submitted once ``workers`` is more
 than one: a small problem never pays for it.
+
+``Tasks`` is what the expansion and the check ask of a runner; another runner (Ray's
+actors: hapx.raylayer.RayRunner, made by the interfaces) may stand in for the pool.
+The first argument of every task is the problem's facts text, which such a runner may
+send once and keep on its workers.
 """
 
 from __future__ import annotations
@@ -13,11 +18,21 @@ import multiprocessing
 import os
 from collections.abc import Callable
 from concurrent.futures import Future, ProcessPoolExecutor
+from typing import Protocol
 
 
 def default_workers() -> int:
     """The processes of a pool when the caller names none: up to 2."""
     return min(2, os.cpu_count() or 1)
+
+
+class Tasks(Protocol):
+    """Runs ``fn(facts, *args)`` somewhere; the answer (or the exception) comes as a
+    future.  ``close`` stops whatever it started."""
+
+    def submit(self, fn: Callable, facts: str, *args: object) -> Future: ...
+
+    def close(self) -> None: ...
 
 
 class Runner:
