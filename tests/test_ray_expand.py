@@ -90,3 +90,20 @@ def test_a_worker_killed_in_mid_task(ray_started: None, reference: tuple[str, di
     report = judge_graph(facts, plan["graph"])
     assert report.ok, report.violations[:5]
     assert report.worlds > 1 and report.at_goal == report.worlds
+
+
+def test_ray_options_are_refused_where_nothing_runs_on_ray(
+        capsys: pytest.CaptureFixture[str]) -> None:
+    """--ray and --address are the expansion's: with --one-shot or --timed, and a
+    --workers below 1, a usage error (status 2) before anything is planned."""
+    from hapx.cli import main
+
+    cases = [["--ray", "--one-shot"], ["--address", "127.0.0.1:6379", "--timed"],
+             ["--workers", "0"]]
+    refused = 0
+    for extra in cases:
+        status = main(["plan", *paths(), "-q", *extra])
+        err = capsys.readouterr().err
+        assert status == 2 and "hapx plan: error:" in err, (extra, err)
+        refused += 1
+    assert refused == len(cases)

@@ -18,9 +18,12 @@ paths instead:
 4. a knowledge state solved once is solved for good: the memo maps it to its subtree.
 
 Open nodes are independent, so they are planned in a pool of processes (``workers``,
-hapx.planning.pool) once there are several of them; a small problem never starts the
-pool.  ``AndOrSearch`` is that search: the nodes, the plans pending, the memo and the
-counters of one expansion; ``expand`` runs it from the initial state.
+hapx.planning.pool), or by the caller's runner (``pool``: Ray's actors,
+hapx.raylayer), once there are several of them; a small problem never starts the
+pool.  The answers are taken in the order asked for, so the tree does not depend on
+where or how fast they ran.  ``AndOrSearch`` is that search: the nodes, the plans
+pending, the memo and the counters of one expansion; ``expand`` runs it from the
+initial state.
 
 ``plan_strong`` then checks the tree (hapx.planning.check): the one-shot encodings
 with exactly the tree's occurrences, in pieces; the plan printed is that check's
