@@ -109,3 +109,45 @@ def test_plan_json_keeps_the_tree_keys_for_small_plans(capsys) -> None:
         assert code == 0 and plan["status"] == "plan", extra
         assert {"occurrences", "branches", "leaves", "knowledge", "graph"} <= set(plan)
         assert unfold(plan["graph"], 0) == tree_of_plan(plan)
+
+
+def test_the_graph_check_judges_each_node_once_and_rejects_wrong_trees() -> None:
+    """hapx.planning.expand.check_graph, the check that never unfolds: doors5's and
+    medpks010's expanded trees pass it (as they pass the piece check), each subtree
+    checked once; a path without its last action, and a sensing whose subtree was
+    planned from another outcome's state (a wrong memo reuse), fail it."""
+    from dataclasses import replace
+
+    import pytest
+
+    from hapx.planning.expand import ExpansionError, Subtree, check_graph, expand
+
+    rejected = 0
+    for name in ("doors5", "medpks010"):
+        facts = facts_of(name)
+        found = expand(facts, max_horizon=40, workers=1)
+        tree = found.tree
+        assert tree is not None, name
+        distinct, todo = set(), [tree]
+        while todo:
+            st = todo.pop()
+            if id(st) not in distinct:
+                distinct.add(id(st))
+                todo += st.children.values()
+        assert check_graph(facts, tree, found.window, workers=1) == len(distinct) > 1, name
+        path = tree.path
+        last = max(t for t in path.actions if path.actions[t])
+        cut = Subtree(tree.state, replace(path, actions={**path.actions, last: []}),
+                      tree.children)
+        with pytest.raises(ExpansionError, match="not known possible"):
+            check_graph(facts, cut, found.window, workers=1)
+        rejected += 1
+        # the first open outcome's subtree put where a later one's is (or a grandchild's)
+        first, *rest = sorted(tree.children)
+        other = (tree.children[rest[0]] if rest
+                 else next(iter(tree.children[first].children.values())))
+        wrong = Subtree(tree.state, path, {**tree.children, first: other})
+        with pytest.raises(ExpansionError, match="not the state its subtree was planned"):
+            check_graph(facts, wrong, found.window, workers=1)
+        rejected += 1
+    assert rejected == 4

@@ -79,6 +79,8 @@ __all__ = [
     "_number",
     "_pieces",
     "assemble",
+    "check_graph",
+    "check_node",
     "check_split",
     "check_tree",
     "expand",
@@ -116,7 +118,7 @@ class Expansion:
 # -- one node: a path and its open outcomes (run in a worker or here) -----------------
 
 
-def _narrative(path: PathPlan, upto: int, last: str) -> list[clingo.Symbol]:
+def _narrative(path: PathPlan, upto: int, last: str | None) -> list[clingo.Symbol]:
     """exec/idle of the path's steps from its start to ``upto`` (inclusive), the
     results it assumed before ``upto`` and ``last`` at ``upto``."""
     num, term = clingo.Number, clingo.parse_term
@@ -332,6 +334,99 @@ def graph_of(tree: Subtree, sensors: dict[str, tuple[str, ...]]) -> PlanGraph:
         return found
 
     return builder.graph(first(tree, tree.state.step)[0])
+
+
+# -- the graph check: each distinct node once, the tree never unfolded ---------------
+
+#: The rules of a node's check, added to the state update's program (update.lp: the
+#: h-approximation from the node's state over its path's steps, the path's actions and
+#: assumed results as the narrative): every action executed is possible (its
+#: preconditions known), none is executed once the goal is known, and the goal is
+#: known at the step read, the path's goal step.  (Grounded after the steps, in the
+#: multi-shot form, which has no time/1 atoms: hapx.solver.incremental.)
+NODE_CHECK = """
+:- exec(A,T,0), not possible(A,T,0).
+:- exec(A,T,0), not notGoal(T,0).
+:- readAt(T), not wGoal(T,0).
+"""
+
+
+def check_node(
+    facts: str, state: KnowledgeState, path: PathPlan, consts: Consts
+) -> tuple[str | None, list[tuple[int, KnowledgeState | None]]]:
+    """One node of the expanded tree judged from its own stored state (run in a worker
+    or here): an error (None: none) and, per sensing of its path that has another
+    outcome, the step and the state one step after it with that outcome, derived again
+    (hapx.planning.state.update; None when the outcome contradicts the path)."""
+    last = path.goal_at - 1
+    narrative = (_narrative(path, last, path.assumed.get(last)) if last >= path.start
+                 else [])
+    got = update(facts, state, narrative, path.goal_at, consts, 0, extra=NODE_CHECK,
+                 strict=True)
+    if got.state is None:
+        return (f"its path from step {path.start} to the goal at step {path.goal_at} has "
+                "an action not known possible, an action after the goal, an outcome "
+                "that contradicts it or no goal known at its end"), []
+    opens = [(t, update(facts, state, _narrative(path, t, complement(lit)), t + 1, consts,
+                        0).state)
+             for t, lit in sorted(path.assumed.items())]
+    return None, opens
+
+
+def check_graph(
+    facts: str,
+    tree: Subtree,
+    window: int,
+    consts: Consts | None = None,
+    *,
+    workers: int | None = None,
+    pool: Tasks | None = None,
+) -> int:
+    """The expanded tree judged node by node without unfolding it: every distinct
+    subtree (the memo's shared ones once) by ``check_node`` from its stored state, and
+    each open outcome's state derived again there compared with the stored state of
+    the subtree it leads to (by ``StateKeys``: equal keys, equal futures; a subtree
+    the memo reused was planned from an equal state, not this one).  Together these
+    are the piece check's judgement path by path (hapx.planning.state derives on a
+    path what the one-shot program derives), each node once.  The subtrees checked;
+    ExpansionError at the first that fails.  ``pool``: the caller's runner (not
+    closed here); otherwise a pool of ``workers`` processes."""
+    keys = StateKeys(facts, window)
+    all_consts = {**(consts or {}), "past_window": window, "max_exo": 0}
+    here = Runner(default_workers() if workers is None else workers)
+    runner: Tasks = pool if pool is not None else here
+    seen: set[int] = set()
+    pending: dict[Future, Subtree] = {}
+
+    def visit(st: Subtree) -> None:
+        if id(st) not in seen:
+            seen.add(id(st))
+            pending[runner.submit(check_node, facts, st.state, st.path, all_consts)] = st
+
+    try:
+        visit(tree)
+        while pending:
+            fut = next(iter(pending))
+            st = pending.pop(fut)
+            error, opens = fut.result()
+            where = f"the node at step {st.state.step} (path from {st.path.start})"
+            if error is not None:
+                raise ExpansionError(f"{where}: {error}")
+            if [t for t, _ in opens] != sorted(st.children):
+                raise ExpansionError(f"{where}: its open outcomes are at steps "
+                                     f"{[t for t, _ in opens]}, its subtrees at "
+                                     f"{sorted(st.children)}")
+            for t, new in opens:
+                child = st.children[t]
+                if new is None or keys.key(new) != keys.key(child.state):
+                    raise ExpansionError(f"{where}: the outcome of its sensing at step {t} "
+                                         "is not the state its subtree was planned from")
+                visit(child)
+    finally:
+        for fut in pending:
+            fut.cancel()
+        here.close()
+    return len(seen)
 
 
 # -- the AND-OR search ----------------------------------------------------------------

@@ -190,6 +190,8 @@ def update(
     direct_initial: bool = True,
     initial_encodings: Sequence[str] = INITIAL_ENCODINGS,
     spans: bool = True,
+    extra: str = "",
+    strict: bool = False,
 ) -> Update:
     """The state at step ``upto``, from ``state`` (None: the initial state, step 0)
     and the narrative (``exec(A,T,0)``, ``idle(T,0)``, ``sensed(L,T)``) of the steps
@@ -205,7 +207,11 @@ def update(
     a program to ground and solve before the first plan.  Otherwise its program loads
     ``initial_encodings`` (UPDATE_ENCODINGS give the same state, in more time).
     tests/test_initial_update.py compares these ways.  ``spans``:
-    hapx.solver.multishot.Planner's."""
+    hapx.solver.multishot.Planner's.  ``extra``: more rules, grounded once the steps
+    up to ``upto`` are (a check's constraints, hapx.planning.expand.check_graph);
+    ``strict``: a narrative atom that is no external of the program (an ``exec`` of an
+    action that cannot be possible there) makes the update fail (state None) instead
+    of being left out."""
     began = time.perf_counter()
     # (past_window = 0 makes hapx_base.lp inconsistent: the program says so)
     if (state is None and upto == 0 and not narrative and direct_initial
@@ -222,7 +228,14 @@ def update(
     planner = Planner(facts, encoding_files(files), consts, (), extra_program=program,
                       spans=spans)
     planner.extend(upto)
+    if extra:  # grounded over the steps' atoms, which the program's own parts made
+        planner.ctl.add("hapx_extra", [], extra)
+        planner.ctl.ground([("hapx_extra", [])])
     for atom in narrative:
+        if strict:
+            found = planner.ctl.symbolic_atoms[atom]
+            if found is None or not found.is_external:
+                return Update(None, [], (time.perf_counter() - began) * 1000)
         planner.ctl.assign_external(atom, True)
     # nothing is decided at the step reached: its actions are the planner's business
     idle = clingo.Function("idle", [clingo.Number(upto), clingo.Number(0)])
