@@ -49,9 +49,10 @@ MAX_ATTEMPTS = 3
 
 def start_ray(address: str | None = None) -> bool:
     """``ray.init(address=ADDR)``, or a local Ray of this machine's cores (no
-    dashboard, the workers' output not passed on, quiet) whose workers import the same
-    hapx as this process.  A Ray already started in this process is kept.  Whether
-    this call started it (and so should shut it down)."""
+    dashboard, the workers' output not passed on, quiet, the workers as nice as this
+    process) whose workers import the same hapx as this process.  A Ray already
+    started in this process is kept.  Whether this call started it (and so should shut
+    it down)."""
     import ray
 
     errors_to_stderr()
@@ -65,8 +66,11 @@ def start_ray(address: str | None = None) -> bool:
 
     root = str(Path(hapx.__file__).resolve().parents[1])  # hapx and translator
     path = os.pathsep.join(p for p in (root, os.environ.get("PYTHONPATH")) if p)
+    # the workers at this process's priority: Ray's default niceness for them (15) lets
+    # any other work on the host starve them, while this process only waits for them
     ray.init(address="local", num_cpus=len(os.sched_getaffinity(0)), include_dashboard=False,
-             runtime_env={"env_vars": {"PYTHONPATH": path}}, **quiet)  # type: ignore[arg-type]
+             runtime_env={"env_vars": {"PYTHONPATH": path}},
+             _system_config={"worker_niceness": os.nice(0)}, **quiet)  # type: ignore[arg-type]
     return True
 
 
