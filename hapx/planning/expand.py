@@ -100,7 +100,7 @@ class Stats:
     failed: int = 0  # open nodes without a path (or with a contradictory outcome)
     memo_hits: int = 0  # open nodes whose state was solved before
     tasks: int = 0  # node plans run
-    parallel: bool = False  # the process pool was used
+    parallel: bool = False  # the pool (processes, or the caller's runner: Ray) was used
     ms: float = 0.0
 
 
