@@ -18,9 +18,12 @@ paths instead:
 4. a knowledge state solved once is solved for good: the memo maps it to its subtree.
 
 Open nodes are independent, so they are planned in a pool of processes (``workers``,
-hapx.planning.pool) once there are several of them; a small problem never starts the
-pool.  ``AndOrSearch`` is that search: the nodes, the plans pending, the memo and the
-counters of one expansion; ``expand`` runs it from the initial state.
+hapx.planning.pool), or by the caller's runner (``pool``: Ray's actors,
+hapx.raylayer), once there are several of them; a small problem never starts the
+pool.  The answers are taken in the order asked for, so the tree does not depend on
+where or how fast they ran.  ``AndOrSearch`` is that search: the nodes, the plans
+pending, the memo and the counters of one expansion; ``expand`` runs it from the
+initial state.
 
 ``plan_strong`` then checks the tree (hapx.planning.check): the one-shot encodings
 with exactly the tree's occurrences, in pieces; the plan printed is that check's
@@ -38,7 +41,8 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Hashable, Sequence
-from concurrent.futures import FIRST_COMPLETED, Future, wait
+from concurrent.futures import Future
+from concurrent.futures import TimeoutError as FutureTimeout
 from dataclasses import dataclass, field, replace
 
 import clingo
@@ -59,7 +63,7 @@ from hapx.planning.check import (
     check_tree,
 )
 from hapx.planning.paths import PathPlan, plan_path
-from hapx.planning.pool import Runner, default_workers
+from hapx.planning.pool import Runner, Tasks, default_workers
 from hapx.planning.state import KnowledgeState, update
 from hapx.planning.window import postdiction_window
 from hapx.solver.solve import Consts
@@ -75,6 +79,8 @@ __all__ = [
     "_number",
     "_pieces",
     "assemble",
+    "check_graph",
+    "check_node",
     "check_split",
     "check_tree",
     "expand",
@@ -94,7 +100,7 @@ class Stats:
     failed: int = 0  # open nodes without a path (or with a contradictory outcome)
     memo_hits: int = 0  # open nodes whose state was solved before
     tasks: int = 0  # node plans run
-    parallel: bool = False  # the process pool was used
+    parallel: bool = False  # the pool (processes, or the caller's runner: Ray) was used
     ms: float = 0.0
 
 
@@ -112,7 +118,7 @@ class Expansion:
 # -- one node: a path and its open outcomes (run in a worker or here) -----------------
 
 
-def _narrative(path: PathPlan, upto: int, last: str) -> list[clingo.Symbol]:
+def _narrative(path: PathPlan, upto: int, last: str | None) -> list[clingo.Symbol]:
     """exec/idle of the path's steps from its start to ``upto`` (inclusive), the
     results it assumed before ``upto`` and ``last`` at ``upto``."""
     num, term = clingo.Number, clingo.parse_term
@@ -330,6 +336,99 @@ def graph_of(tree: Subtree, sensors: dict[str, tuple[str, ...]]) -> PlanGraph:
     return builder.graph(first(tree, tree.state.step)[0])
 
 
+# -- the graph check: each distinct node once, the tree never unfolded ---------------
+
+#: The rules of a node's check, added to the state update's program (update.lp: the
+#: h-approximation from the node's state over its path's steps, the path's actions and
+#: assumed results as the narrative): every action executed is possible (its
+#: preconditions known), none is executed once the goal is known, and the goal is
+#: known at the step read, the path's goal step.  (Grounded after the steps, in the
+#: multi-shot form, which has no time/1 atoms: hapx.solver.incremental.)
+NODE_CHECK = """
+:- exec(A,T,0), not possible(A,T,0).
+:- exec(A,T,0), not notGoal(T,0).
+:- readAt(T), not wGoal(T,0).
+"""
+
+
+def check_node(
+    facts: str, state: KnowledgeState, path: PathPlan, consts: Consts
+) -> tuple[str | None, list[tuple[int, KnowledgeState | None]]]:
+    """One node of the expanded tree judged from its own stored state (run in a worker
+    or here): an error (None: none) and, per sensing of its path that has another
+    outcome, the step and the state one step after it with that outcome, derived again
+    (hapx.planning.state.update; None when the outcome contradicts the path)."""
+    last = path.goal_at - 1
+    narrative = (_narrative(path, last, path.assumed.get(last)) if last >= path.start
+                 else [])
+    got = update(facts, state, narrative, path.goal_at, consts, 0, extra=NODE_CHECK,
+                 strict=True)
+    if got.state is None:
+        return (f"its path from step {path.start} to the goal at step {path.goal_at} has "
+                "an action not known possible, an action after the goal, an outcome "
+                "that contradicts it or no goal known at its end"), []
+    opens = [(t, update(facts, state, _narrative(path, t, complement(lit)), t + 1, consts,
+                        0).state)
+             for t, lit in sorted(path.assumed.items())]
+    return None, opens
+
+
+def check_graph(
+    facts: str,
+    tree: Subtree,
+    window: int,
+    consts: Consts | None = None,
+    *,
+    workers: int | None = None,
+    pool: Tasks | None = None,
+) -> int:
+    """The expanded tree judged node by node without unfolding it: every distinct
+    subtree (the memo's shared ones once) by ``check_node`` from its stored state, and
+    each open outcome's state derived again there compared with the stored state of
+    the subtree it leads to (by ``StateKeys``: equal keys, equal futures; a subtree
+    the memo reused was planned from an equal state, not this one).  Together these
+    are the piece check's judgement path by path (hapx.planning.state derives on a
+    path what the one-shot program derives), each node once.  The subtrees checked;
+    ExpansionError at the first that fails.  ``pool``: the caller's runner (not
+    closed here); otherwise a pool of ``workers`` processes."""
+    keys = StateKeys(facts, window)
+    all_consts = {**(consts or {}), "past_window": window, "max_exo": 0}
+    here = Runner(default_workers() if workers is None else workers)
+    runner: Tasks = pool if pool is not None else here
+    seen: set[int] = set()
+    pending: dict[Future, Subtree] = {}
+
+    def visit(st: Subtree) -> None:
+        if id(st) not in seen:
+            seen.add(id(st))
+            pending[runner.submit(check_node, facts, st.state, st.path, all_consts)] = st
+
+    try:
+        visit(tree)
+        while pending:
+            fut = next(iter(pending))
+            st = pending.pop(fut)
+            error, opens = fut.result()
+            where = f"the node at step {st.state.step} (path from {st.path.start})"
+            if error is not None:
+                raise ExpansionError(f"{where}: {error}")
+            if [t for t, _ in opens] != sorted(st.children):
+                raise ExpansionError(f"{where}: its open outcomes are at steps "
+                                     f"{[t for t, _ in opens]}, its subtrees at "
+                                     f"{sorted(st.children)}")
+            for t, new in opens:
+                child = st.children[t]
+                if new is None or keys.key(new) != keys.key(child.state):
+                    raise ExpansionError(f"{where}: the outcome of its sensing at step {t} "
+                                         "is not the state its subtree was planned from")
+                visit(child)
+    finally:
+        for fut in pending:
+            fut.cancel()
+        here.close()
+    return len(seen)
+
+
 # -- the AND-OR search ----------------------------------------------------------------
 
 
@@ -365,7 +464,8 @@ class AndOrSearch:
     planned, the node plans pending (each with the node and the generation it was
     asked for), the memo of solved states, the states without a path, the counters
     and the runner of the node plans (sequential until a path has two or more open
-    outcomes; then the pool of ``workers`` processes pays)."""
+    outcomes; then the pool of ``workers`` processes pays, or the caller's ``pool``:
+    Ray's actors, hapx.raylayer)."""
 
     def __init__(
         self,
@@ -377,6 +477,7 @@ class AndOrSearch:
         time_limit: float | None,
         workers: int,
         began: float,
+        pool: Tasks | None = None,
     ) -> None:
         self.facts = facts
         self.max_horizon = max_horizon
@@ -393,12 +494,23 @@ class AndOrSearch:
         self.dead: dict[Hashable, int] = {}
         self.shifted: dict[tuple[int, int], Subtree] = {}  # shift_tree's shared copies
         self.root = _Node(root, None, -1)
+        # the plans asked for, oldest first: future -> the node, its generation then
         self.pending: dict[Future, tuple[_Node, int]] = {}
-        self.runner = Runner(1)
+        # the node plans run here until a path has two or more open outcomes, then in
+        # ``pool`` (the caller's, which the caller closes) or this runner's processes
+        self.local = Runner(1)
+        self.pool = pool
+        self.runner: Tasks = self.local
 
     def run(self, progress: Callable[[str], None] | None = None) -> str:
         """Plans nodes until the root is solved, has failed or the time is up: "plan",
-        "no-plan" or "timeout" (the tree is then ``self.root.solved``)."""
+        "no-plan" or "timeout" (the tree is then ``self.root.solved``).
+
+        The answers are taken in the order their plans were asked for, whichever
+        finishes first: what the search does next (the memo, the dead states, the next
+        plans asked for) then depends on the answers alone, so the tree is the same
+        with one process, the pool or Ray's actors.  A worker that has finished goes on
+        with the plans asked for meanwhile."""
         status = "no-plan"
         try:
             self.start(self.root)
@@ -407,25 +519,28 @@ class AndOrSearch:
                 if left is not None and left <= 0:
                     status = "timeout"
                     break
-                done, _ = wait(list(self.pending), timeout=left, return_when=FIRST_COMPLETED)
-                if not done:
+                fut = next(iter(self.pending))  # the oldest plan asked for
+                try:
+                    answer = fut.result(timeout=left)
+                except FutureTimeout:
                     status = "timeout"
                     break
-                for fut in done:
-                    node, generation = self.pending.pop(fut)
-                    if generation != node.generation or not node.live():
-                        continue  # a stale answer: the node was re-planned meanwhile
-                    if self.received(node, fut.result()):
-                        status = "timeout"
-                        self.pending.clear()
-                        break
+                node, generation = self.pending.pop(fut)
+                if generation != node.generation or not node.live():
+                    continue  # a stale answer: the node was re-planned meanwhile
+                if self.received(node, answer):
+                    status = "timeout"
+                    self.pending.clear()
+                    break
                 if progress and self.root.solved is None:
                     progress(
                         f"expansion: {self.stats.paths} paths, {self.stats.failed} failed, "
                         f"{len(self.pending)} open ({time.perf_counter() - self.began:.1f} s)"
                     )
         finally:
-            self.runner.close()
+            for fut in self.pending:
+                fut.cancel()
+            self.local.close()
         return "plan" if self.root.solved is not None else status
 
     def remaining(self) -> float | None:
@@ -534,9 +649,12 @@ class AndOrSearch:
             node.solved = Subtree(node.state, path)
             self.settle(node)
             return False
-        if self.runner.workers == 1 and self.workers > 1 and len(opens) > 1:
-            self.runner.workers = self.workers
+        if not self.stats.parallel and self.workers > 1 and len(opens) > 1:
             self.stats.parallel = True
+            if self.pool is not None:
+                self.runner = self.pool
+            else:
+                self.local.workers = self.workers
         for child in list(node.children.values()):
             if node.children.get(child.at) is child:
                 self.start(child)
@@ -552,9 +670,12 @@ def expand(
     time_limit: float | None = None,
     workers: int | None = None,
     progress: Callable[[str], None] | None = None,
+    pool: Tasks | None = None,
 ) -> Expansion:
     """The AND-OR expansion of path plans from the initial state: a tree whose every
-    leaf knows the goal by step ``max_horizon``."""
+    leaf knows the goal by step ``max_horizon``.  ``pool``: where the node plans run
+    once there are several (the caller's runner, not closed here; None: a pool of
+    ``workers`` processes)."""
     began = time.perf_counter()
     window = past_window if past_window and past_window > 0 else postdiction_window(facts)
     all_consts = {**(consts or {}), "past_window": window, "max_exo": 0}
@@ -570,6 +691,7 @@ def expand(
         time_limit=time_limit,
         workers=default_workers() if workers is None else workers,
         began=began,
+        pool=pool,
     )
     status = search.run(progress)
     search.stats.ms = (time.perf_counter() - began) * 1000
@@ -586,9 +708,11 @@ def plan_strong(
     time_limit: float | None = None,
     workers: int | None = None,
     progress: Callable[[str], None] | None = None,
+    pool: Tasks | None = None,
 ) -> dict:
     """A strong plan by expansion, checked (SPEC §3 plan object).  ``horizon``: the
-    plan's horizon exactly (leaves that know the goal earlier stay idle)."""
+    plan's horizon exactly (leaves that know the goal earlier stay idle).  ``pool``:
+    the runner of the node plans and of the check's pieces (``expand``'s)."""
     began = time.perf_counter()
     most = horizon if horizon is not None else max_horizon
     found = expand(
@@ -599,6 +723,7 @@ def plan_strong(
         time_limit=time_limit,
         workers=workers,
         progress=progress,
+        pool=pool,
     )
     if found.tree is None:
         return no_plan("timeout" if found.status == "timeout" else "no-plan", most)
@@ -609,7 +734,8 @@ def plan_strong(
             f"the expanded plan unfolds to {graph.unfolded} occurrences, more than "
             "hapx.model.graph.UNFOLD_LIMIT: the check needs its tree"
         )
-    plan = check_split(facts, found.tree, depth, found.window, consts, workers=workers)
+    plan = check_split(facts, found.tree, depth, found.window, consts, workers=workers,
+                       pool=pool)
     plan["graph"] = graph.to_json()
     splits = plan["branches"]
     s = found.stats
