@@ -122,7 +122,7 @@ def test_the_graph_check_judges_each_node_once_and_rejects_wrong_trees() -> None
 
     from hapx.planning.expand import ExpansionError, Subtree, check_graph, expand
 
-    rejected = 0
+    rejected = reads_hits = 0
     for name in ("doors5", "medpks010"):
         facts = facts_of(name)
         found = expand(facts, max_horizon=40, workers=1)
@@ -135,6 +135,9 @@ def test_the_graph_check_judges_each_node_once_and_rejects_wrong_trees() -> None
                 distinct.add(id(st))
                 todo += st.children.values()
         assert check_graph(facts, tree, found.window, workers=1) == len(distinct) > 1, name
+        # doors5 reuses a subtree planned from a state that differs in what the
+        # subtree never reads (Relevance): the check above judged that reuse too
+        reads_hits += found.stats.reads_hits
         path = tree.path
         last = max(t for t in path.actions if path.actions[t])
         cut = Subtree(tree.state, replace(path, actions={**path.actions, last: []}),
@@ -151,3 +154,4 @@ def test_the_graph_check_judges_each_node_once_and_rejects_wrong_trees() -> None
             check_graph(facts, wrong, found.window, workers=1)
         rejected += 1
     assert rejected == 4
+    assert reads_hits >= 1

@@ -99,6 +99,7 @@ class Stats:
     paths: int = 0  # path plans found
     failed: int = 0  # open nodes without a path (or with a contradictory outcome)
     memo_hits: int = 0  # open nodes whose state was solved before
+    reads_hits: int = 0  # of them: by the knowledge their sub-plan reads (Relevance)
     tasks: int = 0  # node plans run
     parallel: bool = False  # the pool (processes, or the caller's runner: Ray) was used
     ms: float = 0.0
@@ -249,6 +250,84 @@ class StateKeys:
         )
 
 
+class Relevance:
+    """Memo keys restricted to what a solved sub-plan reads, so that a sub-plan is
+    reused from states that differ only in knowledge it never looks at (doors: which
+    door of a wall already passed was open).
+
+    The fluents a subtree reads (``fluents``): those of its actions (executability
+    conditions, the conditions and effects of their EPs, what they sense) and of the
+    goal, closed under the oneof/or groups (their propagation links members) and under
+    the EPs applied in the state's window that mention one of them (postdiction over
+    them reads their other fluents).  Every h-approximation rule that derives
+    knowledge of such a fluent then reads only knowledge of such fluents, the subtree's
+    occurrences and those applied EPs (hapx_base.lp: an EP's rules read its own
+    conditions and effect; the groups' rules their members; inertia one fluent), so
+    two states with equal restricted keys derive the same knowledge of them after the
+    subtree's actions and sensing results: its preconditions, sensing splits and goal
+    hold from both.  The check of the whole plan (``plan_strong``) judges every reuse
+    again with the one-shot rules."""
+
+    def __init__(self, facts: str, keys: StateKeys) -> None:
+        problem = problem_of(facts)
+        self.keys = keys
+        self.by_action: dict[str, frozenset[str]] = {}
+        for action in problem.all_actions:
+            lits = [*problem.preconditions.get(action, ())]
+            for ep in problem.effect_propositions.get(action, ()):
+                lits += [*ep.conditions, *([ep.effect] if ep.effect else [])]
+            self.by_action[action] = frozenset(
+                {fluent_of(lit) for lit in lits} | set(problem.sensors.get(action, ())))
+        self.by_ep: dict[str, frozenset[str]] = {
+            ep.name: frozenset(fluent_of(lit) for lit in
+                               [*ep.conditions, *([ep.effect] if ep.effect else [])])
+            for eps in problem.effect_propositions.values() for ep in eps}
+        self.goal = frozenset(fluent_of(lit) for lit in problem.goal_literals)
+
+    def fluents(self, tree: Subtree) -> frozenset[str]:
+        read = set(self.goal)
+        seen: set[int] = set()
+        todo = [tree]
+        while todo:
+            st = todo.pop()
+            if id(st) in seen:
+                continue
+            seen.add(id(st))
+            for acts in st.path.actions.values():
+                for a in acts:
+                    read |= self.by_action.get(a, frozenset())
+            todo += st.children.values()
+        applied = [self.by_ep.get(e, frozenset()) for e, _ in tree.state.applied]
+        while True:
+            size = len(read)
+            for f in list(read):
+                component = self.keys.component.get(f)
+                if component is not None:
+                    read |= self.keys.members[component]
+            for fluents in applied:
+                if fluents & read:
+                    read |= fluents
+            if len(read) == size:
+                return frozenset(read)
+
+    def key(self, state: KnowledgeState, read: frozenset[str]) -> Hashable | None:
+        """The state's key restricted to ``read`` (None: the state is not relative,
+        its absolute step matters, and the exact key is the only one)."""
+        if not self.keys.relative(state):
+            return None
+        k = state.step
+        return (
+            frozenset((lit, t - k) for lit, t in state.knows if fluent_of(lit) in read),
+            frozenset((e, t - k) for e, t in state.applied
+                      if self.by_ep.get(e, frozenset()) & read),
+            frozenset(lit for lit in state.initial if fluent_of(lit) in read),
+            frozenset(f for f in state.touched if f in read),
+            frozenset(t - k for t in state.still),
+            state.still_from - k if state.still_from > 0 else None,
+            state.still_before,
+        )
+
+
 def shift_state(state: KnowledgeState, delta: int) -> KnowledgeState:
     """The state ``delta`` steps later (for a relative key, ``StateKeys``)."""
     return replace(
@@ -385,13 +464,24 @@ def check_graph(
     """The expanded tree judged node by node without unfolding it: every distinct
     subtree (the memo's shared ones once) by ``check_node`` from its stored state, and
     each open outcome's state derived again there compared with the stored state of
-    the subtree it leads to (by ``StateKeys``: equal keys, equal futures; a subtree
-    the memo reused was planned from an equal state, not this one).  Together these
+    the subtree it leads to (by ``StateKeys``: equal keys, equal futures; or by the
+    keys restricted to what that subtree reads, ``Relevance``; a subtree the memo
+    reused was planned from such a state, not this one).  Together these
     are the piece check's judgement path by path (hapx.planning.state derives on a
     path what the one-shot program derives), each node once.  The subtrees checked;
     ExpansionError at the first that fails.  ``pool``: the caller's runner (not
     closed here); otherwise a pool of ``workers`` processes."""
     keys = StateKeys(facts, window)
+    relevance = Relevance(facts, keys)
+
+    def same_future(state: KnowledgeState, child: Subtree) -> bool:
+        """Equal keys, or equal keys restricted to what the child's subtree reads."""
+        if keys.key(state) == keys.key(child.state):
+            return True
+        reads = relevance.fluents(child)
+        mine = relevance.key(state, reads)
+        return mine is not None and mine == relevance.key(child.state, reads)
+
     all_consts = {**(consts or {}), "past_window": window, "max_exo": 0}
     here = Runner(default_workers() if workers is None else workers)
     runner: Tasks = pool if pool is not None else here
@@ -418,7 +508,7 @@ def check_graph(
                                      f"{sorted(st.children)}")
             for t, new in opens:
                 child = st.children[t]
-                if new is None or keys.key(new) != keys.key(child.state):
+                if new is None or not same_future(new, child):
                     raise ExpansionError(f"{where}: the outcome of its sensing at step {t} "
                                          "is not the state its subtree was planned from")
                 visit(child)
@@ -493,6 +583,9 @@ class AndOrSearch:
         # prefix forbidden): with as many steps left or fewer it has none either
         self.dead: dict[Hashable, int] = {}
         self.shifted: dict[tuple[int, int], Subtree] = {}  # shift_tree's shared copies
+        # the fluents a solved subtree reads -> its restricted state key -> the subtree
+        self.relevance = Relevance(facts, self.keys)
+        self.by_reads: dict[frozenset[str], dict[Hashable, Subtree]] = {}
         self.root = _Node(root, None, -1)
         # the plans asked for, oldest first: future -> the node, its generation then
         self.pending: dict[Future, tuple[_Node, int]] = {}
@@ -560,11 +653,29 @@ class AndOrSearch:
         searched under."""
         hit = self.memo.get(self.keys.key(node.state))
         if hit is None:
+            hit = self.reads_hit(node.state)
+        if hit is None:
             return None
         delta = node.state.step - hit.state.step
         if hit.depth + delta > self.max_horizon:
             return None
         return shift_tree(hit, delta, done=self.shifted)
+
+    def reads_hit(self, state: KnowledgeState) -> Subtree | None:
+        """A solved subtree whose restricted key (``Relevance``) the state has, the
+        shallowest of them, or None."""
+        best: Subtree | None = None
+        for reads, table in self.by_reads.items():
+            rkey = self.relevance.key(state, reads)
+            if rkey is None:
+                return None
+            hit = table.get(rkey)
+            if hit is not None and (best is None or hit.depth - hit.state.step
+                                    < best.depth - best.state.step):
+                best = hit
+        if best is not None:
+            self.stats.reads_hits += 1
+        return best
 
     def start(self, node: _Node) -> None:
         """Solve the node from the memo, fail it as a known dead state, or plan it."""
@@ -616,6 +727,14 @@ class AndOrSearch:
         if known is None or (node.solved.depth - node.state.step
                              < known.depth - known.state.step):
             self.memo[key] = node.solved
+        reads = self.relevance.fluents(node.solved)
+        rkey = self.relevance.key(node.state, reads)
+        if rkey is not None:
+            table = self.by_reads.setdefault(reads, {})
+            there = table.get(rkey)
+            if there is None or (node.solved.depth - node.state.step
+                                 < there.depth - there.state.step):
+                table[rkey] = node.solved
         parent = node.parent
         if parent is None or not node.live():
             return
