@@ -64,8 +64,9 @@ def build_parser() -> Parser:
             help="unlisted fluents are unknown, also in contingent PDDL",
         )
 
-    def planning_args(q: argparse.ArgumentParser, budget_help: str) -> None:
-        """The options of online planning, the same for ``online`` and ``sweep``."""
+    def planning_args(q: argparse.ArgumentParser, budget_help: str, think_default: str) -> None:
+        """The options of online planning, the same for ``online`` and ``sweep``;
+        ``think_default``: when --think is on by default, in the command's terms."""
         q.add_argument("--max-horizon", type=int, default=None, metavar="N",
                        help="steps a path may look ahead (default: 20, and more when the "
                             "relaxed bound of a state needs more, within --budget)")
@@ -102,8 +103,7 @@ def build_parser() -> Parser:
             default=None,
             help="plan while the robot acts: the tree controller extends the horizon and "
             "keeps a stronger plan, the path controller prepares the plan for the sensing "
-            "outcome its path does not assume (default: when the world takes time: "
-            "--act-seconds > 0, or a --world-cmd that reports took > 0)",
+            f"outcome its path does not assume (default: {think_default})",
         )
         q.add_argument("--exo-mod", type=int, default=10,
                        help="the seed's bound: a plan of horizon H has at most H mod N "
@@ -194,7 +194,8 @@ def build_parser() -> Parser:
         help="the simulated --world takes S real seconds for each step at which the robot "
         "acts (default 0: instantly); the controller plans meanwhile (--think)",
     )
-    planning_args(on, "wall-clock budget (s)")
+    planning_args(on, "wall-clock budget (s)", "when the world takes time: --act-seconds "
+                  "> 0, or a --world-cmd that reports took > 0")
 
     sw = sub.add_parser("sweep", help="online once per hidden state of an instance, on Ray "
                         "(SPEC §6): a record per state, a summary")
@@ -220,8 +221,12 @@ def build_parser() -> Parser:
     sw.add_argument("--workers", type=int, metavar="N",
                     help="Ray actors at a time (default and most: one per CPU of the Ray "
                          "cluster)")
+    sw.add_argument("--restart-every", type=int, metavar="N", default=None,
+                    help="replace a worker by a new one after it has run N states, which "
+                         "gives its memory back (default 25; 0: never)")
     planning_args(sw, "wall-clock budget of each state (s): a state that uses it up is a "
-                      "timeout (default 120)")
+                      "timeout (default 120)",
+                  "off: a sweep's simulated worlds take no time to act")
 
     rw = sub.add_parser("ros-world", help="serve a world file as a ROS node (docs/ROS.md), "
                         "for `online --ros`")

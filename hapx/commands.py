@@ -262,7 +262,14 @@ def cmd_sweep(args: argparse.Namespace, clingo_args: list[str], limit: float | N
     """``sweep``: ``online`` once per hidden state, on Ray (hapx.sweep, SPEC §6); the
     records on stdout as they come, the summary last."""
     from hapx.api import translate
-    from hapx.sweep import SweepError, hidden_worlds, parse_states, sampled_worlds, sweep
+    from hapx.sweep import (
+        RESTART_EVERY,
+        SweepError,
+        hidden_worlds,
+        parse_states,
+        sampled_worlds,
+        sweep,
+    )
     from hapx.sweep import write_report as write_sweep_report
 
     states = None
@@ -275,6 +282,9 @@ def cmd_sweep(args: argparse.Namespace, clingo_args: list[str], limit: float | N
         raise UsageError(f"hapx sweep: error: --sample {args.sample}: expected a number >= 1")
     if args.workers is not None and args.workers < 1:
         raise UsageError(f"hapx sweep: error: --workers {args.workers}: expected a number >= 1")
+    if args.restart_every is not None and args.restart_every < 0:
+        raise UsageError(f"hapx sweep: error: --restart-every {args.restart_every}: "
+                         "expected a number >= 0")
     if not 0 < args.budget < float("inf"):
         raise UsageError(f"hapx sweep: error: --budget {args.budget}: expected seconds > 0")
     facts = translate(args.domain, args.problem, args.closed_init)
@@ -303,7 +313,9 @@ def cmd_sweep(args: argparse.Namespace, clingo_args: list[str], limit: float | N
     try:
         summary = sweep(facts, worlds, settings, goals=goals, address=args.address,
                         output=args.output, retry_failed=args.retry_failed,
-                        workers=args.workers, on_record=show, progress=sys.stderr)
+                        workers=args.workers, on_record=show, progress=sys.stderr,
+                        restart_every=RESTART_EVERY if args.restart_every is None
+                        else args.restart_every)
     except SweepError as err:
         print(f"hapx sweep: error: {err}", file=sys.stderr)
         return EXIT_NO_PLAN

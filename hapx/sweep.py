@@ -16,7 +16,8 @@ only hapx installed.
 Each state gives one record, appended to the results file as it comes (one JSON
 object a line, flushed):
 
-    {"state": 17, "result": "goal", "seconds": 0.84, "steps": 31, "plans": 6, "peak_mb": 210}
+    {"state": 17, "result": "goal", "seconds": 0.84, "steps": 31, "actions": 33, "plans": 6,
+     "peak_mb": 210, "pid": 4711}
 
 ``result``: ``goal``; ``failed`` (the run ended with a ``failed`` event, or the world
 of the state contradicts the problem); ``timeout`` (the run used up ``--budget``, or
@@ -24,9 +25,12 @@ its worker did not answer within the budget and ``HARD_GRACE`` more and was kill
 ``crashed`` (the run raised an exception, or its worker died).  Every result but
 ``goal`` has a ``reason``.  ``seconds``: the run's wall time in its worker (the
 driver's, from the call, for a worker that was killed or died); ``steps``: the steps
-the world went through; ``plans``: the plans adopted (``plan`` events); ``peak_mb``:
-the worker's peak RSS so far (a dead worker's: null).  A worker that died or was
-killed is replaced by a new one and the sweep goes on.
+the world went through; ``actions``: the actions executed (``exec`` events);
+``plans``: the plans adopted (``plan`` events); ``peak_mb``: the worker's peak RSS so
+far; ``pid``: the worker's process id (a dead worker's: null, for both).  A worker that
+died or was killed is replaced by a new one and the sweep goes on.  So is a worker
+that has run ``restart_every`` states (``--restart-every``): a worker's memory grows
+with the states it has run, and a new one starts from what one state needs.
 
 A re-run with the same results file runs only the states that have no record there;
 ``retry_failed``: the states whose record is not ``goal`` run again too (their old
@@ -73,6 +77,9 @@ HARD_GRACE = 10.0
 #: gives up.
 START_LIMIT = 180.0
 START_FAILURES = 3
+
+#: States a worker runs before a new one takes its place (``sweep``'s ``restart_every``).
+RESTART_EVERY = 25
 
 #: The environment variable of the test hook (the module's docstring).
 CRASH_VARIABLE = "HAPX_SWEEP_CRASH"
@@ -164,19 +171,22 @@ def run_state(facts: str, settings: Settings, world: StateWorld, goals: Sequence
     from hapx.worlds.simulated import SimulatedWorld
 
     began = time.perf_counter()
-    plans = 0
+    plans = actions = 0
 
     def on_event(event: dict[str, Any]) -> None:
-        nonlocal plans
+        nonlocal plans, actions
         if event["event"] == "plan":
             plans += 1
-        elif event["event"] == "exec" and world.number == crash_on:
-            os.kill(os.getpid(), signal.SIGKILL)  # the test hook: die in mid-state
+        elif event["event"] == "exec":
+            actions += 1
+            if world.number == crash_on:
+                os.kill(os.getpid(), signal.SIGKILL)  # the test hook: die in mid-state
 
     def record(result: str, reason: str | None = None, steps: int | None = None) -> dict:
         out: dict[str, Any] = {"state": world.number, "result": result,
                                "seconds": round(time.perf_counter() - began, 3),
-                               "steps": steps, "plans": plans, "peak_mb": peak_mb()}
+                               "steps": steps, "actions": actions, "plans": plans,
+                               "peak_mb": peak_mb(), "pid": os.getpid()}
         if reason is not None:
             out["reason"] = reason
         return out
@@ -416,12 +426,14 @@ def _errors_to_stderr() -> None:
 
 @dataclass
 class _Slot:
-    """One worker and what it does: being prepared (``world`` None) or running a state."""
+    """One worker and what it does: being prepared (``world`` None) or running a state;
+    ``runs``: the states it has run (in this sweep and earlier ones of the pool)."""
 
     actor: Any
     ref: Any = None
     world: StateWorld | None = None
     since: float = 0.0
+    runs: int = 0
 
 
 #: Workers left idle by the sweeps of this process while Ray keeps running (a Ray this
@@ -454,14 +466,18 @@ def sweep(
     output: str | None = None,
     retry_failed: bool = False,
     workers: int | None = None,
+    restart_every: int = RESTART_EVERY,
     on_record: Callable[[dict[str, Any]], None] | None = None,
     progress: IO[str] | None = None,
 ) -> Summary:
     """Run ``online`` on every world (``settings.budget``: each state's budget) with
     ``workers`` Ray actors (None: one per CPU of the Ray cluster; never more than it
-    has CPUs, nor than there are states to run); each new record goes to ``output``
+    has CPUs, nor than there are states to run), each replaced by a new one after
+    ``restart_every`` states (0: never); each new record goes to ``output``
     (hapx.sweep.ResultsFile) and to ``on_record``.  The summary of the records of
     ``worlds``' states."""
+    if restart_every < 0:
+        raise ValueError(f"restart_every {restart_every}: expected a number >= 0")
     results = ResultsFile(output)
     wanted = [w.number for w in worlds]
     if retry_failed:
@@ -483,7 +499,7 @@ def sweep(
     try:
         if todo:
             crash = os.environ.get(CRASH_VARIABLE)
-            _drive(facts, settings, tuple(goals), todo, address, workers,
+            _drive(facts, settings, tuple(goals), todo, address, workers, restart_every,
                    int(crash) if crash else None, record)
     finally:
         results.close()
@@ -492,8 +508,8 @@ def sweep(
 
 
 def _drive(facts: str, settings: Settings, goals: tuple[str, ...], todo: deque[StateWorld],
-           address: str | None, workers: int | None, crash_on: int | None,
-           record: Callable[[dict[str, Any]], None]) -> None:
+           address: str | None, workers: int | None, restart_every: int,
+           crash_on: int | None, record: Callable[[dict[str, Any]], None]) -> None:
     """The states of ``todo`` on Ray actors, one at a time each; ``record`` each record."""
     import ray
     from ray.exceptions import GetTimeoutError, RayActorError, RayError
@@ -524,7 +540,8 @@ def _drive(facts: str, settings: Settings, goals: tuple[str, ...], todo: deque[S
         assert slot.world is not None
         record({"state": slot.world.number, "result": result,
                 "seconds": round(time.perf_counter() - slot.since, 3), "steps": None,
-                "plans": None, "peak_mb": None, "reason": reason})
+                "actions": None, "plans": None, "peak_mb": None, "pid": None,
+                "reason": reason})
 
     def next_state(slot: _Slot) -> bool:
         """Give the slot the next state; False when there is none."""
@@ -572,6 +589,9 @@ def _drive(facts: str, settings: Settings, goals: tuple[str, ...], todo: deque[S
                             failed_starts = 0
                         else:
                             record(value)
+                            slot.runs += 1
+                            # a worker that has run its share: a new one for the next state
+                            replace = 0 < restart_every <= slot.runs
                 elif now - slot.since >= (START_LIMIT if slot.world is None else hard):
                     replace = True
                     if slot.world is not None:

@@ -185,3 +185,43 @@ def test_a_worker_that_does_not_answer_is_killed(ray_started: None,
                                                                      (3, "timeout")]
     assert all(r["reason"].endswith("worker killed") for r in lines[:-1])
     assert lines[-1]["states"] == 2 and lines[-1]["goal"] == 0
+
+
+def test_a_worker_is_replaced_after_restart_every_states(
+        ray_started: None, doors5: tuple[str, str, str],
+        capsys: pytest.CaptureFixture[str]) -> None:
+    """--restart-every 2 with one worker: no worker runs more than two states, so the
+    four states see at least two workers; each state's result, steps, actions and
+    plans are those of a sweep whose worker is never replaced."""
+    domain, problem, hidden = doors5
+    args = [domain, problem, "--world", hidden, "--states", "1-4", "--workers", "1"]
+    status, kept, err = sweep(capsys, *args, "--restart-every", "0")
+    assert status == 0, err
+    status, restarted, err = sweep(capsys, *args, "--restart-every", "2")
+    assert status == 0, err
+    pids = [r["pid"] for r in restarted[:-1]]
+    assert all(isinstance(p, int) for p in pids), restarted
+    assert len(set(pids)) >= 2 and max(pids.count(p) for p in pids) <= 2, pids
+
+    def outcome(recs: list[dict]) -> dict[int, tuple]:
+        return {r["state"]: (r["result"], r["steps"], r["actions"], r["plans"]) for r in recs}
+
+    assert outcome(restarted[:-1]) == outcome(kept[:-1])
+    assert all(r["actions"] > 0 for r in restarted[:-1]), restarted
+
+
+def test_a_negative_restart_every_is_bad_input(doors5: tuple[str, str, str],
+                                               capsys: pytest.CaptureFixture[str]) -> None:
+    domain, problem, hidden = doors5
+    assert main(["sweep", domain, problem, "--world", hidden, "--restart-every", "-1"]) == 2
+    assert "--restart-every -1: expected a number >= 0" in capsys.readouterr().err
+
+
+def test_the_help_names_only_the_options_of_sweep(capsys: pytest.CaptureFixture[str]) -> None:
+    """--think's help in ``sweep --help`` does not send the reader to online's
+    --act-seconds or --world-cmd, which sweep does not have."""
+    with pytest.raises(SystemExit):
+        main(["sweep", "--help"])
+    text = capsys.readouterr().out
+    assert "--think" in text and "--restart-every" in text
+    assert "--act-seconds" not in text and "--world-cmd" not in text
