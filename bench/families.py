@@ -13,7 +13,7 @@
 * ``clg_doors(n)``: the CLG family ``doors-n`` itself (the shared doors5 and doors15):
   an ``n`` by ``n`` grid (``n`` odd), every odd row open, every even row a wall with
   exactly one open door (``oneof``); from the middle of row 1 to the middle of row ``n``.
-  ``clg_doors_hidden(n, count)`` writes hidden states of it (``hapx sweep --world``).
+  ``clg_doors_hidden_text(n, count)`` writes hidden states of it (``hapx sweep --world``).
   ``tests/test_families.py`` checks that it gives the shared instances' facts.
 * ``clg_wumpus(n)``: the CLG family ``wumpus-n`` (the shared wumpus05 and wumpus10): an
   ``n`` by ``n`` grid from ``p1-1`` to the gold at ``pn-n``; on each anti-diagonal pair
@@ -119,7 +119,7 @@ def clg_doors_problem(n: int) -> str:
     )
 
 
-def clg_doors_hidden(n: int, count: int) -> str:
+def clg_doors_hidden_text(n: int, count: int) -> str:
     """``count`` hidden states of ``doors-n`` in the CLG style, one ``(:hidden ...)``
     clause a line: the open door of each wall (the even rows).  State i (from 0) opens
     column ``(i // n**j) % n + 1`` of the j-th wall, so the first ``n**walls`` states

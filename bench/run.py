@@ -17,13 +17,14 @@ Sections (``--only`` picks some, ``--quick`` runs a small subset as a smoke test
   rolling.lp against one-shot grounding of the same encodings (CPU time);
 * ``sweep``:    ``hapx sweep`` (hapx.sweep, on Ray) over 100 hidden states of doors5.
 * ``clg``:      every CLG family (bench/families.py) at growing sizes, online against
-  3 of its hidden states with hapx's defaults, beside K-replanner (sections_clg.py).
+  3 or more of its hidden states with hapx's defaults, in a sweep (hapx.sweep), beside
+  K-replanner (sections_clg.py).
 
-Every measurement but the sweep's runs in a child process (a job of bench/jobs.py;
-``run.py --one JSON`` runs one here, one JSON object a line on stdout) with a hard time
-limit, so that peak memory is per instance and a crash or a runaway grounding costs one
-row, not the run; the sweep's states run in Ray's worker processes, which hapx.sweep
-restarts when one dies or hangs.
+Every measurement but the sweeps' (sections sweep and clg) runs in a child process (a
+job of bench/jobs.py; ``run.py --one JSON`` runs one here, one JSON object a line on
+stdout) with a hard time limit, so that peak memory is per instance and a crash or a
+runaway grounding costs one row, not the run; the sweeps' states run in Ray's worker
+processes, which hapx.sweep restarts when one dies or hangs.
 A partial run (``--quick``/``--only``) writes RESULTS-partial.md instead, so it never
 overwrites the full results.
 

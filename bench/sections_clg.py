@@ -1,13 +1,19 @@
 """Section 8 of bench/RESULTS.md: every CLG family at growing sizes, online against
-hidden states (issue 33 item 3).
+hidden states in a sweep (issue 33 item 3).
 
 Per family the sizes of bench/families.py's generators in increasing order; at each size
-``hapx online D P --world hidden.pddl --state N --json`` with hapx's default options for
-the first ``STATES`` states of the generated hidden.pddl (a seeded sample), one process
-per state and one state at a time, each capped at ``STATE_CAP`` seconds.  A family stops
-at its first size where a state misses the goal, or once it has spent ``FAMILY_BUDGET``
-seconds, so that the section ends.  ``run_state`` is the one place that runs a state:
-``hapx sweep`` can replace it.
+the states of the generated hidden.pddl (a seeded sample) run through ``hapx sweep``'s
+function (hapx.sweep.sweep, in this process) on a local Ray that the section starts
+once, so that its worker stays warm from one state to the next: a state's seconds are
+its run in the worker, as ``hapx sweep`` records them, without a process start.  One
+worker (``WORKERS``), so that states run one at a time as K-replanner's column was
+measured, and a state is handed to the sweep on its own (the same results file each
+time: a sweep over many states, cut where the section stops) so that a size stops at
+its first state that misses the goal.  Each state has hapx online's defaults and a
+budget of ``STATE_CAP`` seconds; a size runs ``STATES`` states, and up to
+``CHEAP_STATES`` while they stay cheap (``CHEAP`` seconds in all).  A family stops at
+its first size where a state misses the goal, or once it has spent ``FAMILY_BUDGET``
+seconds, so that the section ends.
 
     .venv/bin/python bench/run.py --only clg
     .venv/bin/python bench/sections_clg.py doors unix   # some families, tables on stdout
@@ -15,25 +21,25 @@ seconds, so that the section ends.  ``run_state`` is the one place that runs a s
 
 from __future__ import annotations
 
-import json
 import statistics
-import subprocess
 import sys
-import time
-from collections.abc import Callable
-from typing import TYPE_CHECKING
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from typing import TYPE_CHECKING, Any
 
 import families
-from instances import GENERATED, ROOT
+from instances import GENERATED
 from tables import fmt, table
 
 if TYPE_CHECKING:
     import argparse
 
 STATES = 3  # hidden states per size
-STATE_CAP = 60.0  # seconds per state (hapx's --budget, and the process is killed after)
-FAMILY_BUDGET = 100.0  # seconds a family may spend before no larger size is started
-RUN = ROOT / "tools" / "run.py"  # the hapx command of this checkout
+CHEAP_STATES = 10  # ... and up to this many while they stay cheap
+CHEAP = 5.0  # seconds a size's states may take in all and still be cheap
+STATE_CAP = 40.0  # seconds per state (the sweep's per-state budget)
+FAMILY_BUDGET = 80.0  # seconds a family may spend before no larger size is started
+WORKERS = 1  # Ray workers of the sweep: one state at a time
 
 #: K-replanner's median wall seconds per hidden state (issue 33), by family and size;
 #: clog's 3 cities are CLG's clog5 (families.clg_clog).
@@ -46,6 +52,9 @@ KREPLANNER: dict[str, dict[str, float]] = {
     "clog": {"3": 0.27},
 }
 
+#: K-replanner's plan length (actions executed) where issue 33 gives it.
+KREPLANNER_STEPS: dict[str, dict[str, int]] = {"doors": {"9": 102}, "ebtcs": {"30": 30}}
+
 Size = tuple[int, ...]
 
 #: family -> (generator, sizes in increasing order)
@@ -53,7 +62,7 @@ FAMILIES: dict[str, tuple[Callable[..., dict[str, str]], list[Size]]] = {
     "doors": (families.clg_doors, [(n,) for n in (5, 7, 9, 11, 13, 15)]),
     "wumpus": (families.clg_wumpus, [(n,) for n in (4, 5, 6, 7, 8, 10)]),
     "medpks": (families.clg_medpks, [(n,) for n in (10, 30, 50, 70, 100)]),
-    "localize": (families.clg_localize, [(n,) for n in (3, 5, 7, 9, 11)]),
+    "localize": (families.clg_localize, [(n,) for n in (3, 5, 7, 9, 11, 13, 15, 17)]),
     "colorballs": (families.clg_colorballs, [(2, 1), (2, 2), (3, 2), (4, 2), (5, 2), (7, 2)]),
     "unix": (families.clg_unix, [(n,) for n in (1, 2, 3, 4)]),
     "ebtcs": (families.clg_ebtcs, [(n,) for n in (10, 20, 30, 50, 70, 100)]),
@@ -62,26 +71,45 @@ FAMILIES: dict[str, tuple[Callable[..., dict[str, str]], list[Size]]] = {
 }
 
 
-def run_state(paths: dict[str, str], state: int, cap: float) -> dict:
-    """One hidden state online with the default options, in a fresh process (its start
-    included in ``seconds``): goal reached or not, why not, actions executed, the step
-    the goal was reached at."""
-    cmd = [sys.executable, str(RUN), "online", paths["domain"], paths["problem"],
-           "--world", paths["hidden"], "--state", str(state), "--json", "--budget", str(cap)]
-    start = time.perf_counter()
+@contextmanager
+def local_ray() -> Iterator[None]:
+    """A local Ray for the section's sweeps: started once, so that hapx.sweep keeps
+    its workers from one sweep to the next (a sweep stops only a Ray it started)."""
+    import ray
+
+    from hapx.sweep import start_ray
+
+    started = start_ray()
     try:
-        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=cap + 30)
-    except subprocess.TimeoutExpired:
-        return {"goal": False, "seconds": time.perf_counter() - start,
-                "reason": f"killed after {cap + 30:.0f} s"}
-    seconds = time.perf_counter() - start
-    events = [json.loads(line) for line in proc.stdout.splitlines() if line.startswith("{")]
-    last = events[-1] if events else {}
-    reason = last.get("reason") or (proc.stderr.strip().splitlines() or [""])[-1]
-    return {"goal": last.get("event") == "goal", "seconds": seconds,
-            "actions": sum(e.get("event") == "exec" for e in events),
-            "steps": last.get("step") if last.get("event") == "goal" else None,
-            "reason": "" if last.get("event") == "goal" else (reason or last.get("event"))}
+        yield
+    finally:
+        if started:
+            ray.shutdown()
+
+
+class SizeRun:
+    """The states of one instance (``paths``), handed to the sweep one at a time; the
+    records go to ``results`` (a sweep's JSON lines file)."""
+
+    def __init__(self, paths: dict[str, str], results: str) -> None:
+        from hapx.api import translate
+        from hapx.sweep import hidden_worlds
+        from translator import hidden_count
+
+        self.facts = translate(paths["domain"], paths["problem"])  # online's reading
+        self.worlds = hidden_worlds(paths["domain"], paths["problem"], paths["hidden"],
+                                    (1, hidden_count(paths["hidden"])))
+        self.results = results
+
+    def run(self, state: int, cap: float) -> dict[str, Any]:
+        """State ``state`` (1-based) with hapx online's defaults and a budget of ``cap``."""
+        from hapx.control.settings import Settings
+        from hapx.sweep import sweep
+
+        settings = Settings(grow_horizon=True, budget=cap)  # online without --max-horizon
+        summary = sweep(self.facts, [self.worlds[state - 1]], settings, output=self.results,
+                        workers=WORKERS)
+        return summary.records[0]
 
 
 def size_name(size: Size) -> str:
@@ -89,22 +117,29 @@ def size_name(size: Size) -> str:
 
 
 def run_family(name: str, quick: bool = False) -> list[dict]:
-    """The rows of a family: per size tried, its states' results."""
+    """The rows of a family: per size tried, its states' sweep records."""
     make, sizes = FAMILIES[name]
     rows, spent = [], 0.0
     for size in sizes[:2] if quick else sizes:
         if spent > FAMILY_BUDGET:
             break
-        paths = make(*size, GENERATED / f"clg-{name}-{size_name(size)}")
-        results = []
-        for state in range(1, STATES + 1):
-            r = run_state(paths, state, STATE_CAP)
-            spent += r["seconds"]
-            results.append(r)
-            if not r["goal"]:  # the size already misses the goal in a state
+        out = GENERATED / f"clg-{name}-{size_name(size)}"
+        results = GENERATED / f"sweep-clg-{name}-{size_name(size)}.jsonl"
+        results.unlink(missing_ok=True)  # this run's records only
+        size_run = SizeRun(make(*size, out), str(results))
+        records: list[dict] = []
+        while len(records) < min(CHEAP_STATES, len(size_run.worlds)):
+            if len(records) >= STATES and sum(r["seconds"] for r in records) > CHEAP:
                 break
-        rows.append({"size": size_name(size), "results": results})
-        if not all(r["goal"] for r in results):
+            r = size_run.run(len(records) + 1, STATE_CAP)
+            spent += r["seconds"]
+            records.append(r)
+            print(f"clg: {name} {size_name(size)} state {r['state']}: {r['result']} "
+                  f"{r['seconds']:.2f} s", file=sys.stderr, flush=True)
+            if r["result"] != "goal":  # the size already misses the goal in a state
+                break
+        rows.append({"size": size_name(size), "results": records})
+        if not all(r["result"] == "goal" for r in records):
             break
     return rows
 
@@ -114,64 +149,87 @@ def _median(values: list) -> float | None:
     return statistics.median(values) if values else None
 
 
+def _range(values: list) -> str | None:
+    """min-max of the values (one value: itself)."""
+    values = [v for v in values if v is not None]
+    if not values:
+        return None
+    lo, hi = min(values), max(values)
+    return f"{lo}" if lo == hi else f"{lo}-{hi}"
+
+
 def family_table(name: str, rows: list[dict]) -> tuple[str, list[object]]:
     """The family's markdown table and its summary row (the largest size with the goal
-    in every state tried, its medians, K-replanner's seconds at that size)."""
-    kr = KREPLANNER.get(name, {})
+    in every state tried, its medians, K-replanner's seconds and plan length there)."""
+    kr, kr_len = KREPLANNER.get(name, {}), KREPLANNER_STEPS.get(name, {})
     lines, best = [], None
     for row in rows:
         res = row["results"]
-        reached = sum(r["goal"] for r in res)
-        done = reached == len(res) == STATES
-        if done:
+        goals = [r for r in res if r["result"] == "goal"]
+        reached = len(goals)
+        if reached == len(res) >= STATES:
             best = row
-        why = "; ".join(dict.fromkeys(r["reason"] for r in res if not r["goal"]))
+        why = "; ".join(dict.fromkeys(f"{r['result']}: {r.get('reason', '')}"
+                                      for r in res if r["result"] != "goal"))
         lines.append([row["size"], f"{reached}/{len(res)}", _median([r["seconds"] for r in res]),
-                      _median([r.get("actions") for r in res if r["goal"]]),
-                      _median([r.get("steps") for r in res if r["goal"]]),
-                      kr.get(row["size"]), why or None])
+                      _median([r.get("actions") for r in goals]),
+                      _median([r.get("steps") for r in goals]),
+                      _median([r.get("plans") for r in goals]),
+                      kr.get(row["size"]), kr_len.get(row["size"]), why or None])
     head = ["size", "goal", "median s / state", "median actions", "median steps",
-            "K-replanner s / state", "why not"]
-    summary: list[object] = [name, None, None, None, None, None]
+            "median plans", "K-replanner s / state", "K-replanner actions", "why not"]
+    summary: list[object] = [name, None, None, None, None, None, None, None]
     if best is not None:
         res = best["results"]
         summary = [name, best["size"], _median([r["seconds"] for r in res]),
-                   _median([r["actions"] for r in res]), _median([r["steps"] for r in res]),
-                   kr.get(best["size"])]
+                   _median([r["actions"] for r in res]), _range([r["actions"] for r in res]),
+                   _median([r["steps"] for r in res]), kr.get(best["size"]),
+                   kr_len.get(best["size"])]
     return table(head, lines), summary
 
 
+def run_families(names: list[str], quick: bool = False) -> Iterator[tuple[str, list[dict]]]:
+    """Each family's rows, on one local Ray for them all."""
+    with local_ray():
+        for name in names:
+            yield name, run_family(name, quick)
+
+
 def section_clg(args: argparse.Namespace) -> str:
-    names = list(FAMILIES)
     parts, summaries = [], []
-    for name in names:
-        text, summary = family_table(name, run_family(name, args.quick))
-        parts.append(f"### {name}\n\n{text}")
+    for name, rows in run_families(list(FAMILIES), args.quick):
+        text, summary = family_table(name, rows)
+        parts.append(f"#### {name}\n\n{text}")
         summaries.append(summary)
     head = ["family", "largest size, goal in every state", "median s / state",
-            "median actions", "median steps", "K-replanner s / state (that size)"]
+            "median actions", "actions (min-max)", "median steps",
+            "K-replanner s / state (that size)", "K-replanner actions (that size)"]
     return (
-        "## 8. CLG families at growing sizes, online against hidden states\n\n"
-        "bench/families.py's generators at increasing sizes; per size `hapx online D P "
-        f"--world hidden.pddl --state N --json --budget {STATE_CAP:.0f}` (otherwise hapx's "
-        f"defaults) for the first {STATES} states of the generated hidden.pddl (a seeded "
-        "sample of the family's hidden states), one process per state, one at a time; "
-        "seconds are wall time with the process start. A family stops at its first size "
-        "where a state misses the goal (its other states are not run) or after "
-        f"{FAMILY_BUDGET:.0f} s. "
-        "*actions* = actions executed, *steps* = the step at which the goal is known "
-        "(several actions may share a step). K-replanner's column is issue 33's (median "
-        "of 3 states, process start included) where that size is in its table; clog at 3 "
-        "cities is CLG's clog5; sizes: doors/wumpus/localize N (grid), medpks N "
-        "(illnesses), colorballs N-M (grid, balls), unix N (tree depth N+1), ebtcs N "
+        "## 8. CLG families at growing sizes, online against hidden states in a sweep\n\n"
+        "bench/families.py's generators at increasing sizes; per size the states of the "
+        "generated hidden.pddl (a seeded sample of the family's hidden states) through "
+        "`hapx.sweep.sweep` (what `hapx sweep D P --world hidden.pddl --workers "
+        f"{WORKERS} --budget {STATE_CAP:.0f}` runs) in this process, on a local Ray "
+        "started once for the section, so that the worker stays warm from state to state "
+        "and from size to size; one worker, so one state at a time. A size runs "
+        f"{STATES} states, and more (up to {CHEAP_STATES}) while they have taken under "
+        f"{CHEAP:.0f} s in all; it stops at its first state that misses the goal, and a "
+        "family stops at its first such size or once its states have taken "
+        f"{FAMILY_BUDGET:.0f} s. *s / state*: the record's `seconds`, the run of the "
+        "state in its worker (no process start, no translation); *actions*: actions "
+        "executed; *steps*: the step at which the goal is known (several actions may "
+        "share a step); *plans*: plans adopted. K-replanner's columns are issue 33's "
+        "(median of 3 states, process start included) where that size is in its table; "
+        "clog at 3 cities is CLG's clog5; sizes: doors/wumpus/localize N (grid), medpks "
+        "N (illnesses), colorballs N-M (grid, balls), unix N (tree depth N+1), ebtcs N "
         "(packages), clog/elog N (cities).\n\n"
         + table(head, summaries) + "\n\n" + "\n\n".join(parts)
     )
 
 
 def main(argv: list[str]) -> int:
-    for name in argv or list(FAMILIES):
-        text, summary = family_table(name, run_family(name))
+    for name, rows in run_families(argv or list(FAMILIES)):
+        text, summary = family_table(name, rows)
         print(f"### {name}\n\n{text}\n\nsummary: {' | '.join(fmt(v) for v in summary)}\n",
               flush=True)
     return 0

@@ -1,8 +1,8 @@
 """Section 8 of bench/RESULTS.md: ``hapx sweep`` over many hidden states of one
 instance (hapx.sweep, SPEC §6).
 
-doors5 against 100 hidden states (bench/families.py's ``clg_doors_hidden``: its 25
-door combinations, four times round), each state a run of the online controller
+doors5 against 100 hidden states (bench/families.py's ``clg_doors_hidden_text``: its
+25 door combinations, four times round), each state a run of the online controller
 with ``hapx online``'s defaults and the benchmark's budget, on a local Ray with one
 worker per core.  The sweep runs in this process through ``hapx.sweep.sweep``, the
 function behind the command: its workers are Ray's processes, each kept for many
@@ -41,7 +41,7 @@ def section_sweep(args: argparse.Namespace) -> str:
     domain, problem = str(d / "domain.pddl"), str(d / "problem.pddl")
     GENERATED.mkdir(parents=True, exist_ok=True)
     hidden = GENERATED / f"{SWEEP_INSTANCE}_hidden{count}.pddl"
-    hidden.write_text(families.clg_doors_hidden(5, count), encoding="utf-8")
+    hidden.write_text(families.clg_doors_hidden_text(5, count), encoding="utf-8")
     results = GENERATED / f"sweep-{SWEEP_INSTANCE}.jsonl"
     results.unlink(missing_ok=True)  # this run's records only
     began = time.perf_counter()
@@ -68,7 +68,7 @@ def section_sweep(args: argparse.Namespace) -> str:
         f"`hapx.sweep.sweep` (what `hapx sweep {SWEEP_INSTANCE}/{{domain,problem}}.pddl "
         f"--world HIDDEN.pddl --states 1-{count} --budget {TIME_LIMIT:.0f}` runs): "
         f"{SWEEP_INSTANCE} against {count} hidden states, bench/families.py's "
-        "`clg_doors_hidden` (the 25 door combinations in turn), `hapx online`'s "
+        "`clg_doors_hidden_text` (the 25 door combinations in turn), `hapx online`'s "
         f"defaults, a budget of {TIME_LIMIT:.0f} s a state, on a local Ray with one worker "
         "per core, each worker kept for many states. *median*, *mean*, *max*: the wall "
         "time of a state's run in its worker; *sweep wall time*: the whole sweep, the "
