@@ -385,9 +385,10 @@ class Progress:
 
 def start_ray(address: str | None = None) -> bool:
     """Ray for a sweep: ``ray.init(address=ADDR)``, or a local Ray of this machine's
-    cores (no dashboard, the workers' output not passed on, quiet) whose workers import
-    the same hapx as this process.  A Ray already started in this process is kept.
-    Whether this call started it (and so should shut it down)."""
+    cores (no dashboard, the workers' output not passed on, quiet, the workers at this
+    process's priority) whose workers import the same hapx as this process.  A Ray
+    already started in this process is kept.  Whether this call started it (and so
+    should shut it down)."""
     import ray
 
     _errors_to_stderr()
@@ -401,8 +402,11 @@ def start_ray(address: str | None = None) -> bool:
 
     root = str(Path(hapx.__file__).resolve().parents[1])  # hapx and translator
     path = os.pathsep.join(p for p in (root, os.environ.get("PYTHONPATH")) if p)
+    # Ray runs its workers at niceness 15 by default: on a host shared with other work a
+    # state would then get the CPU last, and its seconds would measure the others' load
     ray.init(address="local", num_cpus=len(os.sched_getaffinity(0)), include_dashboard=False,
-             runtime_env={"env_vars": {"PYTHONPATH": path}}, **quiet)  # type: ignore[arg-type]
+             runtime_env={"env_vars": {"PYTHONPATH": path}},
+             _system_config={"worker_niceness": 0}, **quiet)  # type: ignore[arg-type]
     return True
 
 

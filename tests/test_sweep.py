@@ -225,3 +225,17 @@ def test_the_help_names_only_the_options_of_sweep(capsys: pytest.CaptureFixture[
     text = capsys.readouterr().out
     assert "--think" in text and "--restart-every" in text
     assert "--act-seconds" not in text and "--world-cmd" not in text
+
+
+def test_the_workers_of_a_local_ray_are_not_niced(ray_started: None) -> None:
+    """hapx.sweep.start_ray's local Ray runs its workers at the driver's priority (Ray's
+    default would nice them to 15, behind any other work on the host)."""
+    import os
+
+    import ray
+
+    @ray.remote(num_cpus=0)
+    def niceness() -> int:
+        return os.nice(0)
+
+    assert ray.get(niceness.remote()) == os.nice(0)
