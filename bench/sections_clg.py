@@ -172,20 +172,58 @@ def family_table(name: str, rows: list[dict]) -> tuple[str, list[object]]:
         why = "; ".join(dict.fromkeys(f"{r['result']}: {r.get('reason', '')}"
                                       for r in res if r["result"] != "goal"))
         lines.append([row["size"], f"{reached}/{len(res)}", _median([r["seconds"] for r in res]),
+                      _median([r.get("cpu_s") for r in res]),
                       _median([r.get("actions") for r in goals]),
                       _median([r.get("steps") for r in goals]),
                       _median([r.get("plans") for r in goals]),
                       kr.get(row["size"]), kr_len.get(row["size"]), why or None])
-    head = ["size", "goal", "median s / state", "median actions", "median steps",
+    head = ["size", "goal", "median s / state", "median CPU s / state", "median actions",
+            "median steps",
             "median plans", "K-replanner s / state", "K-replanner actions", "why not"]
-    summary: list[object] = [name, None, None, None, None, None, None, None]
+    summary: list[object] = [name, None, None, None, None, None, None, None, None]
     if best is not None:
         res = best["results"]
         summary = [name, best["size"], _median([r["seconds"] for r in res]),
+                   _median([r.get("cpu_s") for r in res]),
                    _median([r["actions"] for r in res]), _range([r["actions"] for r in res]),
                    _median([r["steps"] for r in res]), kr.get(best["size"]),
                    kr_len.get(best["size"])]
     return table(head, lines), summary
+
+
+def _two(x: float | None) -> str | None:
+    """Seconds with two decimals (K-replanner's column has them)."""
+    return None if x is None else f"{x:.2f}"
+
+
+def kreplanner_table(families_rows: list[tuple[str, list[dict]]]) -> str:
+    """A row per instance of K-replanner's column that the section ran: its seconds and
+    plan length beside hapx's, and whether hapx is slower or its plan longer."""
+    lines = []
+    for name, rows in families_rows:
+        by_size = {row["size"]: row["results"] for row in rows}
+        for size, kr_s in KREPLANNER.get(name, {}).items():
+            res = by_size.get(size)
+            kr_len = KREPLANNER_STEPS.get(name, {}).get(size)
+            if res is None:
+                lines.append([f"{name} {size}", _two(kr_s), None, None, kr_len, None, "not run"])
+                continue
+            goals = [r for r in res if r["result"] == "goal"]
+            s, cpu = _median([r["seconds"] for r in res]), _median([r.get("cpu_s") for r in res])
+            acts = _median([r.get("actions") for r in goals])
+            notes = []
+            if len(goals) < len(res):
+                notes.append(f"goal in {len(goals)}/{len(res)}")
+            if s is not None and s > kr_s:
+                notes.append(f"slower ({s / kr_s:.1f}x)")
+            if kr_len is not None and acts is not None and acts > kr_len:
+                notes.append("plan longer")
+            lines.append([f"{name} {size}", _two(kr_s), _two(s), _two(cpu), kr_len, acts,
+                          "; ".join(notes) or "as fast or faster"])
+    head = ["instance", "K-replanner s / state", "hapx median s / state",
+            "hapx median CPU s / state", "K-replanner actions", "hapx median actions",
+            "hapx against K-replanner"]
+    return table(head, lines)
 
 
 def run_families(names: list[str], quick: bool = False) -> Iterator[tuple[str, list[dict]]]:
@@ -196,13 +234,14 @@ def run_families(names: list[str], quick: bool = False) -> Iterator[tuple[str, l
 
 
 def section_clg(args: argparse.Namespace) -> str:
-    parts, summaries = [], []
+    parts, summaries, ran = [], [], []
     for name, rows in run_families(list(FAMILIES), args.quick):
         text, summary = family_table(name, rows)
         parts.append(f"#### {name}\n\n{text}")
         summaries.append(summary)
+        ran.append((name, rows))
     head = ["family", "largest size, goal in every state", "median s / state",
-            "median actions", "actions (min-max)", "median steps",
+            "median CPU s / state", "median actions", "actions (min-max)", "median steps",
             "K-replanner s / state (that size)", "K-replanner actions (that size)"]
     return (
         "## 8. CLG families at growing sizes, online against hidden states in a sweep\n\n"
@@ -216,14 +255,17 @@ def section_clg(args: argparse.Namespace) -> str:
         f"{CHEAP:.0f} s in all; it stops at its first state that misses the goal, and a "
         "family stops at its first such size or once its states have taken "
         f"{FAMILY_BUDGET:.0f} s. *s / state*: the record's `seconds`, the run of the "
-        "state in its worker (no process start, no translation); *actions*: actions "
+        "state in its worker (no process start, no translation); *CPU s*: the record's "
+        "`cpu_s`, the CPU time of the worker's process meanwhile, which the host's other "
+        "load does not inflate; *actions*: actions "
         "executed; *steps*: the step at which the goal is known (several actions may "
         "share a step); *plans*: plans adopted. K-replanner's columns are issue 33's "
         "(median of 3 states, process start included) where that size is in its table; "
         "clog at 3 cities is CLG's clog5; sizes: doors/wumpus/localize N (grid), medpks "
         "N (illnesses), colorballs N-M (grid, balls), unix N (tree depth N+1), ebtcs N "
         "(packages), clog/elog N (cities).\n\n"
-        + table(head, summaries) + "\n\n" + "\n\n".join(parts)
+        + table(head, summaries) + "\n\nAgainst K-replanner, at the sizes of its column:"
+        "\n\n" + kreplanner_table(ran) + "\n\n" + "\n\n".join(parts)
     )
 
 

@@ -16,18 +16,21 @@ only hapx installed.
 Each state gives one record, appended to the results file as it comes (one JSON
 object a line, flushed):
 
-    {"state": 17, "result": "goal", "seconds": 0.84, "steps": 31, "actions": 33, "plans": 6,
-     "peak_mb": 210, "pid": 4711}
+    {"state": 17, "result": "goal", "seconds": 0.84, "cpu_s": 0.82, "steps": 31, "actions": 33,
+     "plans": 6, "peak_mb": 210, "pid": 4711}
 
 ``result``: ``goal``; ``failed`` (the run ended with a ``failed`` event, or the world
 of the state contradicts the problem); ``timeout`` (the run used up ``--budget``, or
 its worker did not answer within the budget and ``HARD_GRACE`` more and was killed);
 ``crashed`` (the run raised an exception, or its worker died).  Every result but
 ``goal`` has a ``reason``.  ``seconds``: the run's wall time in its worker (the
-driver's, from the call, for a worker that was killed or died); ``steps``: the steps
-the world went through; ``actions``: the actions executed (``exec`` events);
-``plans``: the plans adopted (``plan`` events); ``peak_mb``: the worker's peak RSS so
-far; ``pid``: the worker's process id (a dead worker's: null, for both).  A worker that
+driver's, from the call, for a worker that was killed or died); ``cpu_s``: the CPU
+seconds the worker's process used meanwhile (all its threads; null for a lost
+worker), which a host's other load does not inflate as it does ``seconds``;
+``steps``: the steps the world went through; ``actions``: the actions executed
+(``exec`` events); ``plans``: the plans adopted (``plan`` events); ``peak_mb``: the
+worker's peak RSS so far; ``pid``: the worker's process id (a dead worker's: null,
+for both).  A worker that
 died or was killed is replaced by a new one and the sweep goes on.  So is a worker
 that has run ``restart_every`` states (``--restart-every``): a worker's memory grows
 with the states it has run, and a new one starts from what one state needs.
@@ -170,7 +173,7 @@ def run_state(facts: str, settings: Settings, world: StateWorld, goals: Sequence
     from hapx.control.path_control import make_controller
     from hapx.worlds.simulated import SimulatedWorld
 
-    began = time.perf_counter()
+    began, cpu = time.perf_counter(), time.process_time()
     plans = actions = 0
 
     def on_event(event: dict[str, Any]) -> None:
@@ -185,6 +188,7 @@ def run_state(facts: str, settings: Settings, world: StateWorld, goals: Sequence
     def record(result: str, reason: str | None = None, steps: int | None = None) -> dict:
         out: dict[str, Any] = {"state": world.number, "result": result,
                                "seconds": round(time.perf_counter() - began, 3),
+                               "cpu_s": round(time.process_time() - cpu, 3),
                                "steps": steps, "actions": actions, "plans": plans,
                                "peak_mb": peak_mb(), "pid": os.getpid()}
         if reason is not None:
@@ -543,7 +547,8 @@ def _drive(facts: str, settings: Settings, goals: tuple[str, ...], todo: deque[S
         """The state of a worker that died or was killed: its record."""
         assert slot.world is not None
         record({"state": slot.world.number, "result": result,
-                "seconds": round(time.perf_counter() - slot.since, 3), "steps": None,
+                "seconds": round(time.perf_counter() - slot.since, 3), "cpu_s": None,
+                "steps": None,
                 "actions": None, "plans": None, "peak_mb": None, "pid": None,
                 "reason": reason})
 

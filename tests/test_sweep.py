@@ -75,7 +75,7 @@ def test_a_sweep_of_four_states_then_a_re_run(ray_started: None, doors5: tuple[s
     assert sorted(r["state"] for r in saved) == [1, 2, 3, 4]
     for r in saved:
         assert r["result"] == "goal" and "reason" not in r, r
-        assert r["steps"] > 0 and r["plans"] >= 1 and r["peak_mb"] > 0, r
+        assert r["steps"] > 0 and r["plans"] >= 1 and r["peak_mb"] > 0 and r["cpu_s"] > 0, r
     assert lines[:-1] == saved  # each record on stdout as it came, the summary last
     assert lines[-1] == summary_of(saved)
     assert err.count("sweep: ") == 4 and "sweep: 4/4 states, 4 goal" in err
