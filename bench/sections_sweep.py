@@ -71,7 +71,7 @@ def section_sweep(args: argparse.Namespace) -> str:
         f"`hapx.sweep.sweep` (what `hapx sweep {SWEEP_INSTANCE}/{{domain,problem}}.pddl "
         f"--world HIDDEN.pddl --states 1-{count} --budget {TIME_LIMIT:.0f}` runs): "
         f"{SWEEP_INSTANCE} against {count} hidden states, bench/families.py's "
-        "`clg_doors_hidden` (the 25 door combinations in turn), `hapx online`'s "
+        "`clg_doors_hidden(5)` (the 25 door combinations in turn), `hapx online`'s "
         f"defaults, a budget of {TIME_LIMIT:.0f} s a state, on a local Ray with one worker "
         "per core, each worker kept for many states. *median*, *mean*, *max*: the wall "
         "time of a state's run in its worker; *sweep wall time*: the whole sweep, the "
