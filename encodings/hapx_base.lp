@@ -497,10 +497,17 @@ Args:
 *%
 changedGroup(G) :- addsMember(G,_,_).
 changedGroup(G) :- deletesMember(G,_,_).
-knows(LC,T,T1,B) :- oneGroup(G), changedGroup(G), oneof(G,L), knows(L,T,T1,B), oneof(G,L2),
-                    L2 != L, compl(L2,LC), time(T1).
-knows(L,T,T1,B)  :- oneGroup(G), changedGroup(G), oneof(G,L), recall(T,T1), uBr(T1,B),
-                    time(T1), knows(LC,T,T1,B) : oneof(G,L2), L2 != L, compl(L2,LC).
+%*! movingMember(G,L)
+L is a member of an exactly-one group G that some action changes.
+Args:
+  - G: a oneof group (oneGroup/1, changedGroup/1)
+  - L: a member
+*%
+movingMember(G,L) :- oneGroup(G), changedGroup(G), oneof(G,L).
+knows(LC,T,T1,B) :- movingMember(G,L), knows(L,T,T1,B), movingMember(G,L2), L2 != L,
+                    compl(L2,LC), time(T1).
+knows(L,T,T1,B)  :- movingMember(G,L), recall(T,T1), uBr(T1,B), time(T1),
+                    knows(LC,T,T1,B) : oneof(G,L2), L2 != L, compl(L2,LC).
 
 % - knowledge is never forgotten (persistence, T3; with fixed_past = 0, knowsInit/3
 %   keeps what is known of a fixed fluent instead) ----
@@ -591,6 +598,22 @@ Args:
   - E: an effect proposition, ep(A,I)
 *%
 soleEP(E) :- hasEP(A,E), hasEff(E,L), not multiEP(A,L).
+%*! soleEff(E,L)
+E is the only EP of its action with effect literal L (soleEP/1, with its effect: one
+static atom in a rule's body, which gringo joins first).
+Args:
+  - E: an effect proposition, ep(A,I)
+  - L: its effect literal
+*%
+soleEff(E,L) :- hasEff(E,L), soleEP(E).
+%*! multiEff(A,E,L)
+E is one of the several EPs of action A with effect literal L (multiEP/2).
+Args:
+  - A: an action (a/1)
+  - E: an effect proposition of A
+  - L: its effect literal
+*%
+multiEff(A,E,L) :- hasEP(A,E), hasEff(E,L), multiEP(A,L).
 %*! appMulti(A,L,T,T1,B)
 At step T1 in branch B it is known that action A, which has several EPs with effect L
 (some with conditions), was applied at step T.
@@ -601,7 +624,7 @@ Args:
   - T1: the step at which it is known
   - B: a branch (0 is the root)
 *%
-appMulti(A,L,T,T1,B) :- appCond(E,T,T1,B), hasEff(E,L), hasEP(A,E), multiEP(A,L), time(T1).
+appMulti(A,L,T,T1,B) :- appCond(E,T,T1,B), multiEff(A,E,L), time(T1).
 
 % Inertia (T4, T5) asks that *every* applied EP with an effect on L be known not to
 % fire.  Only one action with a given effect literal occurs at a node (the
@@ -620,9 +643,9 @@ knows(L,T+1,T1,B) :- knows(L,T,T1,B), T < T1, time(T1), compl(L,LC), not effectL
 knows(L,T+1,T1,B) :- knows(L,T,T1,B), T < T1, time(T1), effectCompl(L,LC),
                      not appEff(LC,T,T1,B).
 knows(L,T+1,T1,B) :- knows(L,T,T1,B), T < T1, time(T1), compl(L,LC),
-                     hasEff(E,LC), soleEP(E), appCond(E,T,T1,B), kNotFire(E,T,T1,B).
+                     soleEff(E,LC), appCond(E,T,T1,B), kNotFire(E,T,T1,B).
 knows(L,T+1,T1,B) :- knows(L,T,T1,B), T < T1, time(T1), compl(L,LC), appMulti(A,LC,T,T1,B),
-                     kNotFire(E,T,T1,B) : hasEP(A,E), hasEff(E,LC).
+                     kNotFire(E,T,T1,B) : multiEff(A,E,LC).
 
 % - backward inertia (T5): L held at T if it holds at T+1 and every applied EP with
 %   effect L is known not to fire at T ----
@@ -631,9 +654,9 @@ knows(L,T,T1,B) :- knows(L,T2,T1,B), pastStep(T,T2,T1), not effectLit(L), not fi
 knows(L,T,T1,B) :- knows(L,T2,T1,B), pastStep(T,T2,T1), effectLit(L), time(T1),
                    not appEff(L,T,T1,B).
 knows(L,T,T1,B) :- knows(L,T2,T1,B), pastStep(T,T2,T1), time(T1),
-                   hasEff(E,L), soleEP(E), appCond(E,T,T1,B), kNotFire(E,T,T1,B).
+                   soleEff(E,L), appCond(E,T,T1,B), kNotFire(E,T,T1,B).
 knows(L,T,T1,B) :- knows(L,T2,T1,B), pastStep(T,T2,T1), time(T1), appMulti(A,L,T,T1,B),
-                   kNotFire(E,T,T1,B) : hasEP(A,E), hasEff(E,L).
+                   kNotFire(E,T,T1,B) : multiEff(A,E,L).
 
 % - causation (T6a): an applied EP whose conditions are all known makes its effect
 %   known after the step (an EP without conditions: no conditional literal to ground) ----
@@ -645,11 +668,11 @@ knows(L,T+1,T1,B) :- appCond(E,T,T1,B), hasEff(E,L), time(T1),
 %   with that effect fired; when it is the only one (soleEP/1, and one action per
 %   effect literal at a node), or every other one is known not to fire, its
 %   conditions held ----
-knows(C,T,T1,B) :- appCond(E,T,T1,B), hasEff(E,L), soleEP(E), compl(L,LC), hasCond(E,C),
+knows(C,T,T1,B) :- appCond(E,T,T1,B), soleEff(E,L), compl(L,LC), hasCond(E,C),
                    knows(LC,T,T1,B), knows(L,T+1,T1,B), time(T1).
-knows(C,T,T1,B) :- appCond(E,T,T1,B), hasEff(E,L), hasEP(A,E), multiEP(A,L), compl(L,LC),
-                   hasCond(E,C), knows(LC,T,T1,B), knows(L,T+1,T1,B), time(T1),
-                   kNotFire(E2,T,T1,B) : hasEP(A,E2), hasEff(E2,L), E2 != E.
+knows(C,T,T1,B) :- appCond(E,T,T1,B), multiEff(A,E,L), compl(L,LC), hasCond(E,C),
+                   knows(LC,T,T1,B), knows(L,T+1,T1,B), time(T1),
+                   kNotFire(E2,T,T1,B) : multiEff(A,E2,L), E2 != E.
 
 % - negative postdiction (T6c): the effect is false after the step and all conditions
 %   but one held, so the remaining condition was false ----

@@ -14,7 +14,7 @@ Purpose: mutex groups by invariant synthesis, and which pairs of effect proposit
 Input predicates:  hasEP/2, hasCond/2, hasEff/2, hasPre/2, oneof/2   (SPEC §2)
 Used predicates:   compl/2 (the including file)
 Defined predicates: epCond/2, addsMember/3, keepsOne/2, pairAsked/2, condsApart/2,
-                    membersApart/3, breaksGroup/1, mutexGroup/1, exclusive/2,
+                    membersApart/3, breaksGroup/1, mutexGroup/1, complPair/2, exclusive/2,
                     deletesMember/3, condOrMember/3, keepsSome/2, losesAll/1, oneGroup/1
                     (static: read by hapx_base.lp and hpx.lp; not shown)
 Call:              included by hapx_base.lp and hpx.lp
@@ -55,16 +55,16 @@ keepsOne(G,E) :- addsMember(G,E,M), epCond(E,Q), oneof(G,Q), Q != M, compl(Q,QC)
                  hasEP(A,E), hasEP(A,E2), hasEff(E2,QC), epCond(E,C) : epCond(E2,C).
 
 %*! condsApart(E1,E2)
-The conditions of E1 and E2 contain complementary literals: no world fires both.
+The conditions of E1 and E2 (with their actions' executability conditions) contain
+complementary literals: no world fires both.
 Args:
   - E1: an effect proposition
   - E2: an effect proposition
 *%
-% Only for the pairs the rule asks about: two EPs of one action that add different
-% members of a group, and two EPs with complementary effects.
+% Only for the pairs the induction asks about: two EPs of one action that add different
+% members of a group.
 pairAsked(E1,E2) :- addsMember(G,E1,M1), addsMember(G,E2,M2), M1 != M2, hasEP(A,E1),
                     hasEP(A,E2).
-pairAsked(E1,E2) :- hasEff(E1,L), hasEff(E2,LC), compl(L,LC).
 condsApart(E1,E2) :- pairAsked(E1,E2), epCond(E1,C), epCond(E2,CC), compl(C,CC).
 
 %*! membersApart(G,E1,E2)
@@ -99,13 +99,20 @@ Args:
 mutexGroup(G) :- oneof(G,_), not breaksGroup(G).
 
 %*! exclusive(E1,E2)
-No world in which E1 and E2 are applied at one node fires both.
+E1 and E2 have complementary effects, and no world fires both: their conditions
+(hasCond/2, SPEC §4: the EPs' own, not their actions' executability conditions)
+contain complementary literals, or two different members of a mutex group.
 Args:
   - E1: an effect proposition
-  - E2: an effect proposition
+  - E2: an effect proposition with the complementary effect
 *%
-exclusive(E1,E2) :- condsApart(E1,E2).
-exclusive(E1,E2) :- membersApart(G,E1,E2), mutexGroup(G).
+% Executability conditions are left out: two actions that both occur are executable
+% together, and a pair apart only by them would make the concurrency rule's pairwise
+% form (hapx_base.lp's clash/2) ground for every STRIPS move with a precondition.
+complPair(E1,E2) :- hasEff(E1,L), hasEff(E2,LC), compl(L,LC), hasCond(E1,_), hasCond(E2,_).
+exclusive(E1,E2) :- complPair(E1,E2), hasCond(E1,C), hasCond(E2,CC), compl(C,CC).
+exclusive(E1,E2) :- complPair(E1,E2), hasCond(E1,Q1), hasCond(E2,Q2), oneof(G,Q1),
+                    oneof(G,Q2), Q1 != Q2, mutexGroup(G).
 
 %*! deletesMember(G,E,Q)
 Effect proposition E makes member Q of oneof group G false.

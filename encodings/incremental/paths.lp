@@ -42,14 +42,14 @@ addsMember(G,E,M) :- oneof(G,M); hasEff(E,M).
 keepsOne(G,E) :- addsMember(G,E,M); epCond(E,M).
 keepsOne(G,E) :- addsMember(G,E,M); epCond(E,Q); oneof(G,Q); Q != M; compl(Q,QC); hasEP(A,E); hasEP(A,E2); hasEff(E2,QC); epCond(E,C): epCond(E2,C).
 pairAsked(E1,E2) :- addsMember(G,E1,M1); addsMember(G,E2,M2); M1 != M2; hasEP(A,E1); hasEP(A,E2).
-pairAsked(E1,E2) :- hasEff(E1,L); hasEff(E2,LC); compl(L,LC).
 condsApart(E1,E2) :- pairAsked(E1,E2); epCond(E1,C); epCond(E2,CC); compl(C,CC).
 membersApart(G,E1,E2) :- pairAsked(E1,E2); epCond(E1,Q1); epCond(E2,Q2); oneof(G,Q1); oneof(G,Q2); Q1 != Q2.
 breaksGroup(G) :- addsMember(G,E,_); not keepsOne(G,E).
 breaksGroup(G) :- addsMember(G,E1,M1); addsMember(G,E2,M2); M1 != M2; hasEP(A,E1); hasEP(A,E2); not condsApart(E1,E2); not membersApart(G,E1,E2).
 mutexGroup(G) :- oneof(G,_); not breaksGroup(G).
-exclusive(E1,E2) :- condsApart(E1,E2).
-exclusive(E1,E2) :- membersApart(G,E1,E2); mutexGroup(G).
+complPair(E1,E2) :- hasEff(E1,L); hasEff(E2,LC); compl(L,LC); hasCond(E1,_); hasCond(E2,_).
+exclusive(E1,E2) :- complPair(E1,E2); hasCond(E1,C); hasCond(E2,CC); compl(C,CC).
+exclusive(E1,E2) :- complPair(E1,E2); hasCond(E1,Q1); hasCond(E2,Q2); oneof(G,Q1); oneof(G,Q2); Q1 != Q2; mutexGroup(G).
 deletesMember(G,E,Q) :- oneof(G,Q); compl(Q,QC); hasEff(E,QC).
 condOrMember(E,Q,C) :- deletesMember(_,E,Q); epCond(E,C).
 condOrMember(E,Q,Q) :- deletesMember(_,E,Q).
@@ -73,11 +73,14 @@ effectFluent(F) :- hasEff(_,L); fluentOf(L,F).
 fixedLit(L) :- fluentOf(L,F); not effectFluent(F); fixed_past = 0.
 changedGroup(G) :- addsMember(G,_,_).
 changedGroup(G) :- deletesMember(G,_,_).
+movingMember(G,L) :- oneGroup(G); changedGroup(G); oneof(G,L).
 condEP(E) :- hasCond(E,_).
 effectLit(L) :- hasEff(_,L).
 effectCompl(L,LC) :- compl(L,LC); effectLit(LC).
 multiEP(A,L) :- hasEP(A,E1); hasEP(A,E2); hasEff(E1,L); hasEff(E2,L); E1 < E2.
 soleEP(E) :- hasEP(A,E); hasEff(E,L); not multiEP(A,L).
+soleEff(E,L) :- hasEff(E,L); soleEP(E).
+multiEff(A,E,L) :- hasEP(A,E); hasEff(E,L); multiEP(A,L).
 goalLit(L) :- goal(L).
 goalLit(L) :- sGoal(L).
 #defined sensed/2.
@@ -156,8 +159,8 @@ knowsInit(LC,T1,B) :- T1 = start; oneof(G,L); knowsInit(L,T1,B); oneof(G,L2); L2
 knowsInit(L,T1,B) :- T1 = start; oneof(G,L); uBr(T1,B); knowsInit(LC,T1,B): oneof(G,L2), L2 != L, compl(L2,LC).
 knowsInit(L,T1,B) :- T1 = start; orClause(G,L); uBr(T1,B); knowsInit(LC,T1,B): orClause(G,L2), L2 != L, compl(L2,LC).
 #false :- T1 = start; knowsInit(F,T1,B); knowsInit(neg(F),T1,B); uBr(T1,B).
-knows(LC,T,T1,B) :- T1 = start; oneGroup(G); changedGroup(G); oneof(G,L); knows(L,T,T1,B); oneof(G,L2); L2 != L; compl(L2,LC).
-knows(L,T,T1,B) :- T1 = start; oneGroup(G); changedGroup(G); oneof(G,L); recall(T,T1); uBr(T1,B); knows(LC,T,T1,B): oneof(G,L2), L2 != L, compl(L2,LC).
+knows(LC,T,T1,B) :- T1 = start; movingMember(G,L); knows(L,T,T1,B); movingMember(G,L2); L2 != L; compl(L2,LC).
+knows(L,T,T1,B) :- T1 = start; movingMember(G,L); recall(T,T1); uBr(T1,B); knows(LC,T,T1,B): oneof(G,L2), L2 != L, compl(L2,LC).
 knows(L,T,T1,B) :- T1 = start; knows(L,T,(T1-1),B); uBr(T1,B); recall(T,T1); not fixedLit(L); T1 > 0.
 knows(L,T,T1,B1) :- T1 = start; knows(L,T,(T1-1),B); nextBr((T1-1),B,B1); uBr(T1,B1); recall(T,T1); not fixedLit(L); T1 > 0.
 knows(L,T,T1,B) :- T1 = start; sRes(L,T,B); T1 = (T+1); uBr(T1,B).
@@ -165,19 +168,19 @@ appCond(E,T,T1,B) :- T1 = start; app(E,T,T1,B); hasCond(E,_).
 kNotFire(E,T,T1,B) :- T1 = start; appCond(E,T,T1,B); hasCond(E,C); compl(C,CC); knows(CC,T,T1,B).
 appEff(L,T,T1,B) :- T1 = start; app(E,T,T1,B); hasEff(E,L).
 pastStep(T,(T+1),T1) :- T1 = start; recall(T,T1); T < T1.
-appMulti(A,L,T,T1,B) :- T1 = start; appCond(E,T,T1,B); hasEff(E,L); hasEP(A,E); multiEP(A,L).
+appMulti(A,L,T,T1,B) :- T1 = start; appCond(E,T,T1,B); multiEff(A,E,L).
 knows(L,(T+1),T1,B) :- T1 = start; knows(L,T,T1,B); T < T1; compl(L,LC); not effectLit(LC).
 knows(L,(T+1),T1,B) :- T1 = start; knows(L,T,T1,B); T < T1; effectCompl(L,LC); not appEff(LC,T,T1,B).
-knows(L,(T+1),T1,B) :- T1 = start; knows(L,T,T1,B); T < T1; compl(L,LC); hasEff(E,LC); soleEP(E); appCond(E,T,T1,B); kNotFire(E,T,T1,B).
-knows(L,(T+1),T1,B) :- T1 = start; knows(L,T,T1,B); T < T1; compl(L,LC); appMulti(A,LC,T,T1,B); kNotFire(E,T,T1,B): hasEP(A,E), hasEff(E,LC).
+knows(L,(T+1),T1,B) :- T1 = start; knows(L,T,T1,B); T < T1; compl(L,LC); soleEff(E,LC); appCond(E,T,T1,B); kNotFire(E,T,T1,B).
+knows(L,(T+1),T1,B) :- T1 = start; knows(L,T,T1,B); T < T1; compl(L,LC); appMulti(A,LC,T,T1,B); kNotFire(E,T,T1,B): multiEff(A,E,LC).
 knows(L,T,T1,B) :- T1 = start; knows(L,T2,T1,B); pastStep(T,T2,T1); not effectLit(L); not fixedLit(L).
 knows(L,T,T1,B) :- T1 = start; knows(L,T2,T1,B); pastStep(T,T2,T1); effectLit(L); not appEff(L,T,T1,B).
-knows(L,T,T1,B) :- T1 = start; knows(L,T2,T1,B); pastStep(T,T2,T1); hasEff(E,L); soleEP(E); appCond(E,T,T1,B); kNotFire(E,T,T1,B).
-knows(L,T,T1,B) :- T1 = start; knows(L,T2,T1,B); pastStep(T,T2,T1); appMulti(A,L,T,T1,B); kNotFire(E,T,T1,B): hasEP(A,E), hasEff(E,L).
+knows(L,T,T1,B) :- T1 = start; knows(L,T2,T1,B); pastStep(T,T2,T1); soleEff(E,L); appCond(E,T,T1,B); kNotFire(E,T,T1,B).
+knows(L,T,T1,B) :- T1 = start; knows(L,T2,T1,B); pastStep(T,T2,T1); appMulti(A,L,T,T1,B); kNotFire(E,T,T1,B): multiEff(A,E,L).
 knows(L,(T+1),T1,B) :- T1 = start; app(E,T,T1,B); hasEff(E,L); not condEP(E).
 knows(L,(T+1),T1,B) :- T1 = start; appCond(E,T,T1,B); hasEff(E,L); knows(C,T,T1,B): hasCond(E,C).
-knows(C,T,T1,B) :- T1 = start; appCond(E,T,T1,B); hasEff(E,L); soleEP(E); compl(L,LC); hasCond(E,C); knows(LC,T,T1,B); knows(L,(T+1),T1,B).
-knows(C,T,T1,B) :- T1 = start; appCond(E,T,T1,B); hasEff(E,L); hasEP(A,E); multiEP(A,L); compl(L,LC); hasCond(E,C); knows(LC,T,T1,B); knows(L,(T+1),T1,B); kNotFire(E2,T,T1,B): hasEP(A,E2), hasEff(E2,L), E2 != E.
+knows(C,T,T1,B) :- T1 = start; appCond(E,T,T1,B); soleEff(E,L); compl(L,LC); hasCond(E,C); knows(LC,T,T1,B); knows(L,(T+1),T1,B).
+knows(C,T,T1,B) :- T1 = start; appCond(E,T,T1,B); multiEff(A,E,L); compl(L,LC); hasCond(E,C); knows(LC,T,T1,B); knows(L,(T+1),T1,B); kNotFire(E2,T,T1,B): multiEff(A,E2,L), E2 != E.
 knows(CC,T,T1,B) :- T1 = start; appCond(E,T,T1,B); hasEff(E,L); compl(L,LC); knows(LC,(T+1),T1,B); hasCond(E,C); compl(C,CC); knows(C2,T,T1,B): hasCond(E,C2), C2 != C.
 knows(C,T,T1,B) :- T1 = start; appCond(E,T,T1,B); hasCond(E,C0); fluentOf(C0,F); fluentOf(C,F); fixedLit(C); knows(C,T1,T1,B).
 kw(F,T,T1,B) :- T1 = start; knows(F,T,T1,B); fl(F).
@@ -249,8 +252,8 @@ knowsInit(LC,T1,B) :- T1 = t; t > start; oneof(G,L); knowsInit(L,T1,B); oneof(G,
 knowsInit(L,T1,B) :- T1 = t; t > start; oneof(G,L); uBr(T1,B); knowsInit(LC,T1,B): oneof(G,L2), L2 != L, compl(L2,LC).
 knowsInit(L,T1,B) :- T1 = t; t > start; orClause(G,L); uBr(T1,B); knowsInit(LC,T1,B): orClause(G,L2), L2 != L, compl(L2,LC).
 #false :- T1 = t; t > start; knowsInit(F,T1,B); knowsInit(neg(F),T1,B); uBr(T1,B).
-knows(LC,T,T1,B) :- T1 = t; t > start; oneGroup(G); changedGroup(G); oneof(G,L); knows(L,T,T1,B); oneof(G,L2); L2 != L; compl(L2,LC).
-knows(L,T,T1,B) :- T1 = t; t > start; oneGroup(G); changedGroup(G); oneof(G,L); recall(T,T1); uBr(T1,B); knows(LC,T,T1,B): oneof(G,L2), L2 != L, compl(L2,LC).
+knows(LC,T,T1,B) :- T1 = t; t > start; movingMember(G,L); knows(L,T,T1,B); movingMember(G,L2); L2 != L; compl(L2,LC).
+knows(L,T,T1,B) :- T1 = t; t > start; movingMember(G,L); recall(T,T1); uBr(T1,B); knows(LC,T,T1,B): oneof(G,L2), L2 != L, compl(L2,LC).
 knows(L,T,T1,B) :- T1 = t; t > start; knows(L,T,(T1-1),B); uBr(T1,B); recall(T,T1); not fixedLit(L); T1 > 0.
 knows(L,T,T1,B1) :- T1 = t; t > start; knows(L,T,(T1-1),B); nextBr((T1-1),B,B1); uBr(T1,B1); recall(T,T1); not fixedLit(L); T1 > 0.
 knows(L,T,T1,B) :- T1 = t; t > start; sRes(L,T,B); T1 = (T+1); uBr(T1,B).
@@ -258,19 +261,19 @@ appCond(E,T,T1,B) :- T1 = t; t > start; app(E,T,T1,B); hasCond(E,_).
 kNotFire(E,T,T1,B) :- T1 = t; t > start; appCond(E,T,T1,B); hasCond(E,C); compl(C,CC); knows(CC,T,T1,B).
 appEff(L,T,T1,B) :- T1 = t; t > start; app(E,T,T1,B); hasEff(E,L).
 pastStep(T,(T+1),T1) :- T1 = t; t > start; recall(T,T1); T < T1.
-appMulti(A,L,T,T1,B) :- T1 = t; t > start; appCond(E,T,T1,B); hasEff(E,L); hasEP(A,E); multiEP(A,L).
+appMulti(A,L,T,T1,B) :- T1 = t; t > start; appCond(E,T,T1,B); multiEff(A,E,L).
 knows(L,(T+1),T1,B) :- T1 = t; t > start; knows(L,T,T1,B); T < T1; compl(L,LC); not effectLit(LC).
 knows(L,(T+1),T1,B) :- T1 = t; t > start; knows(L,T,T1,B); T < T1; effectCompl(L,LC); not appEff(LC,T,T1,B).
-knows(L,(T+1),T1,B) :- T1 = t; t > start; knows(L,T,T1,B); T < T1; compl(L,LC); hasEff(E,LC); soleEP(E); appCond(E,T,T1,B); kNotFire(E,T,T1,B).
-knows(L,(T+1),T1,B) :- T1 = t; t > start; knows(L,T,T1,B); T < T1; compl(L,LC); appMulti(A,LC,T,T1,B); kNotFire(E,T,T1,B): hasEP(A,E), hasEff(E,LC).
+knows(L,(T+1),T1,B) :- T1 = t; t > start; knows(L,T,T1,B); T < T1; compl(L,LC); soleEff(E,LC); appCond(E,T,T1,B); kNotFire(E,T,T1,B).
+knows(L,(T+1),T1,B) :- T1 = t; t > start; knows(L,T,T1,B); T < T1; compl(L,LC); appMulti(A,LC,T,T1,B); kNotFire(E,T,T1,B): multiEff(A,E,LC).
 knows(L,T,T1,B) :- T1 = t; t > start; knows(L,T2,T1,B); pastStep(T,T2,T1); not effectLit(L); not fixedLit(L).
 knows(L,T,T1,B) :- T1 = t; t > start; knows(L,T2,T1,B); pastStep(T,T2,T1); effectLit(L); not appEff(L,T,T1,B).
-knows(L,T,T1,B) :- T1 = t; t > start; knows(L,T2,T1,B); pastStep(T,T2,T1); hasEff(E,L); soleEP(E); appCond(E,T,T1,B); kNotFire(E,T,T1,B).
-knows(L,T,T1,B) :- T1 = t; t > start; knows(L,T2,T1,B); pastStep(T,T2,T1); appMulti(A,L,T,T1,B); kNotFire(E,T,T1,B): hasEP(A,E), hasEff(E,L).
+knows(L,T,T1,B) :- T1 = t; t > start; knows(L,T2,T1,B); pastStep(T,T2,T1); soleEff(E,L); appCond(E,T,T1,B); kNotFire(E,T,T1,B).
+knows(L,T,T1,B) :- T1 = t; t > start; knows(L,T2,T1,B); pastStep(T,T2,T1); appMulti(A,L,T,T1,B); kNotFire(E,T,T1,B): multiEff(A,E,L).
 knows(L,(T+1),T1,B) :- T1 = t; t > start; app(E,T,T1,B); hasEff(E,L); not condEP(E).
 knows(L,(T+1),T1,B) :- T1 = t; t > start; appCond(E,T,T1,B); hasEff(E,L); knows(C,T,T1,B): hasCond(E,C).
-knows(C,T,T1,B) :- T1 = t; t > start; appCond(E,T,T1,B); hasEff(E,L); soleEP(E); compl(L,LC); hasCond(E,C); knows(LC,T,T1,B); knows(L,(T+1),T1,B).
-knows(C,T,T1,B) :- T1 = t; t > start; appCond(E,T,T1,B); hasEff(E,L); hasEP(A,E); multiEP(A,L); compl(L,LC); hasCond(E,C); knows(LC,T,T1,B); knows(L,(T+1),T1,B); kNotFire(E2,T,T1,B): hasEP(A,E2), hasEff(E2,L), E2 != E.
+knows(C,T,T1,B) :- T1 = t; t > start; appCond(E,T,T1,B); soleEff(E,L); compl(L,LC); hasCond(E,C); knows(LC,T,T1,B); knows(L,(T+1),T1,B).
+knows(C,T,T1,B) :- T1 = t; t > start; appCond(E,T,T1,B); multiEff(A,E,L); compl(L,LC); hasCond(E,C); knows(LC,T,T1,B); knows(L,(T+1),T1,B); kNotFire(E2,T,T1,B): multiEff(A,E2,L), E2 != E.
 knows(CC,T,T1,B) :- T1 = t; t > start; appCond(E,T,T1,B); hasEff(E,L); compl(L,LC); knows(LC,(T+1),T1,B); hasCond(E,C); compl(C,CC); knows(C2,T,T1,B): hasCond(E,C2), C2 != C.
 knows(C,T,T1,B) :- T1 = t; t > start; appCond(E,T,T1,B); hasCond(E,C0); fluentOf(C0,F); fluentOf(C,F); fixedLit(C); knows(C,T1,T1,B).
 kw(F,T,T1,B) :- T1 = t; t > start; knows(F,T,T1,B); fl(F).
