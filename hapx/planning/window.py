@@ -9,7 +9,7 @@ a narrower one knows less about the past and costs less at every decision.
 from __future__ import annotations
 
 from hapx.model.literal import fluent_of
-from hapx.model.problem import Problem, problem_of
+from hapx.model.problem import problem_of
 from hapx.solver.invariants import groups_of
 
 #: The past window of the path controller when Settings.past_window is -1 and the
@@ -50,43 +50,31 @@ def postdiction_window(facts: str, merged: bool = False) -> int:
         for f in fluents:
             sensed.setdefault(f, set()).add(action)
     changing = set(problem.effect_propositions)  # actions with an EP
-    indirect = set()
+    indirect: set[str] = set()  # conditions of EPs with sensed effects (``merged`` counted)
+    postdicted: set[str] = set()  # the same, every sensing action counted
+    touched: set[str] = set()  # fluents some EP has an effect on
     for eps in problem.effect_propositions.values():
         for ep in eps:
             if ep.effect is None:
                 continue
             f = fluent_of(ep.effect)
-            if f in sensed and not (merged and not sensed[f] & changing):
-                indirect |= {fluent_of(c) for c in ep.conditions}
-    groups = [{fluent_of(lit) for lit in members} for members in problem.oneof.values()]
-    size = max((len(m) for m in groups if m & indirect and not m & sensed.keys()), default=0)
-    return max(DEFAULT_WINDOW, size + 1 if size else 0,
-               _moving_group_window(facts, problem, sensed))
-
-
-def _moving_group_window(facts: str, problem: Problem, sensed: dict[str, set[str]]) -> int:
-    """DEFAULT_WINDOW + 1 when a oneof group that is never sensed is learnt by
-    postdiction (its members are conditions of EPs with sensed effects), some action
-    changes it, and every action keeps exactly one member true (encodings/invariants.lp;
-    localize: the robot's cell, learnt from the walls that `checking` reports, changed
-    by every move).  What a sensing result postdicts about the step of
-    the action it observes must reach one step further back, over the move before it,
-    to meet what was known before the move (an effect on a group member that is not
-    known exactly is not carried forward over the move: the h-approximation has no
-    case split).  0 otherwise."""
-    indirect: set[str] = set()
-    touched: set[str] = set()
-    for eps in problem.effect_propositions.values():
-        for ep in eps:
-            if ep.effect is None:
-                continue
-            touched.add(fluent_of(ep.effect))
-            if fluent_of(ep.effect) in sensed:
-                indirect |= {fluent_of(c) for c in ep.conditions}
-    kept = groups_of(facts).one
-    for name, members in problem.oneof.items():
-        group = {fluent_of(lit) for lit in members}
-        if (name in kept and group & indirect and group & touched
-                and not group & sensed.keys()):
-            return DEFAULT_WINDOW + 1
-    return 0
+            touched.add(f)
+            if f in sensed:
+                conditions = {fluent_of(c) for c in ep.conditions}
+                postdicted |= conditions
+                if not (merged and not sensed[f] & changing):
+                    indirect |= conditions
+    groups = {name: {fluent_of(lit) for lit in members}
+              for name, members in problem.oneof.items()}
+    unsensed = {name: m for name, m in groups.items() if not m & sensed.keys()}
+    size = max((len(m) for m in unsensed.values() if m & indirect), default=0)
+    # one step more for a never-sensed group learnt by postdiction that actions change
+    # and keep exactly one member true (encodings/invariants.lp; localize: the robot's
+    # cell, learnt from the walls that `checking` reports, changed by every move): what
+    # a sensing result postdicts about the step of the action it observes must reach
+    # one step further back, over the move before it, to meet what was known before
+    # the move (an effect on a member that is not known exactly is not carried forward
+    # over the move: the h-approximation has no case split)
+    moving = [name for name, m in unsensed.items() if m & postdicted and m & touched]
+    wider = DEFAULT_WINDOW + 1 if moving and set(moving) & groups_of(facts).one else 0
+    return max(DEFAULT_WINDOW, size + 1 if size else 0, wider)
